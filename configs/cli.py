@@ -1,0 +1,53 @@
+"""Where overrides come from: the command line and, under ``yade-batch``, one row of the sweep table.
+
+Command line: ``yade yade_scripts/run.py configs/dry_cyclic.toml preset=small forcing.frequency=10``.
+Batch table (yade-batch format: first non-comment line = column names, one job per line, the job's
+line number in ``$YADE_BATCH`` as ``table:line``): columns are config keys with their dotted names, plus
+``config`` (protocol TOML file(s), comma-separated, relative to the repository), ``preset`` and
+``description`` (yade-batch's job name, ignored here). Table values override the command line.
+Driver flags that are not config keys: ``interactive=1`` (build the scene, do not run).
+"""
+import os
+import shlex
+
+from .params import ConfigError, load_params, parse_overrides, parse_value
+
+__all__ = ["read_table_row", "resolve"]
+
+DRIVER_FLAGS = ("interactive",)
+
+
+def read_table_row(table_file, line):
+    """{column: value string} of the given (1-based, as in an editor) line of a yade-batch table."""
+    header = None
+    with open(table_file) as f:
+        lines = f.read().splitlines()
+    for i, text in enumerate(lines, start=1):
+        body = text.split("#", 1)[0].strip()
+        if not body:
+            continue
+        cols = shlex.split(body)
+        if header is None:
+            header = cols
+            continue
+        if i == line:
+            if len(cols) != len(header):
+                raise ConfigError("%s:%d has %d values for %d columns" % (table_file, i, len(cols), len(header)))
+            return dict(zip(header, cols))
+    raise ConfigError("%s has no job on line %d" % (table_file, line))
+
+
+def resolve(argv, root, environ=os.environ):
+    """Params and driver flags from argv (after the script name) and $YADE_BATCH; files relative to root."""
+    files, over = parse_overrides(argv)
+    batch = environ.get("YADE_BATCH", "")
+    if batch:
+        table, line = batch.rsplit(":", 1)
+        row = read_table_row(table, int(line))
+        row.pop("description", None)
+        if "config" in row:
+            files = [f for f in row.pop("config").split(",") if f]
+        over.update({k: parse_value(v) for k, v in row.items()})
+    files = [f if os.path.isabs(f) else os.path.join(root, f) for f in files]
+    flags = {k: over.pop(k) for k in DRIVER_FLAGS if k in over}
+    return load_params(files, over), flags

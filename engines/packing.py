@@ -1,0 +1,169 @@
+"""Prepare, save and reload the dense, over-consolidated, pre-sheared packing every protocol starts from.
+
+Preparation (:func:`prepare`), all with Newton numerical damping ``prep.damping`` except the last stage:
+
+1. compaction: frictionless grains, top wall driven down at ``prep.compaction_speed_over_vstar`` V*
+   until its reaction reaches ocr*sigma0 (a frictionless, over-loaded packing is as dense as it gets);
+2. over-consolidation: the wall switches to force control at ocr*sigma0 and the layer is brought to
+   static equilibrium (YADE's unbalanced force < ``prep.unbalanced_tol``, wall at rest);
+3. friction mu_g is switched on and the load lowered to sigma0, equilibrium again;
+4. the wall is freed in x and tau is raised linearly to tau_over_sigma0*sigma0, equilibrium again;
+5. ``prep.final_relax_t0`` of undamped relaxation (the runs use no numerical damping), then saved.
+
+The packing is saved once per (grains, layer, load, prep) configuration as ``<stem>.yade.gz`` (YADE's
+O.save, which keeps contact history) with a ``<stem>.json`` of metadata (ids, phi0, h0, ...), written
+atomically, so dry and wet runs start from the same grains.
+"""
+import hashlib
+import json
+import os
+import time
+
+import numpy as np
+
+from engines import geometry, scene
+from engines.yade_env import O, VERSION, utils, wrapper as w
+
+__all__ = ["packing_key", "packing_paths", "prepare", "load_packing", "ensure_packing", "top_reaction",
+           "layer_state"]
+
+KEY_SECTIONS = ("grains.", "layer.", "load.", "prep.")
+CHECK_EVERY = 500   # steps between equilibrium checks (a check costs one unbalancedForce call)
+
+
+def packing_key(p):
+    """Hash of every parameter the packing depends on."""
+    items = sorted((k, v) for k, v in p.flat.items() if k.startswith(KEY_SECTIONS))
+    items.append(("numerics.dt_over_tcrit", p.numerics.dt_over_tcrit))
+    items.append(("yade", VERSION))
+    return hashlib.sha1(json.dumps(items).encode()).hexdigest()[:10]
+
+
+def packing_paths(p, root):
+    """(scene file, metadata file) of the packing for p, under root/output.packing_dir."""
+    stem = "%s_h%g_seed%d_%s" % (p.preset, p.layer.h_over_d, p.layer.seed, packing_key(p))
+    folder = os.path.join(root, p.output.packing_dir)
+    return os.path.join(folder, stem + ".yade.gz"), os.path.join(folder, stem + ".json")
+
+
+def top_reaction(ids):
+    """Contact force the gouge exerts on the top wall [N], (x, y): sum over its grains."""
+    fx = fy = 0.0
+    for i in ids.top_members:
+        f = O.forces.f(i, sync=True)
+        fx += f[0]
+        fy += f[1]
+    return fx, fy
+
+
+def layer_state(ids):
+    """(h [m], 2D porosity) of the layer between the wall centre lines."""
+    h = O.bodies[ids.top_clump].state.pos[1] - ids.y_bottom
+    return h, geometry.layer_porosity(h, ids.length, ids.gouge_area, ids.wall_area_half)
+
+
+def gouge_unbalanced(ids):
+    """Mean resultant force on gouge grains / mean contact normal force (YADE's measure restricted to the
+    gouge: utils.unbalancedForce also counts the walls, whose blocked DOFs carry a reaction)."""
+    net = np.mean([O.forces.f(i, sync=True).norm() for i in ids.gouge])
+    fn = [i.phys.normalForce.norm() for i in O.interactions if i.isReal]
+    return net / np.mean(fn) if fn else float("inf")
+
+
+def _at_rest(p, ids):
+    v = O.bodies[ids.top_clump].state.vel
+    return (gouge_unbalanced(ids) < p.prep.unbalanced_tol
+            and max(abs(v[0]), abs(v[1])) < p.prep.wall_speed_tol * p.vstar)
+
+
+def _run_until(p, ids, done, budget, log, stage):
+    start = O.iter
+    while O.iter - start < budget:
+        O.run(CHECK_EVERY, True)
+        if done():
+            log("  %-16s done after %7d steps, unbalanced %.2e" % (stage, O.iter - start, gouge_unbalanced(ids)))
+            return
+    raise RuntimeError("preparation stage %r did not converge within %d steps (unbalanced force %.3g); "
+                       "raise prep.max_steps or prep.damping" % (stage, budget, gouge_unbalanced(ids)))
+
+
+def prepare(p, log=print):
+    """Build and equilibrate the packing for p in the current YADE scene; return its metadata dict."""
+    t_wall = time.time()
+    lay = geometry.layout(p)
+    ids = scene.create_bodies(p, lay, friction=False)
+    s0, area = p.load.sigma0, ids.wall_area
+    top = O.bodies[ids.top_clump]
+    budget = p.prep.max_steps
+    normal = w.ForceEngine(ids=[ids.top_clump], force=(0, 0, 0), label="normal_load")
+    scene.install_engines(p, ids, extra=[], damping=p.prep.damping, load=False)
+    O.engines = O.engines[:-1] + [normal] + O.engines[-1:]
+    log("preparing %d gouge grains, L = %.3g m, target sigma0 = %.3g Pa (ocr %.2f)"
+        % (len(ids.gouge), ids.length, s0, p.prep.ocr))
+
+    # 1. kinematic compaction
+    top.state.blockedDOFs = "xyzXYZ"
+    top.state.vel = (0, -p.prep.compaction_speed_over_vstar * p.vstar, 0)
+    target = p.prep.ocr * s0 * area
+    _run_until(p, ids, lambda: top_reaction(ids)[1] >= target, budget, log, "compaction")
+    # 2. force control at ocr*sigma0, frictionless
+    top.state.vel = (0, 0, 0)
+    top.state.blockedDOFs = "xzXYZ"
+    normal.force = (0, -target, 0)
+    _run_until(p, ids, lambda: _at_rest(p, ids), budget, log, "over-consolidate")
+    # 3. friction on, unload to sigma0
+    scene.set_friction(p.grains.mu_g)
+    normal.force = (0, -s0 * area, 0)
+    _run_until(p, ids, lambda: _at_rest(p, ids), budget, log, "unload")
+    # 4. shear stress
+    tau = p.load.tau_over_sigma0 * s0
+    if tau > 0:
+        top.state.blockedDOFs = "zXYZ"
+        n_ramp = max(int(p.prep.shear_ramp_t0 * p.t0 / p.dt), 1)
+        for k in range(1, 21):
+            normal.force = (tau * area * k / 20.0, -s0 * area, 0)
+            O.run(max(n_ramp // 20, 1), True)
+        _run_until(p, ids, lambda: _at_rest(p, ids), budget, log, "shear")
+    # 5. undamped relaxation
+    O.engines[-1].damping = 0.0
+    O.run(max(int(p.prep.final_relax_t0 * p.t0 / p.dt), 1), True)
+    h0, phi0 = layer_state(ids)
+    fx, fy = top_reaction(ids)
+    meta = dict(ids=ids.to_dict(), h0=h0, phi0=phi0, n_gouge=len(ids.gouge), n_bodies=len(O.bodies),
+                unbalanced=gouge_unbalanced(ids), reaction_sigma_over_sigma0=fy / area / s0,
+                reaction_tau_over_sigma0=-fx / area / s0, steps=O.iter, sim_time=O.time,
+                wall_seconds=time.time() - t_wall, key=packing_key(p), preset=p.preset, yade=VERSION,
+                n_contacts=O.interactions.countReal(), config=p.flat)
+    log("  phi0 = %.4f, h0/d = %.2f, unbalanced %.2e, wall reaction sigma/sigma0 = %.4f, tau/sigma0 = %.4f"
+        % (phi0, h0 / p.d, meta["unbalanced"], meta["reaction_sigma_over_sigma0"], meta["reaction_tau_over_sigma0"]))
+    return meta
+
+
+def save_packing(path, meta_path, meta):
+    """Write the scene and its metadata atomically (a half-written file is never taken for a packing)."""
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    tmp = path + ".part.yade.gz"
+    O.save(tmp)
+    os.replace(tmp, path)
+    with open(meta_path + ".part", "w") as f:
+        json.dump(meta, f, indent=1, default=float)
+    os.replace(meta_path + ".part", meta_path)
+
+
+def load_packing(path, meta_path):
+    """Load a saved packing into O; return (SceneIds, metadata)."""
+    with open(meta_path) as f:
+        meta = json.load(f)
+    O.load(path)
+    return scene.SceneIds.from_dict(meta["ids"]), meta
+
+
+def ensure_packing(p, root, log=print):
+    """Load the packing of p from the cache, preparing and saving it first if missing."""
+    path, meta_path = packing_paths(p, root)
+    if not (os.path.exists(path) and os.path.exists(meta_path)):
+        meta = prepare(p, log)
+        save_packing(path, meta_path, meta)
+        log("saved packing %s" % path)
+    ids, meta = load_packing(path, meta_path)
+    return ids, meta, path

@@ -1,0 +1,135 @@
+"""Sampling of a running scene into its run file, progress lines, and the run's stop condition.
+
+Called from a PyRunner every ``round(p.sample_dt / p.dt)`` steps. Series (SI units, one row per sample):
+
+  t [s] run time since the packing was loaded      t_forcing [s] time since the end of the ramp
+  x_top, y_top [m], vx_top, vy_top [m/s]            top-wall clump position and velocity
+  h [m]       distance between the wall centre lines  phi [-] 2D porosity of that layer
+  sigma_n [Pa] normal stress applied to the top wall (read back from the load engine)
+  tau [Pa]     shear stress applied (0 when tau = 0: no shear engine)
+  sigma_eff_target [Pa] the protocol's target sigma'_n(t);  P_base [Pa] base pore pressure (0 dry)
+  reaction_n, reaction_t [Pa] contact force of the layer on the top wall over the wall area
+  n_contacts [-] real contacts, e_kin [J] kinetic energy of all bodies
+  + what the pore-fluid engine adds (engines.pore_fluid.PoreFluid.series_row)
+
+Profiles every ``output.profile_every`` samples over slabs of ``output.profile_bins_over_d`` d between
+the walls: y_centre [m], solid_fraction [-] (exact disk areas, wall grains' inner halves included),
+vx, vy [m/s] (area-weighted means).
+"""
+import sys
+import time
+
+import numpy as np
+
+from engines import forcing, geometry
+from engines.packing import layer_state, top_reaction
+from engines.yade_env import O, utils
+
+__all__ = ["Recorder", "grain_arrays"]
+
+
+def grain_arrays(ids, walls=False):
+    """(x, y, vx, vy, r) arrays of the gouge grains, and of the wall grains after them if walls (x wrapped)."""
+    members = list(ids.gouge) + (list(ids.bottom_members) + list(ids.top_members) if walls else [])
+    out = np.empty((5, len(members)))
+    bodies = O.bodies
+    for k, i in enumerate(members):
+        b = bodies[i]
+        pos, vel = b.state.pos, b.state.vel
+        out[0, k], out[1, k], out[2, k], out[3, k], out[4, k] = pos[0], pos[1], vel[0], vel[1], b.shape.radius
+    out[0] %= ids.length
+    return out
+
+
+class Recorder:
+    """Samples the scene; owns the stop condition and the progress log."""
+
+    def __init__(self, p, ids, runfile, t_start, fluid=None, log=print):
+        self.p, self.ids, self.rf, self.t_start, self.fluid, self.log = p, ids, runfile, t_start, fluid, log
+        self.end = p.ramp_time + p.duration
+        self.n = 0
+        self.t_fail = None
+        self.done = False
+        self._wall0 = time.time()
+        self._iter0 = O.iter
+        self._last_log = time.time()
+        eng = {e.label: e for e in O.engines if e.label}
+        self.normal = eng.get("normal_load")
+        self.shear = eng.get("shear_load")
+
+    def sample(self):
+        p, ids = self.p, self.ids
+        t = O.time - self.t_start
+        top = O.bodies[ids.top_clump].state
+        h, phi = layer_state(ids)
+        fx, fy = top_reaction(ids)
+        row = dict(t=t, t_forcing=t - p.ramp_time, x_top=top.pos[0], y_top=top.pos[1],
+                   vx_top=top.vel[0], vy_top=top.vel[1], h=h, phi=phi,
+                   sigma_n=-self.normal.force[1] / ids.wall_area if self.normal else 0.0,
+                   tau=self.shear.force[0] / ids.wall_area if self.shear else 0.0,
+                   sigma_eff_target=float(forcing.effective_stress(p, t)),
+                   P_base=float(forcing.base_pressure(p, t)),
+                   reaction_n=fy / ids.wall_area, reaction_t=-fx / ids.wall_area,
+                   n_contacts=O.interactions.countReal(), e_kin=utils.kineticEnergy())
+        if self.fluid is not None:
+            row.update(self.fluid.series_row())
+        self.rf.append("series", row)
+        if self.n % p.output.profile_every == 0:
+            self.rf.append("profiles", self.profile(h))
+        self.n += 1
+        self._check_failure(t, top.vel[0])
+        self._progress(t)
+        if t >= self.end or self._stop_after_failure(t):
+            self.finish()
+
+    def profile(self, h):
+        p, ids = self.p, self.ids
+        x, y, vx, vy, r = grain_arrays(ids, walls=True)     # wall halves count in the end slabs
+        nb = max(int(round(h / (p.output.profile_bins_over_d * p.d))), 1)
+        edges = ids.y_bottom + np.linspace(0.0, h, nb + 1)
+        area = geometry.slab_solid_area(y, r, edges)
+        w = geometry.disk_area_below(y[None, :], r[None, :], edges[:, None])
+        w = np.diff(w, axis=0)                                       # (slab, grain) disk area in slab
+        with np.errstate(invalid="ignore", divide="ignore"):
+            mvx = np.where(area > 0, w @ vx / area, 0.0)
+            mvy = np.where(area > 0, w @ vy / area, 0.0)
+        row = dict(y_centre=0.5 * (edges[1:] + edges[:-1]), solid_fraction=area / (ids.length * np.diff(edges)),
+                   vx=mvx, vy=mvy, t=O.time - self.t_start)
+        if self.fluid is not None:
+            row.update(self.fluid.profile_row())
+        return row
+
+    def _check_failure(self, t, vx):
+        if self.t_fail is None and t > self.p.ramp_time and abs(vx) / self.p.vstar > self.p.failure.velocity_over_vstar:
+            self.t_fail = t
+            self.log("failure: |V|/V* > %g at t = %.4g s" % (self.p.failure.velocity_over_vstar, t))
+
+    def _stop_after_failure(self, t):
+        stop = self.p.failure.stop_after_t0
+        return stop > 0 and self.t_fail is not None and t - self.t_fail > stop * self.p.t0
+
+    def _progress(self, t):
+        now = time.time()
+        if now - self._last_log < self.p.output.progress_s:
+            return
+        self._last_log = now
+        el = now - self._wall0
+        rate = (O.iter - self._iter0) / max(el, 1e-9)
+        eta = (self.end - t) / max(t, 1e-30) * el
+        cyc = max(t - self.p.ramp_time, 0.0) / self.p.period if self.p.forcing.kind.startswith("cyclic") else 0.0
+        self.log("t = %.4g / %.4g s (%.1f%%), cycles %.2f, %.0f steps/s, ETA %.0f s"
+                 % (t, self.end, 100 * t / self.end, cyc, rate, eta))
+        sys.stdout.flush()
+
+    def finish(self, status="complete"):
+        if self.done:
+            return
+        self.done = True
+        O.pause()
+        el = time.time() - self._wall0
+        steps = O.iter - self._iter0
+        self.rf.finish(status, steps=steps, wall_seconds=el,
+                       seconds_per_step=el / max(steps, 1),
+                       t_fail=self.t_fail if self.t_fail is not None else np.nan)
+        self.log("run file %s: %d samples, %d steps in %.1f s (%.3g ms/step), status %s"
+                 % (self.rf.path, self.n, steps, el, 1e3 * el / max(steps, 1), status))

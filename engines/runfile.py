@@ -1,0 +1,104 @@
+"""One HDF5 file per run, appended in chunks so that a killed run keeps everything flushed before.
+
+Layout::
+
+    /attrs            config (JSON of every resolved key), preset, yade_version, git_commit, seed,
+                      t0, vstar, dt, f_sim, length, wall_area, packing, phi0, h0, status
+    /series/<name>    1D time series, one row per sample (see engines.recorder for names and units)
+    /profiles/<name>  2D (sample, slab) arrays; /profiles/y_centre the slab centres at each sample
+
+The file is opened, extended and closed at each flush, never kept open between flushes, so a SIGKILL
+leaves a readable file whose datasets hold every flushed row. ``status`` is "running" until
+:meth:`RunFile.finish` sets "complete" (or "failed").
+"""
+import json
+import os
+import subprocess
+
+import h5py
+import numpy as np
+
+__all__ = ["RunFile", "git_commit", "read_run"]
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def git_commit():
+    """HEAD commit of the repository, with '+dirty' when the work tree has changes ('unknown' outside git)."""
+    try:
+        head = subprocess.run(["git", "-C", REPO, "rev-parse", "HEAD"], capture_output=True, text=True,
+                              check=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", REPO, "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True).stdout.strip()
+        return head + ("+dirty" if dirty else "")
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+class RunFile:
+    """Buffered appender of named series and profiles to one HDF5 file."""
+
+    def __init__(self, path, attrs, overwrite=False, flush_rows=50):
+        self.path = path
+        self.flush_rows = flush_rows
+        self._buf = {"series": {}, "profiles": {}}
+        if os.path.exists(path) and not overwrite:
+            raise FileExistsError("run file %s exists; pass output.overwrite=true to replace it" % path)
+        os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+        tmp = path + ".part"
+        with h5py.File(tmp, "w") as f:
+            for k, v in attrs.items():
+                f.attrs[k] = json.dumps(v) if isinstance(v, (dict, list)) else v
+            f.attrs["status"] = "running"
+            f.create_group("series")
+            f.create_group("profiles")
+        os.replace(tmp, path)
+
+    def append(self, group, row):
+        """Queue one row: {name: scalar or 1D array}; flushed every flush_rows rows of 'series'."""
+        buf = self._buf[group]
+        for k, v in row.items():
+            buf.setdefault(k, []).append(np.asarray(v, dtype=float))
+        if group == "series" and len(buf[next(iter(buf))]) >= self.flush_rows:
+            self.flush()
+
+    def flush(self):
+        if not any(self._buf[g] for g in self._buf):
+            return
+        with h5py.File(self.path, "a") as f:
+            for group, buf in self._buf.items():
+                g = f[group]
+                for name, rows in buf.items():
+                    data = np.stack(rows)
+                    if name not in g:
+                        g.create_dataset(name, data=data, maxshape=(None,) + data.shape[1:],
+                                         chunks=(max(64, len(rows)),) + data.shape[1:])
+                    else:
+                        ds = g[name]
+                        n = ds.shape[0]
+                        ds.resize(n + data.shape[0], axis=0)
+                        ds[n:] = data
+                buf.clear()
+            f.flush()
+
+    def set_attrs(self, **attrs):
+        self.flush()
+        with h5py.File(self.path, "a") as f:
+            for k, v in attrs.items():
+                f.attrs[k] = json.dumps(v) if isinstance(v, (dict, list)) else v
+
+    def finish(self, status="complete", **attrs):
+        self.set_attrs(status=status, **attrs)
+
+
+def read_run(path):
+    """Read a run file into plain dicts: (attrs, series, profiles); config attrs decoded from JSON."""
+    with h5py.File(path, "r") as f:
+        attrs = {k: f.attrs[k] for k in f.attrs}
+        series = {k: f["series"][k][()] for k in f["series"]}
+        profiles = {k: f["profiles"][k][()] for k in f["profiles"]}
+    if "config" in attrs:
+        attrs["config"] = json.loads(attrs["config"])
+    n = min((len(v) for v in series.values()), default=0)   # a killed run may have ragged tails
+    series = {k: v[:n] for k, v in series.items()}
+    return attrs, series, profiles

@@ -1,0 +1,140 @@
+"""Assemble a YADE scene: periodic 2D-locked gouge between two rough clumped walls, and its engines.
+
+Bodies (:func:`create_bodies`): gouge grains are YADE spheres with ``blockedDOFs='zXY'`` (they move in
+the x-y plane and spin about z only) with sphere mass and inertia; the bottom wall is one clump with all
+DOFs blocked; the top wall is one clump with ``blockedDOFs='zXYZ'`` (free in x and y, no rotation),
+mass = sum of its grains. The cell is periodic in x (length L), and in y and z by YADE's construction:
+its y size leaves an empty gap so the walls never meet across it, its z size exceeds 2 d_max.
+
+Contacts: linear spring-dashpot with Coulomb friction, ``ViscElMat`` +
+``Ip2_ViscElMat_ViscElMat_ViscElPhys`` + ``Law2_ScGeom_ViscElPhys_Basic`` (docs/contact_law.md).
+
+Engines (:func:`install_engines`): only what the scene needs. The normal load is a C++
+``InterpolatingDirectedForceEngine`` reading a precomputed sigma_n(t) table (no Python on the hot path);
+the shear load is a ``ForceEngine`` and exists only when tau > 0. Extra engines (pore fluid, recorder)
+are PyRunners passed in by the caller.
+
+Out-of-plane thickness: a force is a stress times L*D with D = sum(pi r^2)/L over the top-wall grains,
+i.e. F = sigma * wall_area where wall_area = sum(pi r^2) of the top wall (the authors' convention).
+"""
+import math
+
+import numpy as np
+
+from engines.yade_env import Matrix3, O, utils, wrapper as w
+from engines import forcing
+
+__all__ = ["SceneIds", "contact_material", "create_bodies", "install_engines", "set_friction",
+           "MASK_GOUGE", "MASK_BOTTOM", "MASK_TOP"]
+
+# collision masks: walls interact with gouge only (clump members never interact with each other)
+MASK_BOTTOM, MASK_TOP, MASK_GOUGE = 0b001, 0b010, 0b011
+
+
+class SceneIds:
+    """Body ids of a built scene, and the geometric constants the engines need (SI units)."""
+
+    FIELDS = ("bottom_clump", "top_clump", "bottom_members", "top_members", "gouge", "length",
+              "y_bottom", "wall_area", "gouge_area", "wall_area_half", "cell_height")
+
+    def __init__(self, **kw):
+        for k in self.FIELDS:
+            setattr(self, k, kw[k])
+
+    def to_dict(self):
+        out = {}
+        for k in self.FIELDS:
+            v = getattr(self, k)
+            out[k] = [int(i) for i in v] if isinstance(v, (list, tuple, np.ndarray)) else v
+        return out
+
+    @classmethod
+    def from_dict(cls, d):
+        return cls(**{k: d[k] for k in cls.FIELDS})
+
+
+def contact_material(p, friction=True):
+    """ViscElMat whose pair values (YADE combines a1*a2/(a1+a2)) are kn = E d, ks, cn of the config."""
+    g = p.grains
+    mu = g.mu_g if friction else 0.0
+    return w.ViscElMat(kn=2 * p.kn, ks=2 * g.ks_over_kn * p.kn, cn=2 * p.cn, cs=0.0,
+                       frictionAngle=math.atan(mu), density=g.rho_s, label="grains")
+
+
+def set_friction(mu):
+    """Set the friction coefficient of the material and of every existing contact."""
+    for m in O.materials:
+        m.frictionAngle = math.atan(mu)
+    for i in O.interactions:
+        if i.isReal:
+            i.phys.tangensOfFrictionAngle = mu
+
+
+def _spheres(mat, dia, x, y, z, mask):
+    return [utils.sphere((float(xi), float(yi), z), float(0.5 * di), material=mat, mask=mask)
+            for di, xi, yi in zip(dia, x, y)]
+
+
+def create_bodies(p, lay, friction=False):
+    """Reset YADE and create the periodic cell and bodies of layout ``lay`` (engines.geometry.layout)."""
+    O.reset()
+    O.periodic = True
+    lz = 3.0 * p.d_max                      # > 2 d_max, or the collider aborts (DESIGN.md)
+    O.cell.hSize = Matrix3(lay.length, 0, 0, 0, lay.cell_height, 0, 0, 0, lz)
+    mat = O.materials.append(contact_material(p, friction))
+    mat = O.materials[mat]
+    z = 0.5 * lz
+    bottom_id, bottom_members = O.bodies.appendClumped(_spheres(mat, *lay.bottom, z, MASK_BOTTOM))
+    top_id, top_members = O.bodies.appendClumped(_spheres(mat, *lay.top, z, MASK_TOP))
+    gouge = O.bodies.append(_spheres(mat, *lay.gouge, z, MASK_GOUGE))
+    O.bodies[bottom_id].state.blockedDOFs = "xyzXYZ"
+    O.bodies[bottom_id].dynamic = False      # fixed: excluded from the unbalanced-force measure
+    O.bodies[top_id].state.blockedDOFs = "zXYZ"
+    for i in gouge:
+        O.bodies[i].state.blockedDOFs = "zXY"
+    O.dt = p.dt
+    wall_area = float(np.sum(np.pi * lay.top[0] ** 2 / 4))
+    return SceneIds(bottom_clump=bottom_id, top_clump=top_id, bottom_members=list(bottom_members),
+                    top_members=list(top_members), gouge=list(gouge), length=lay.length,
+                    y_bottom=float(lay.bottom[2][0]), wall_area=wall_area, gouge_area=lay.gouge_area,
+                    wall_area_half=lay.wall_area_half, cell_height=lay.cell_height)
+
+
+def base_engines():
+    """Stock engines every scene has, in YADE's order (reset, collide, contact law)."""
+    return [
+        w.ForceResetter(),
+        w.InsertionSortCollider([w.Bo1_Sphere_Aabb()], label="collider"),
+        w.InteractionLoop([w.Ig2_Sphere_Sphere_ScGeom()], [w.Ip2_ViscElMat_ViscElMat_ViscElPhys()],
+                          [w.Law2_ScGeom_ViscElPhys_Basic()], label="contacts"),
+    ]
+
+
+def wall_load_engines(p, ids, t_start):
+    """Engines loading the top wall: sigma_n(t) table (dry) or constant sigma0 (wet), and tau if > 0."""
+    eng = []
+    tau = p.load.tau_over_sigma0 * p.load.sigma0
+    if p.wet or p.forcing.kind == "none":
+        eng.append(w.ForceEngine(ids=[ids.top_clump], force=(0, -p.load.sigma0 * ids.wall_area, 0),
+                                 label="normal_load"))
+    else:
+        t, s = forcing.force_table(p)
+        eng.append(w.InterpolatingDirectedForceEngine(
+            ids=[ids.top_clump], direction=(0, -1, 0), times=list(t_start + t),
+            magnitudes=list(s * ids.wall_area), wrap=False, label="normal_load"))
+    if tau > 0:
+        eng.append(w.ForceEngine(ids=[ids.top_clump], force=(tau * ids.wall_area, 0, 0), label="shear_load"))
+    return eng
+
+
+def install_engines(p, ids, extra=(), t_start=None, damping=0.0, load=True):
+    """Replace O.engines with: stock engines, wall loads (if load), Newton, then ``extra`` engines."""
+    t_start = O.time if t_start is None else t_start
+    eng = base_engines()
+    if load:
+        eng += wall_load_engines(p, ids, t_start)
+    eng.append(w.NewtonIntegrator(damping=damping, label="newton"))
+    eng += list(extra)
+    O.engines = eng
+    O.dt = p.dt
+    return eng

@@ -1,0 +1,23 @@
+"""Prepare (or find cached) the dense, over-consolidated, pre-sheared packing of a preset and print phi0.
+
+Usage: yade -n -x yade_scripts/prepare.py preset=small [layer.seed=2] [prep.ocr=2]
+The packing (engines/packing.py) is saved once in packings/ with a JSON of metadata and reused by every
+protocol run with the same grains, layer, load and prep keys. Cost: ~15 s at small, minutes at paper.
+"""
+import json
+import os
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0])))
+sys.path.insert(0, ROOT)
+
+from configs.cli import resolve            # noqa: E402
+from engines import packing                # noqa: E402
+
+p, _ = resolve(sys.argv[1:], ROOT)
+ids, meta, path = packing.ensure_packing(p, ROOT)
+print(json.dumps({k: meta[k] for k in ("phi0", "h0", "n_gouge", "n_contacts", "unbalanced",
+                                         "reaction_sigma_over_sigma0", "reaction_tau_over_sigma0",
+                                         "wall_seconds")}, indent=1))
+print("packing:", os.path.relpath(path, ROOT))
+sys.exit(0)
