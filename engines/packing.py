@@ -2,8 +2,8 @@
 
 Preparation (:func:`prepare`), all with Newton numerical damping ``prep.damping`` except the last stage:
 
-1. compaction: frictionless grains, top wall driven down at ``prep.compaction_speed_over_vstar`` V*
-   until its reaction reaches ocr*sigma0 (a frictionless, over-loaded packing is as dense as it gets);
+1. compaction: grain friction prep.mu_compaction (0: frictionless), top wall driven down at ``prep.compaction_speed_over_vstar`` V*
+   until its reaction reaches ocr*sigma0 (frictionless and over-loaded: as dense as it gets);
 2. over-consolidation: the wall switches to force control at ocr*sigma0 and the layer is brought to
    static equilibrium (YADE's unbalanced force < ``prep.unbalanced_tol``, wall at rest);
 3. friction mu_g is switched on and the load lowered to sigma0, equilibrium again;
@@ -92,6 +92,7 @@ def prepare(p, log=print):
     t_wall = time.time()
     lay = geometry.layout(p)
     ids = scene.create_bodies(p, lay, friction=False)
+    scene.set_friction(p.prep.mu_compaction)
     s0, area = p.load.sigma0, ids.wall_area
     top = O.bodies[ids.top_clump]
     budget = p.prep.max_steps

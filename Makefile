@@ -1,0 +1,41 @@
+# gouge-cyclic: set-up, build, demo, tests. Everything runs on Debian's /usr/bin/python3 and yade.
+PY      := /usr/bin/python3
+YADE    := yade
+EXT     := $(shell $(PY)-config --extension-suffix 2>/dev/null || echo .so)
+NATIVE  := engines/native/porefluid_native$(EXT)
+DEBS    := yade python3-yade python3-numpy python3-scipy python3-matplotlib python3-h5py python3-pytest \
+           python3-future python3-pybind11 pybind11-dev python3-dev g++ make
+PRESET  ?= small
+
+.PHONY: deps build demo test figures bench accuracy clean
+
+deps:          ## install what is missing from Debian (needs root or sudo)
+	@missing=$$(for p in $(DEBS); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing: $$missing"; \
+	  SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing; \
+	fi
+
+build: deps $(NATIVE)
+
+$(NATIVE): engines/native/porefluid.cpp
+	g++ -O3 -Wall -shared -std=c++17 -fPIC $$($(PY) -m pybind11 --includes) $< -o $@
+
+demo: build    ## short real dry cyclic scene at preset small: one HDF5 run file and one PNG
+	$(YADE) -n -x yade_scripts/run.py configs/dry_cyclic.toml preset=$(PRESET) forcing.frequency=1 \
+	    forcing.cycles=2 output.name=demo_dry output.overwrite=true
+	$(PY) figures/fig_demo.py runs/demo_dry.h5 figures/out/demo_dry.png
+
+test: build
+	$(PY) -m pytest -q tests
+
+figures: build
+	$(PY) figures/make_all.py
+
+bench: build
+	$(PY) benchmarks/step_cost.py
+
+clean:
+	rm -f $(NATIVE)
+	rm -rf figures/out benchmarks/out

@@ -1,0 +1,160 @@
+"""Pore-fluid engine: pore pressure on a grid between the walls, coupled to the grains (paper Eqs. 6-8).
+
+Called from a PyRunner every ``fluid.coupling_interval`` DEM steps. Each call:
+
+1. positions of all bodies in two C++ calls (``utils.coordsAndDisplacements``), no per-body Python loop;
+2. grain -> grid: bilinear spreading of disk areas (gouge grains whole, wall grains' inner halves on the
+   boundary rows) -> solid fraction and 2D porosity phi on the nodes (control areas, half cells on the
+   boundary rows); the grid spans the current wall centre lines, so it stretches with the layer;
+3. compaction source div(u_s) = (phi - phi_prev) / ((1 - phi) dt_f) from the change of nodal porosity over
+   the coupling interval dt_f (solid mass conservation, Eq. 3, in the frame of the stretching grid);
+4. permeability from Carman-Kozeny (Eq. 7) with k_c set so that k(phi0) = ``fluid.k_mean`` (Table 1);
+5. implicit theta-step of beta phi dP/dt = div(k grad P)/eta - div(u_s) (Eq. 6), P imposed at the base
+   (engines.forcing.base_pressure), no flux through the impermeable top wall, periodic in x;
+6. grid -> grain: drag F_i = -V_i/(1 - phi) grad P (Eq. 8) interpolated bilinearly, V_i = pi r_i^2 D with
+   the scene's out-of-plane thickness D = wall_area/L, set as permanent forces (kept between couplings);
+   the top wall gets the pore pressure under it, mean(P_top) * wall_area, so sigma'_n = sigma_n - P.
+
+The numerics are in the compiled helper ``engines.native.porefluid_native`` (``make build``); the numpy
+reference of the same operators is ``engines.pore_fluid_ref``.
+"""
+import numpy as np
+
+from engines import forcing
+from engines.yade_env import O, Vector3, utils
+
+try:
+    from engines.native import porefluid_native as native
+except ImportError as e:      # pragma: no cover - build step missing
+    raise ImportError("the pore-fluid helper is not built: run `make build` (%s)" % e) from None
+
+__all__ = ["PoreFluid", "carman_kozeny", "THETA"]
+
+THETA = {"backward_euler": 1.0, "crank_nicolson": 0.5, "explicit": 0.0}
+
+
+def carman_kozeny(phi, k_c):
+    """Permeability [m2] of paper Eq. 7, k = k_c (1 + 2 phi)^2 / (1 - phi)^2, phi the 2D porosity."""
+    return k_c * (1 + 2 * phi) ** 2 / (1 - phi) ** 2
+
+
+class PoreFluid:
+    """State and coupling of the pore fluid; ``step()`` is the PyRunner's command."""
+
+    def __init__(self, p, ids, t_start):
+        self.p, self.ids, self.t_start = p, ids, t_start
+        fl = p.fluid
+        self.theta = THETA[fl.scheme]
+        self.thickness = ids.wall_area / ids.length                          # D [m]
+        bodies = O.bodies
+        self.gouge = np.asarray(ids.gouge)
+        self.walls = np.asarray(list(ids.bottom_members) + list(ids.top_members))
+        r_g = np.array([bodies[int(i)].shape.radius for i in self.gouge])
+        r_w = np.array([bodies[int(i)].shape.radius for i in self.walls])
+        self.volume = np.pi * r_g ** 2 * self.thickness                       # V_i [m3]
+        self.area = np.concatenate([np.pi * r_g ** 2, 0.5 * np.pi * r_w ** 2])  # in-layer disk areas [m2]
+        self.nx = max(int(round(ids.length / (fl.grid_spacing_over_d * p.d))), 1)
+        h = self._h()
+        self.ny = max(int(round(h / (fl.grid_spacing_over_d * p.d))) + 1, 2)
+        phi = self._porosity()
+        phi0 = float(np.sum(phi * self._volumes()) / np.sum(self._volumes()))
+        self.k_c = fl.k_mean * (1 - phi0) ** 2 / (1 + 2 * phi0) ** 2        # so that k(phi0) = k_mean
+        self.phi0_grid = phi0
+        self.phi_prev = phi
+        self.pb = float(forcing.base_pressure(p, O.time - t_start))
+        self.P = np.full((self.ny, self.nx), self.pb)
+        self.t_prev = O.time
+        self.drag = np.zeros(2)
+        self.p_top = self.pb
+        self.calls = 0
+
+    # ---- grid geometry ---------------------------------------------------------------------
+    def _h(self):
+        return O.bodies[self.ids.top_clump].state.pos[1] - self.ids.y_bottom
+
+    def _geometry(self):
+        h = self._h()
+        return 0.0, self.ids.length / self.nx, self.ids.y_bottom, h / (self.ny - 1)
+
+    def _volumes(self):
+        _, dx, _, dy = self._geometry()
+        c = np.ones(self.ny)
+        c[0] = c[-1] = 0.5
+        return (c * dx * dy)[:, None] * np.ones(self.nx)
+
+    def _positions(self):
+        xs = np.asarray(utils.coordsAndDisplacements(0)[0])
+        ys = np.asarray(utils.coordsAndDisplacements(1)[0])
+        idx = np.concatenate([self.gouge, self.walls])
+        return xs[idx] % self.ids.length, ys[idx]
+
+    def _porosity(self):
+        x, y = self._positions()
+        self._x, self._y = x, y
+        x0, dx, y0, dy = self._geometry()
+        solid = native.spread(x, y, self.area, x0, dx, self.nx, y0, dy, self.ny) / self._volumes()
+        return np.clip(1.0 - solid, 0.0, self.p.fluid.phi_clip_max)
+
+    # ---- one coupling ----------------------------------------------------------------------
+    def step(self):
+        p, fl = self.p, self.p.fluid
+        dt_f = O.time - self.t_prev
+        phi = self._porosity()
+        pb_new = float(forcing.base_pressure(p, O.time - self.t_start))
+        if dt_f > 0:
+            src = (phi - self.phi_prev) / ((1.0 - phi) * dt_f)
+            k = carman_kozeny(phi, self.k_c)
+            x0, dx, y0, dy = self._geometry()
+            self.P = native.theta_step(self.P, phi, k, src, self.pb, pb_new, fl.beta, fl.eta, dt_f,
+                                       self.theta, dx, dy)
+        self.pb, self.phi_prev, self.t_prev = pb_new, phi, O.time
+        self._apply(phi)
+        self.calls += 1
+
+    def gradient(self):
+        """Node pressure gradient (dP/dx, dP/dy) [Pa/m]; dP/dy = 0 on the no-flux top row."""
+        _, dx, _, dy = self._geometry()
+        P = self.P
+        gx = (np.roll(P, -1, axis=1) - np.roll(P, 1, axis=1)) / (2 * dx) if self.nx > 2 else np.zeros_like(P)
+        gy = np.empty_like(P)
+        gy[1:-1] = (P[2:] - P[:-2]) / (2 * dy)
+        gy[0] = (P[1] - P[0]) / dy
+        gy[-1] = 0.0
+        return gx, gy
+
+    def _apply(self, phi):
+        gx, gy = self.gradient()
+        x0, dx, y0, dy = self._geometry()
+        n = self.gouge.size
+        g = native.interpolate(np.stack([gx, gy, phi]), self._x[:n], self._y[:n], x0, dx, y0, dy)
+        fac = -self.volume / (1.0 - g[2])
+        fx, fy = fac * g[0], fac * g[1]
+        setp = O.forces.setPermF
+        for i, a, b in zip(self.gouge.tolist(), fx.tolist(), fy.tolist()):
+            setp(i, Vector3(a, b, 0.0))
+        self.p_top = float(np.mean(self.P[-1]))
+        setp(self.ids.top_clump, Vector3(0.0, self.p_top * self.ids.wall_area, 0.0))
+        self.drag = np.array([fx.sum(), fy.sum()])
+
+    # ---- records ---------------------------------------------------------------------------
+    def mean_pressure(self):
+        v = self._volumes()
+        return float(np.sum(self.P * v) / np.sum(v))
+
+    def series_row(self):
+        return dict(P_base_applied=self.pb, P_mean=self.mean_pressure(), P_top=self.p_top,
+                    drag_x=self.drag[0], drag_y=self.drag[1])
+
+    def profile_row(self):
+        x0, dx, y0, dy = self._geometry()
+        return dict(P_grid=self.P, phi_grid=self.phi_prev, grid_dy=dy)
+
+    def attrs(self):
+        return dict(grid_nx=self.nx, grid_ny=self.ny, k_c=self.k_c, phi0_grid=self.phi0_grid,
+                    fluid_scheme=self.p.fluid.scheme, coupling_interval=self.p.fluid.coupling_interval,
+                    grid_dx=self.ids.length / self.nx)
+
+    def restore(self):
+        """Re-apply the permanent forces (lost by O.save/O.load) from the current state."""
+        self._porosity()
+        self._apply(self.phi_prev)

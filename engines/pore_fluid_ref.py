@@ -1,0 +1,106 @@
+"""Pure numpy/scipy reference of the pore-fluid helper's discrete operators (engines/native/porefluid.cpp).
+
+Same grid, weights and stencil as the compiled helper, written for clarity; the tests check the helper
+against it to round-off, and against analytic solutions. Not used on the hot path.
+
+Grid: nodes (j, i) at x = x0 + i dx (periodic, i < nx), y = y0 + j dy (j < ny); base row j = 0 carries the
+Dirichlet pressure, the top row j = ny-1 is no-flux. Control volumes dx dy c_j, c_j = 1/2 on boundary rows.
+Equation (paper Eq. 6 multiplied by beta*phi):   beta phi dP/dt = (1/eta) div(k grad P) - div(u_s).
+"""
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+__all__ = ["bilinear_weights", "spread", "interpolate", "theta_step", "control_volumes"]
+
+
+def bilinear_weights(x, y, x0, dx, nx, y0, dy, ny):
+    """(i0, i1, j0, fx, fy) of each point: nodes (j0|j0+1, i0|i1) carry (1-fx|fx)(1-fy|fy)."""
+    u = (np.asarray(x) - x0) / dx
+    fu = np.floor(u)
+    i0 = fu.astype(int) % nx
+    v = np.clip((np.asarray(y) - y0) / dy, 0, ny - 1)
+    j0 = np.minimum(np.floor(v).astype(int), ny - 2)
+    return i0, (i0 + 1) % nx, j0, u - fu, v - j0
+
+
+def spread(x, y, q, x0, dx, nx, y0, dy, ny):
+    """Sum over points of bilinear weight * q onto the nodes, shape (ny, nx)."""
+    i0, i1, j0, fx, fy = bilinear_weights(x, y, x0, dx, nx, y0, dy, ny)
+    out = np.zeros((ny, nx))
+    q = np.asarray(q, dtype=float)
+    np.add.at(out, (j0, i0), q * (1 - fx) * (1 - fy))
+    np.add.at(out, (j0, i1), q * fx * (1 - fy))
+    np.add.at(out, (j0 + 1, i0), q * (1 - fx) * fy)
+    np.add.at(out, (j0 + 1, i1), q * fx * fy)
+    return out
+
+
+def interpolate(fields, x, y, x0, dx, y0, dy):
+    """Bilinear interpolation of node fields (nf, ny, nx) at points: (nf, n)."""
+    fields = np.asarray(fields, dtype=float)
+    ny, nx = fields.shape[1:]
+    i0, i1, j0, fx, fy = bilinear_weights(x, y, x0, dx, nx, y0, dy, ny)
+    return (fields[:, j0, i0] * (1 - fx) * (1 - fy) + fields[:, j0, i1] * fx * (1 - fy)
+            + fields[:, j0 + 1, i0] * (1 - fx) * fy + fields[:, j0 + 1, i1] * fx * fy)
+
+
+def control_volumes(nx, ny, dx, dy):
+    """Node control areas [m2], shape (ny, nx): half cells on the base and top rows."""
+    c = np.ones(ny)
+    c[0] = c[-1] = 0.5
+    return np.repeat((c * dx * dy)[:, None], nx, axis=1)
+
+
+def _harmonic(a, b):
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where((a > 0) & (b > 0), 2 * a * b / (a + b), 0.0)
+
+
+def _operator(k, eta, dx, dy):
+    """Sparse L with (L P)_n = (1/eta) div(k grad P) at the unknown nodes (rows 1..ny-1), and the column
+    b of base couplings so that the full operator is L P + b * P_base."""
+    ny, nx = k.shape
+    n = (ny - 1) * nx
+    cj = np.ones(ny)
+    cj[-1] = 0.5
+    idx = lambda j, i: (j - 1) * nx + i % nx
+    rows, cols, vals = [], [], []
+    base = np.zeros(n)
+    for j in range(1, ny):
+        for i in range(nx):
+            r = idx(j, i)
+            vol = dx * dy * cj[j]
+            nbrs = []
+            if nx > 1:
+                for ii in ((i + 1) % nx, (i - 1) % nx):
+                    nbrs.append(((j, ii), _harmonic(k[j, i], k[j, ii]) * dy * cj[j] / dx / eta / vol))
+            nbrs.append(((j - 1, i), _harmonic(k[j, i], k[j - 1, i]) * dx / dy / eta / vol))
+            if j < ny - 1:
+                nbrs.append(((j + 1, i), _harmonic(k[j, i], k[j + 1, i]) * dx / dy / eta / vol))
+            for (jj, ii), g in nbrs:
+                rows.append(r)
+                cols.append(r)
+                vals.append(-g)
+                if jj == 0:
+                    base[r] += g
+                else:
+                    rows.append(r)
+                    cols.append(idx(jj, ii))
+                    vals.append(g)
+    return sp.csr_matrix((vals, (rows, cols)), shape=(n, n)), base
+
+
+def theta_step(P, phi, k, src, pb_old, pb_new, beta, eta, dt, theta, dx, dy):
+    """One theta-step (1 backward Euler, 1/2 Crank-Nicolson, 0 explicit) of beta phi dP/dt = L P - src."""
+    ny, nx = P.shape
+    L, b = _operator(np.asarray(k, float), eta, dx, dy)
+    store = (beta * np.asarray(phi)[1:] / dt).ravel()
+    p_old = np.asarray(P, float)[1:].ravel()
+    rhs = store * p_old + (1 - theta) * (L @ p_old + b * pb_old) - np.asarray(src)[1:].ravel() + theta * b * pb_new
+    A = sp.diags(store) - theta * L
+    p_new = spla.spsolve(A.tocsc(), rhs) if theta > 0 else rhs / store
+    out = np.empty((ny, nx))
+    out[0] = pb_new
+    out[1:] = p_new.reshape(ny - 1, nx)
+    return out
