@@ -1,0 +1,67 @@
+"""The config rejects bad input with a message naming the key, before any simulation time is spent."""
+import math
+
+import pytest
+
+from configs import ConfigError, load_params
+from configs.cli import read_table_row, resolve
+from tests.conftest import ROOT, tiny_params
+
+
+def test_paper_preset_matches_table1():
+    p = load_params([], {"preset": "paper"})
+    assert p.grains.E == 1e10 and p.grains.rho_s == 2640 and p.grains.mu_g == 0.5
+    assert p.load.sigma0 == 1e7 and p.load.tau_over_sigma0 == 0.2
+    assert p.layer.h_over_d == 48 and p.layer.l_over_h == 1
+    # t0 = d sqrt(pi rho_s / 6E) evaluated for Table 1 (the table prints 3.63e-6 s, see docs/choices.md)
+    assert p.t0 == pytest.approx(0.01 * math.sqrt(math.pi * 2640 / 6e10))
+    assert p.kn == pytest.approx(1e8)          # E d
+    assert math.sqrt(p.mass_mean / p.kn) == pytest.approx(p.t0)
+
+
+def test_small_preset_scales_frequency_by_h_squared():
+    p = load_params([ROOT + "/configs/dry_cyclic.toml"], {"preset": "small", "forcing.frequency": 10.0})
+    assert p.f_sim == pytest.approx(10.0 * (48 / 16) ** 2)
+
+
+@pytest.mark.parametrize("key,value,words", [
+    ("grains.nonsense", 1.0, "unknown key 'grains.nonsense'"),
+    ("grains.E", -1.0, "grains.E"),
+    ("grains.E", "stiff", "grains.E"),
+    ("layer.seed", 1.5, "layer.seed"),
+    ("numerics.dt_over_tcrit", 0.9, "numerics.dt_over_tcrit"),
+    ("fluid.scheme", "magic", "fluid.scheme"),
+    ("preset", "huge", "preset"),
+])
+def test_bad_values_name_the_key(key, value, words):
+    with pytest.raises(ConfigError, match=words.replace("(", r"\(")):
+        load_params([], {key: value})
+
+
+def test_amplitude_crossing_threshold_is_refused():
+    with pytest.raises(ConfigError, match="forcing.amplitude_over_sigma0.*threshold"):
+        tiny_params(["dry_cyclic.toml"], forcing__failure_threshold_over_sigma0=0.70)
+    with pytest.raises(ConfigError, match="forcing.amplitude_over_sigma0.*threshold"):
+        tiny_params(["wet_cyclic.toml"], forcing__failure_threshold_over_sigma0=0.70)
+    tiny_params(["dry_cyclic.toml"], forcing__failure_threshold_over_sigma0=0.60)   # 0.68 > 0.60: fine
+
+
+def test_under_resolved_period_is_refused():
+    with pytest.raises(ConfigError, match="forcing.frequency.*DEM steps"):
+        tiny_params(["dry_cyclic.toml"], forcing__frequency=2e5)
+
+
+def test_explicit_scheme_outside_its_limit_is_refused():
+    with pytest.raises(ConfigError, match="explicit"):
+        tiny_params(["wet_cyclic.toml"], fluid__scheme="explicit", fluid__coupling_interval=100)
+
+
+def test_batch_row_and_command_line(tmp_path):
+    table = tmp_path / "sweep.table"
+    table.write_text("# comment\nconfig preset forcing.frequency description\n"
+                     "configs/dry_cyclic.toml tiny 5 d5\nconfigs/wet_cyclic.toml tiny 50 w50\n")
+    assert read_table_row(str(table), 4)["forcing.frequency"] == "50"
+    p, flags = resolve(["forcing.cycles=2"], ROOT, environ={"YADE_BATCH": "%s:4" % table})
+    assert p.forcing.kind == "cyclic_pressure" and p.forcing.frequency == 50 and p.forcing.cycles == 2
+    p, flags = resolve(["configs/dry_cyclic.toml", "preset=tiny", "interactive=1"], ROOT, environ={})
+    assert flags == {"interactive": 1} and p.forcing.kind == "cyclic_sigma"
