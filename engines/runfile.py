@@ -20,6 +20,7 @@ import numpy as np
 
 __all__ = ["RunFile", "git_commit", "read_run"]
 
+JSON_ATTRS = ("config", "engines", "sources")   # attributes stored as JSON text
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
@@ -97,8 +98,9 @@ def read_run(path):
         attrs = {k: f.attrs[k] for k in f.attrs}
         series = {k: f["series"][k][()] for k in f["series"]}
         profiles = {k: f["profiles"][k][()] for k in f["profiles"]}
-    if "config" in attrs:
-        attrs["config"] = json.loads(attrs["config"])
+    for k in JSON_ATTRS:
+        if k in attrs:
+            attrs[k] = json.loads(attrs[k])
     n = min((len(v) for v in series.values()), default=0)   # a killed run may have ragged tails
     series = {k: v[:n] for k, v in series.items()}
     return attrs, series, profiles

@@ -1,0 +1,115 @@
+"""Pressure solver and grain<->grid transfers against analytic solutions and the numpy reference."""
+import numpy as np
+import pytest
+
+from engines import pore_fluid_ref as ref
+from engines.native import porefluid_native as native
+
+RNG = np.random.default_rng(3)
+
+
+def grid(nx=6, ny=9, h=1.0, length=0.6):
+    return length / nx, h / (ny - 1)
+
+
+@pytest.mark.parametrize("theta", [1.0, 0.5, 0.0])
+def test_helper_matches_reference_to_roundoff(theta):
+    nx, ny = 5, 7
+    dx, dy = 0.02, 0.02
+    P = RNG.uniform(0, 1e6, (ny, nx))
+    phi = RNG.uniform(0.15, 0.25, (ny, nx))
+    k = RNG.uniform(0.5e-11, 2e-11, (ny, nx))
+    src = RNG.normal(0, 1e-3, (ny, nx))
+    dt = 1e-7 if theta == 0 else 1e-4
+    a = native.theta_step(P, phi, k, src, 1e5, 2e5, 1e-9, 1e-3, dt, theta, dx, dy)
+    b = ref.theta_step(P, phi, k, src, 1e5, 2e5, 1e-9, 1e-3, dt, theta, dx, dy)
+    assert np.allclose(a, b, rtol=1e-10, atol=1e-6)
+    x, y = RNG.uniform(-0.1, 0.2, 50), RNG.uniform(0, dy * (ny - 1), 50)
+    q = RNG.uniform(1, 2, 50)
+    assert np.allclose(native.spread(x, y, q, 0, dx, nx, 0, dy, ny), ref.spread(x, y, q, 0, dx, nx, 0, dy, ny))
+    f = RNG.normal(size=(3, ny, nx))
+    assert np.allclose(native.interpolate(f, x, y, 0, dx, 0, dy), ref.interpolate(f, x, y, 0, dx, 0, dy))
+
+
+def test_bilinear_weights_sum_to_one_and_are_periodic():
+    nx, ny, dx, dy = 4, 5, 0.1, 0.1
+    x, y = RNG.uniform(-1, 1, 200), RNG.uniform(0, 0.4, 200)
+    S = native.spread(x, y, np.ones(200), 0, dx, nx, 0, dy, ny)
+    assert S.sum() == pytest.approx(200)
+    shifted = native.spread(x + nx * dx, y, np.ones(200), 0, dx, nx, 0, dy, ny)
+    assert np.allclose(S, shifted)                          # periodic in x
+    f = RNG.normal(size=(1, ny, nx))
+    assert np.allclose(native.interpolate(f, x, y, 0, dx, 0, dy), native.interpolate(f, x + 3 * nx * dx, y, 0, dx, 0, dy))
+    assert np.allclose(native.interpolate(np.ones((1, ny, nx)), x, y, 0, dx, 0, dy), 1.0)
+
+
+def series_solution(y, t, h, D, p_base, terms=200):
+    """P(y, t) for dP/dt = D P'' on [0, h], P(0) = p_base, P'(h) = 0, P(y, 0) = 0."""
+    out = np.full_like(y, p_base, dtype=float)
+    for n in range(terms):
+        lam = (2 * n + 1) * np.pi / (2 * h)
+        out -= p_base * 4 / ((2 * n + 1) * np.pi) * np.sin(lam * y) * np.exp(-D * lam ** 2 * t)
+    return out
+
+
+def diffuse(ny, dt, t_end, theta, nx=3, h=1.0, beta=1e-9, eta=1e-3, phi=0.2, k=1e-11):
+    dy = h / (ny - 1)
+    P = np.zeros((ny, nx))
+    P[0] = 1e6
+    n = int(round(t_end / dt))
+    for _ in range(n):
+        P = native.theta_step(P, np.full((ny, nx), phi), np.full((ny, nx), k), np.zeros((ny, nx)),
+                              1e6, 1e6, beta, eta, dt, theta, 0.1, dy)
+    y = np.linspace(0, h, ny)
+    D = k / (beta * phi * eta)
+    return np.max(np.abs(P[:, 0] - series_solution(y, n * dt, h, D, 1e6))) / 1e6
+
+
+def test_1d_diffusion_converges_in_space_at_second_order():
+    D = 1e-11 / (1e-9 * 0.2 * 1e-3)              # 50 m2/s
+    t_end = 0.1 / D                                # diffusion time 0.1 h^2/D
+    errs = [diffuse(ny, t_end / 4000, t_end, 0.5) for ny in (9, 17, 33)]
+    orders = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
+    assert np.all(orders > 1.7), (errs, orders)
+
+
+@pytest.mark.parametrize("theta,order", [(1.0, 1.0), (0.5, 2.0)])
+def test_1d_diffusion_converges_in_time_at_the_scheme_order(theta, order):
+    D = 50.0
+    t_end = 0.1 / D
+    fine = [diffuse(65, t_end / n, t_end, theta) for n in (10, 20, 40)]
+    # spatial error fixed: difference successive errors against a very fine time reference instead
+    ref_err = diffuse(65, t_end / 2000, t_end, 0.5)
+    e = np.abs(np.array(fine) - ref_err)
+    orders = np.log2(e[:-1] / e[1:])
+    assert np.all(orders > order - 0.3), (fine, orders)
+
+
+def test_uniform_compaction_source_raises_pressure_at_the_rate_of_eq6():
+    """No flow (k = 0): beta phi dP/dt = -div u_s, so dP/dt = -src/(beta phi) exactly."""
+    nx, ny = 3, 5
+    src = np.full((ny, nx), -1e-3)                 # compaction: div u_s < 0
+    P = native.theta_step(np.zeros((ny, nx)), np.full((ny, nx), 0.2), np.zeros((ny, nx)), src, 0, 0,
+                          1e-9, 1e-3, 1e-4, 1.0, 0.1, 0.1)
+    assert np.allclose(P[1:], 1e-3 / (1e-9 * 0.2) * 1e-4)
+
+
+def test_beta_zero_gives_the_elliptic_solution():
+    """beta -> 0: div(k grad P)/eta = div u_s. Uniform src s, P(0) = 0, P'(h) = 0: P = (eta s/k)(y^2/2 - h y)."""
+    nx, ny, h = 3, 41, 1.0
+    dy = h / (ny - 1)
+    s, k, eta = 1e-4, 1e-11, 1e-3
+    P = native.theta_step(np.zeros((ny, nx)), np.full((ny, nx), 0.2), np.full((ny, nx), k), np.full((ny, nx), s),
+                          0, 0, 0.0, eta, 1.0, 1.0, 0.1, dy)
+    y = np.linspace(0, h, ny)
+    exact = eta * s / k * (y ** 2 / 2 - h * y)
+    assert np.max(np.abs(P[:, 1] - exact)) < 1e-3 * np.max(np.abs(exact))
+
+
+def test_high_permeability_large_step_stays_bounded():
+    nx, ny = 4, 9
+    P = np.zeros((ny, nx))
+    for _ in range(50):
+        P = native.theta_step(P, np.full((ny, nx), 0.2), np.full((ny, nx), 1e-8), np.zeros((ny, nx)),
+                              1e6, 1e6, 1e-9, 1e-3, 1e-2, 1.0, 0.02, 0.02)
+    assert np.all(np.isfinite(P)) and P.min() >= -1e-6 and P.max() <= 1e6 * (1 + 1e-12)

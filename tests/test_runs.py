@@ -1,0 +1,71 @@
+"""Short real runs: complete run files, the imposed sinusoid, the engines each scene has, Terzaghi."""
+import numpy as np
+import pytest
+
+from engines.runfile import read_run
+from tests.conftest import run_tiny
+
+
+def labels(attrs):
+    return [e.split(":")[-1] for e in attrs["engines"]]
+
+
+def test_dry_cyclic_run_file_is_complete_and_follows_the_sinusoid(work_dir, tiny_packing):
+    p, path = run_tiny(work_dir, ["dry_cyclic.toml"], "dry_cycle", forcing__cycles=1.0)
+    attrs, s, prof = read_run(path)
+    assert attrs["status"] == "complete"
+    for key in ("config", "yade_version", "git_commit", "seed", "t0", "vstar", "phi0"):
+        assert key in attrs
+    assert attrs["config"]["forcing.kind"] == "cyclic_sigma"
+    need = {"t", "x_top", "y_top", "vx_top", "vy_top", "h", "phi", "sigma_n", "tau", "reaction_n",
+            "reaction_t", "n_contacts", "e_kin"}
+    assert need <= set(s)
+    assert s["t"][-1] >= p.ramp_time + p.duration - p.sample_dt
+    on = s["t_forcing"] >= 0
+    sigma = p.load.sigma0 * (0.75 + 0.07 * np.sin(2 * np.pi * p.f_sim * s["t_forcing"][on]))
+    # applied load read back from YADE's engine vs Eq. 9 (table interpolation error 3e-4 of the amplitude)
+    assert np.max(np.abs(s["sigma_n"][on] - sigma)) < 1e-3 * 0.07 * p.load.sigma0
+    assert np.all(s["tau"] == pytest.approx(0.2 * p.load.sigma0))
+    assert {"y_centre", "solid_fraction", "vx", "vy"} <= set(prof)
+    # the dry scene has no fluid engine, grid or pressure fields
+    assert "pore_fluid" not in labels(attrs) and "P_mean" not in s and "P_grid" not in prof
+    assert "shear_load" in labels(attrs)
+
+
+def test_tau_zero_scene_has_no_shear_load(work_dir, tiny_packing):
+    p, path = run_tiny(work_dir, ["dry_cyclic.toml"], "dry_tau0", forcing__cycles=0.25,
+                       load__tau_over_sigma0=0.0)
+    attrs, s, _ = read_run(path)
+    assert "shear_load" not in labels(attrs)
+    assert np.all(s["tau"] == 0)
+
+
+def test_static_saturated_layer_obeys_terzaghi(work_dir, tiny_packing):
+    """Uniform P0 at the base, at steady state: the grains' stress on the top wall is sigma_n - P0."""
+    p, path = run_tiny(work_dir, ["wet_cyclic.toml"], "terzaghi", forcing__amplitude_over_sigma0=0.0,
+                       forcing__mean_over_sigma0=0.25, forcing__ramp_t0=1000.0, forcing__duration=0.004)
+    attrs, s, prof = read_run(path)
+    assert "pore_fluid" in labels(attrs)
+    late = s["t"] > s["t"][-1] * 0.6
+    s0 = p.load.sigma0
+    assert np.mean(s["P_top"][late]) == pytest.approx(0.25 * s0, rel=0.01)
+    assert np.mean(s["reaction_n"][late]) == pytest.approx(0.75 * s0, rel=0.03)
+    assert prof["P_grid"].shape[1:] == (attrs["grid_ny"], attrs["grid_nx"])
+
+
+def test_dry_and_wet_agree_in_the_first_cycle(work_dir, tiny_packing):
+    """Same packing, same effective-stress forcing (sin for dry, cos for wet: compare sigma'_n in phase)."""
+    common = dict(forcing__cycles=1.0, forcing__frequency=1.0)
+    pd, dry = run_tiny(work_dir, ["dry_cyclic.toml"], "eq_dry", **common)
+    pw, wet = run_tiny(work_dir, ["wet_cyclic.toml"], "eq_wet", **common)
+    _, sd, _ = read_run(dry)
+    _, sw, _ = read_run(wet)
+    # dry follows sin, wet cos: each is compared with its own target sigma'_n(t), then their porosity
+    # excursions over the cycle with each other (zeta_P << T: the fluid adds only a small delay)
+    s0 = pd.load.sigma0
+    for s in (sd, sw):
+        on = s["t_forcing"] > 0
+        assert np.max(np.abs(s["reaction_n"][on] - s["sigma_eff_target"][on])) < 0.05 * s0
+    dphi_d = np.ptp(sd["phi"][sd["t_forcing"] > 0])
+    dphi_w = np.ptp(sw["phi"][sw["t_forcing"] > 0])
+    assert dphi_w == pytest.approx(dphi_d, rel=0.35)
