@@ -34,7 +34,8 @@ figures: build
 	$(PY) figures/make_all.py
 
 bench: build
-	$(PY) benchmarks/step_cost.py
+	$(PY) benchmarks/step_cost.py preset=small steps=20000
+	$(PY) benchmarks/step_cost.py preset=paper steps=3000
 
 clean:
 	rm -f $(NATIVE)

@@ -14,6 +14,7 @@ The packing is saved once per (grains, layer, load, prep) configuration as ``<st
 O.save, which keeps contact history) with a ``<stem>.json`` of metadata (ids, phi0, h0, ...), written
 atomically, so dry and wet runs start from the same grains.
 """
+import fcntl
 import hashlib
 import json
 import os
@@ -160,11 +161,16 @@ def load_packing(path, meta_path):
 
 
 def ensure_packing(p, root, log=print):
-    """Load the packing of p from the cache, preparing and saving it first if missing."""
+    """Load the packing of p from the cache, preparing and saving it first if missing.
+
+    A lock file serialises concurrent yade-batch jobs: one prepares, the others wait and load it."""
     path, meta_path = packing_paths(p, root)
-    if not (os.path.exists(path) and os.path.exists(meta_path)):
-        meta = prepare(p, log)
-        save_packing(path, meta_path, meta)
-        log("saved packing %s" % path)
-    ids, meta = load_packing(path, meta_path)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path + ".lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not (os.path.exists(path) and os.path.exists(meta_path)):
+            meta = prepare(p, log)
+            save_packing(path, meta_path, meta)
+            log("saved packing %s" % path)
+        ids, meta = load_packing(path, meta_path)
     return ids, meta, path

@@ -12,8 +12,8 @@ Called from a PyRunner every ``round(p.sample_dt / p.dt)`` steps. Series (SI uni
   n_contacts [-] real contacts, e_kin [J] kinetic energy of all bodies
   + what the pore-fluid engine adds (engines.pore_fluid.PoreFluid.series_row)
 
-Profiles every ``output.profile_every`` samples over slabs of ``output.profile_bins_over_d`` d between
-the walls: y_centre [m], solid_fraction [-] (exact disk areas, wall grains' inner halves included),
+Profiles every ``output.profile_every`` samples over a fixed number of slabs between the walls (about
+``output.profile_bins_over_d`` d thick at the start, stretching with the layer): y_centre [m], solid_fraction [-] (exact disk areas, wall grains' inner halves included),
 vx, vy [m/s] (area-weighted means).
 """
 import sys
@@ -55,6 +55,8 @@ class Recorder:
         self._last_log = time.time()
         eng = {e.label: e for e in O.engines if e.label}
         self.normal = eng.get("normal_load")
+        h0, _ = layer_state(ids)            # slab count fixed at the start; slabs stretch with the layer
+        self.n_slabs = max(int(round(h0 / (p.output.profile_bins_over_d * p.d))), 1)
         self.shear = eng.get("shear_load")
 
     def sample(self):
@@ -85,8 +87,7 @@ class Recorder:
     def profile(self, h):
         p, ids = self.p, self.ids
         x, y, vx, vy, r = grain_arrays(ids, walls=True)     # wall halves count in the end slabs
-        nb = max(int(round(h / (p.output.profile_bins_over_d * p.d))), 1)
-        edges = ids.y_bottom + np.linspace(0.0, h, nb + 1)
+        edges = ids.y_bottom + np.linspace(0.0, h, self.n_slabs + 1)
         area = geometry.slab_solid_area(y, r, edges)
         w = geometry.disk_area_below(y[None, :], r[None, :], edges[:, None])
         w = np.diff(w, axis=0)                                       # (slab, grain) disk area in slab
@@ -128,8 +129,15 @@ class Recorder:
         O.pause()
         el = time.time() - self._wall0
         steps = O.iter - self._iter0
-        self.rf.finish(status, steps=steps, wall_seconds=el,
-                       seconds_per_step=el / max(steps, 1),
-                       t_fail=self.t_fail if self.t_fail is not None else np.nan)
+        extra = {}
+        if self.t_fail is not None:
+            # quasi-static threshold: effective normal stress at failure and the layer's static friction
+            s_fail = float(forcing.effective_stress(self.p, self.t_fail))
+            extra = dict(failure_sigma_eff_over_sigma0=s_fail / self.p.load.sigma0,
+                         static_friction=self.p.load.tau_over_sigma0 * self.p.load.sigma0 / s_fail)
+            self.log("failure at sigma'_n/sigma0 = %.4f, static friction tau/sigma'_n = %.4f"
+                     % (extra["failure_sigma_eff_over_sigma0"], extra["static_friction"]))
+        self.rf.finish(status, steps=steps, wall_seconds=el, seconds_per_step=el / max(steps, 1),
+                       t_fail=self.t_fail if self.t_fail is not None else np.nan, **extra)
         self.log("run file %s: %d samples, %d steps in %.1f s (%.3g ms/step), status %s"
                  % (self.rf.path, self.n, steps, el, 1e3 * el / max(steps, 1), status))

@@ -1,0 +1,92 @@
+"""Cost per DEM step on one saved packing: (a) bare YADE loop, (b) our dry scene, (c) our wet scene at the
+default coupling interval, (d) the fluid helper alone per coupling and its numpy reference.
+
+Usage: /usr/bin/python3 benchmarks/step_cost.py [preset=small] [steps=20000] [numerics.threads=1] [key=value ...]
+Prints a table and writes benchmarks/out/step_cost_<preset>.json. Measurements, not tests.
+"""
+import json
+import os
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, ROOT)
+
+import numpy as np  # noqa: E402
+
+from configs import load_params, parse_overrides  # noqa: E402
+from engines import packing, pore_fluid_ref, runner, scene  # noqa: E402
+from engines.yade_env import O, wrapper as w  # noqa: E402
+
+
+def timed_steps(n):
+    O.run(n // 10, True)                       # warm-up (collider, first contacts)
+    t = time.time()
+    O.run(n, True)
+    return (time.time() - t) / n
+
+
+def bare(p, n):
+    ids, _, _ = packing.ensure_packing(p, ROOT, log=lambda *a: None)
+    tau = p.load.tau_over_sigma0 * p.load.sigma0
+    O.engines = scene.base_engines() + [
+        w.ForceEngine(ids=[ids.top_clump], force=(tau * ids.wall_area, -p.load.sigma0 * ids.wall_area, 0)),
+        w.NewtonIntegrator(damping=0)]
+    for e in O.engines:
+        if hasattr(e, "ompThreads"):
+            e.ompThreads = p.numerics.threads
+    O.dt = p.dt
+    return timed_steps(n), len(ids.gouge)
+
+
+def ours(p, n, files):
+    q = load_params([os.path.join(ROOT, "configs", f) for f in files],
+                    dict(p.flat_overrides, **{"output.dir": tempfile.mkdtemp(), "output.overwrite": True,
+                                              "forcing.duration": 1.0, "output.progress_s": 1e9}))
+    s = runner.build_run(q, ROOT, log=lambda *a: None)
+    return timed_steps(n), s
+
+
+def main(argv):
+    files, over = parse_overrides(argv)
+    n = int(over.pop("steps", 20000))
+    p = load_params([], over)
+    p.flat_overrides = dict(over)
+    res = {"preset": p.preset, "threads": p.numerics.threads, "steps": n}
+    res["bare_s"], res["n_gouge"] = bare(p, n)
+    res["dry_s"], _ = ours(p, n, ["dry_cyclic.toml"])
+    res["wet_s"], sess = ours(p, n, ["wet_cyclic.toml"])
+    fl = sess.fluid
+    reps = 200
+    t = time.time()
+    for _ in range(reps):
+        fl.step()
+    res["helper_per_coupling_s"] = (time.time() - t) / reps
+    x0, dx, y0, dy = fl._geometry()
+    phi = fl.phi_prev
+    k = np.full_like(phi, p.fluid.k_mean)
+    t = time.time()
+    for _ in range(20):
+        pore_fluid_ref.spread(fl._x, fl._y, fl.area, x0, dx, fl.nx, y0, dy, fl.ny)
+        pore_fluid_ref.theta_step(fl.P, phi, k, np.zeros_like(phi), 0, 0, p.fluid.beta, p.fluid.eta,
+                                  p.dt * p.fluid.coupling_interval, 1.0, dx, dy)
+    res["reference_per_coupling_s"] = (time.time() - t) / 20
+    res["b_over_a"] = res["dry_s"] / res["bare_s"]
+    res["c_over_b"] = res["wet_s"] / res["dry_s"]
+    steps_per_t0 = p.t0 / p.dt
+    res["us_per_t0_per_grain_bare"] = 1e6 * res["bare_s"] * steps_per_t0 / res["n_gouge"]
+    res["us_per_t0_per_grain_dry"] = 1e6 * res["dry_s"] * steps_per_t0 / res["n_gouge"]
+    res["us_per_t0_per_grain_wet"] = 1e6 * res["wet_s"] * steps_per_t0 / res["n_gouge"]
+    res["minutes_per_simulated_second_dry"] = res["dry_s"] / p.dt / 60
+    res["grid"] = [fl.ny, fl.nx]
+    for k_, v in res.items():
+        print("%-36s %s" % (k_, "%.4g" % v if isinstance(v, float) else v))
+    out = os.path.join(ROOT, "benchmarks", "out")
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(out, "step_cost_%s_t%d.json" % (p.preset, p.numerics.threads)), "w") as f:
+        json.dump(res, f, indent=1)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:] or ["preset=small"])

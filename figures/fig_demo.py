@@ -1,0 +1,41 @@
+"""Demo figure: top-wall slip velocity V/V* and normal stress sigma_n/E against t/t0 for one run file.
+
+Usage: /usr/bin/python3 figures/fig_demo.py runs/demo_dry.h5 figures/out/demo_dry.png
+Axes and normalisation as in the paper (Fig. 2/3: V/V*, Fig. 1C: sigma_n/E; t0, V* from Table 1).
+"""
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from engines.runfile import read_run  # noqa: E402
+
+
+def main(run_path, out_path):
+    attrs, s, _ = read_run(run_path)
+    E = attrs["config"]["grains.E"]
+    t = s["t"] / attrs["t0"]
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    ax.plot(t, s["vx_top"] / attrs["vstar"], "k", lw=1)
+    ax.set_xlabel(r"$t/t_0$")
+    ax.set_ylabel(r"$V/V^*$")
+    ax2 = ax.twinx()
+    ax2.plot(t, s["sigma_n"] / E, "g", lw=1)
+    if attrs["wet"]:
+        ax2.plot(t, s["P_base"] / E, "r", lw=1)
+    ax2.set_ylabel(r"$\sigma_n/E$ (green), $P/E$ (red)")
+    ax.set_title(os.path.basename(run_path))
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(out_path)), exist_ok=True)
+    fig.savefig(out_path, dpi=120)
+    print("figure:", out_path)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    main(sys.argv[1], sys.argv[2])
