@@ -40,23 +40,22 @@ def bare(p, n):
     return timed_steps(n), len(ids.gouge)
 
 
-def ours(p, n, files):
+def ours(over, n, files):
     q = load_params([os.path.join(ROOT, "configs", f) for f in files],
-                    dict(p.flat_overrides, **{"output.dir": tempfile.mkdtemp(), "output.overwrite": True,
+                    dict(over, **{"output.dir": tempfile.mkdtemp(), "output.overwrite": True,
                                               "forcing.duration": 1.0, "output.progress_s": 1e9}))
     s = runner.build_run(q, ROOT, log=lambda *a: None)
     return timed_steps(n), s
 
 
 def main(argv):
-    files, over = parse_overrides(argv)
+    _, over = parse_overrides(argv)
     n = int(over.pop("steps", 20000))
     p = load_params([], over)
-    p.flat_overrides = dict(over)
     res = {"preset": p.preset, "threads": p.numerics.threads, "steps": n}
     res["bare_s"], res["n_gouge"] = bare(p, n)
-    res["dry_s"], _ = ours(p, n, ["dry_cyclic.toml"])
-    res["wet_s"], sess = ours(p, n, ["wet_cyclic.toml"])
+    res["dry_s"], _ = ours(over, n, ["dry_cyclic.toml"])
+    res["wet_s"], sess = ours(over, n, ["wet_cyclic.toml"])
     fl = sess.fluid
     reps = 200
     t = time.time()

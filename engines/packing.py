@@ -23,7 +23,7 @@ import time
 import numpy as np
 
 from engines import geometry, scene
-from engines.yade_env import O, VERSION, utils, wrapper as w
+from engines.yade_env import O, VERSION, wrapper as w
 
 __all__ = ["packing_key", "packing_paths", "prepare", "load_packing", "ensure_packing", "top_reaction",
            "layer_state"]
