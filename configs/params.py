@@ -296,8 +296,9 @@ class Params:
     def sample_dt(self):
         """Time-series sampling interval [s]."""
         o = self.output
-        per = self.period if self.forcing.kind.startswith("cyclic") else self.duration / 1000.0
-        dt = max(per / o.samples_per_period, o.min_sample_t0 * self.t0)
+        dt = o.min_sample_t0 * self.t0            # ramps: as often as allowed, within max_samples
+        if self.forcing.kind.startswith("cyclic"):
+            dt = max(self.period / o.samples_per_period, dt)
         return max(dt, (self.ramp_time + self.duration) / o.max_samples)
 
     def describe(self):

@@ -73,10 +73,10 @@ def force_table(p):
         n = int(np.ceil(p.duration / p.period * p.numerics.force_table_per_period)) + 2
         tail = p.ramp_time + np.arange(n) * (p.period / p.numerics.force_table_per_period)
     elif p.forcing.kind.startswith("ramp"):
-        fc = p.forcing
-        t_stop = (1.0 - fc.ramp_stop_over_sigma0) * p.load.sigma0 / p.rate_sim
-        tail = p.ramp_time + np.array([0.0, t_stop, max(t_stop, p.duration) + p.period])
+        t_stop = (1.0 - p.forcing.ramp_stop_over_sigma0) * p.load.sigma0 / p.rate_sim
+        tail = p.ramp_time + np.array([0.0, t_stop])
     else:
-        tail = np.array([end + 1.0])
-    t = np.unique(np.concatenate([knots, tail, [end * 1.01 + p.dt]]))
+        tail = np.array([])
+    # one knot past the last sample, so the engine never extrapolates
+    t = np.unique(np.concatenate([knots, tail, [end + p.sample_dt + p.dt]]))
     return t, top_normal_stress(p, t)

@@ -98,8 +98,7 @@ def prepare(p, log=print):
     top = O.bodies[ids.top_clump]
     budget = p.prep.max_steps
     normal = w.ForceEngine(ids=[ids.top_clump], force=(0, 0, 0), label="normal_load")
-    scene.install_engines(p, ids, extra=[], damping=p.prep.damping, load=False)
-    O.engines = O.engines[:-1] + [normal] + O.engines[-1:]
+    scene.install_engines(p, ids, damping=p.prep.damping, loads=[normal])
     log("preparing %d gouge grains, L = %.3g m, target sigma0 = %.3g Pa (ocr %.2f)"
         % (len(ids.gouge), ids.length, s0, p.prep.ocr))
 

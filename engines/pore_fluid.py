@@ -146,15 +146,9 @@ class PoreFluid:
                     drag_x=self.drag[0], drag_y=self.drag[1])
 
     def profile_row(self):
-        x0, dx, y0, dy = self._geometry()
-        return dict(P_grid=self.P, phi_grid=self.phi_prev, grid_dy=dy)
+        return dict(P_grid=self.P, phi_grid=self.phi_prev, grid_dy=self._geometry()[3])
 
     def attrs(self):
         return dict(grid_nx=self.nx, grid_ny=self.ny, k_c=self.k_c, phi0_grid=self.phi0_grid,
                     fluid_scheme=self.p.fluid.scheme, coupling_interval=self.p.fluid.coupling_interval,
                     grid_dx=self.ids.length / self.nx)
-
-    def restore(self):
-        """Re-apply the permanent forces (lost by O.save/O.load) from the current state."""
-        self._porosity()
-        self._apply(self.phi_prev)

@@ -88,9 +88,8 @@ class Recorder:
         p, ids = self.p, self.ids
         x, y, vx, vy, r = grain_arrays(ids, walls=True)     # wall halves count in the end slabs
         edges = ids.y_bottom + np.linspace(0.0, h, self.n_slabs + 1)
-        area = geometry.slab_solid_area(y, r, edges)
-        w = geometry.disk_area_below(y[None, :], r[None, :], edges[:, None])
-        w = np.diff(w, axis=0)                                       # (slab, grain) disk area in slab
+        w = np.diff(geometry.disk_area_below(y[None, :], r[None, :], edges[:, None]), axis=0)  # (slab, grain)
+        area = w.sum(axis=1)
         with np.errstate(invalid="ignore", divide="ignore"):
             mvx = np.where(area > 0, w @ vx / area, 0.0)
             mvy = np.where(area > 0, w @ vy / area, 0.0)

@@ -127,12 +127,13 @@ def wall_load_engines(p, ids, t_start):
     return eng
 
 
-def install_engines(p, ids, extra=(), t_start=None, damping=0.0, load=True):
-    """Replace O.engines with: stock engines, wall loads (if load), Newton, then ``extra`` engines."""
+def install_engines(p, ids, extra=(), t_start=None, damping=0.0, loads=None):
+    """Replace O.engines with: stock engines, wall loads, Newton, then ``extra`` engines.
+
+    loads: the wall-load engines; None = those of the protocol (:func:`wall_load_engines`)."""
     t_start = O.time if t_start is None else t_start
     eng = base_engines()
-    if load:
-        eng += wall_load_engines(p, ids, t_start)
+    eng += wall_load_engines(p, ids, t_start) if loads is None else list(loads)
     eng.append(w.NewtonIntegrator(damping=damping, label="newton"))
     eng += list(extra)
     O.engines = eng
