@@ -62,12 +62,12 @@ def main(argv):
     for _ in range(reps):
         fl.step()
     res["helper_per_coupling_s"] = (time.time() - t) / reps
-    x0, dx, y0, dy = fl._geometry()
+    dx, dy, y0 = fl.dx, fl.dy, sess.ids.y_bottom
     phi = fl.phi_prev
     k = np.full_like(phi, p.fluid.k_mean)
     t = time.time()
     for _ in range(20):
-        pore_fluid_ref.spread(fl._x, fl._y, fl.area, x0, dx, fl.nx, y0, dy, fl.ny)
+        pore_fluid_ref.spread(fl._x, fl._y, fl.area, 0.0, dx, fl.nx, y0, dy, fl.ny)
         pore_fluid_ref.theta_step(fl.P, phi, k, np.zeros_like(phi), 0, 0, p.fluid.beta, p.fluid.eta,
                                   p.dt * p.fluid.coupling_interval, 1.0, dx, dy)
     res["reference_per_coupling_s"] = (time.time() - t) / 20

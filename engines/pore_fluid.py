@@ -21,7 +21,7 @@ reference of the same operators is ``engines.pore_fluid_ref``.
 import numpy as np
 
 from engines import forcing
-from engines.yade_env import O, Vector3, utils
+from engines.yade_env import O, utils
 
 try:
     from engines.native import porefluid_native as native
@@ -54,10 +54,14 @@ class PoreFluid:
         self.volume = np.pi * r_g ** 2 * self.thickness                       # V_i [m3]
         self.area = np.concatenate([np.pi * r_g ** 2, 0.5 * np.pi * r_w ** 2])  # in-layer disk areas [m2]
         self.nx = max(int(round(ids.length / (fl.grid_spacing_over_d * p.d))), 1)
-        h = self._h()
-        self.ny = max(int(round(h / (fl.grid_spacing_over_d * p.d))) + 1, 2)
+        self.ny = max(int(round(self._h() / (fl.grid_spacing_over_d * p.d))) + 1, 2)
+        c = np.ones(self.ny)
+        c[0] = c[-1] = 0.5                                                     # half cells on boundary rows
+        self._cv = c[:, None] * np.ones(self.nx)                              # control area / (dx dy)
+        self._idx = np.concatenate([self.gouge, self.walls])
+        self._update_geometry()
         phi = self._porosity()
-        phi0 = float(np.sum(phi * self._volumes()) / np.sum(self._volumes()))
+        phi0 = float(np.sum(phi * self.vol) / np.sum(self.vol))
         self.k_c = fl.k_mean * (1 - phi0) ** 2 / (1 + 2 * phi0) ** 2        # so that k(phi0) = k_mean
         self.phi0_grid = phi0
         self.phi_prev = phi
@@ -68,54 +72,48 @@ class PoreFluid:
         self.p_top = self.pb
         self.calls = 0
 
-    # ---- grid geometry ---------------------------------------------------------------------
+    # ---- grid geometry: x0 = 0, y0 = y_bottom; spacing follows the wall positions ------------
     def _h(self):
         return O.bodies[self.ids.top_clump].state.pos[1] - self.ids.y_bottom
 
-    def _geometry(self):
-        h = self._h()
-        return 0.0, self.ids.length / self.nx, self.ids.y_bottom, h / (self.ny - 1)
-
-    def _volumes(self):
-        _, dx, _, dy = self._geometry()
-        c = np.ones(self.ny)
-        c[0] = c[-1] = 0.5
-        return (c * dx * dy)[:, None] * np.ones(self.nx)
-
-    def _positions(self):
-        xs = np.asarray(utils.coordsAndDisplacements(0)[0])
-        ys = np.asarray(utils.coordsAndDisplacements(1)[0])
-        idx = np.concatenate([self.gouge, self.walls])
-        return xs[idx] % self.ids.length, ys[idx]
+    def _update_geometry(self):
+        self.dx = self.ids.length / self.nx
+        self.dy = self._h() / (self.ny - 1)
+        self.vol = self._cv * (self.dx * self.dy)                              # node control areas [m2]
 
     def _porosity(self):
-        x, y = self._positions()
-        self._x, self._y = x, y
-        x0, dx, y0, dy = self._geometry()
-        solid = native.spread(x, y, self.area, x0, dx, self.nx, y0, dy, self.ny) / self._volumes()
+        """Nodal 2D porosity from the current positions (also kept in self._x, self._y)."""
+        xs = np.asarray(utils.coordsAndDisplacements(0)[0])
+        ys = np.asarray(utils.coordsAndDisplacements(1)[0])
+        self._x, self._y = xs[self._idx] % self.ids.length, ys[self._idx]
+        solid = native.spread(self._x, self._y, self.area, 0.0, self.dx, self.nx, self.ids.y_bottom,
+                              self.dy, self.ny) / self.vol
         return np.clip(1.0 - solid, 0.0, self.p.fluid.phi_clip_max)
 
     # ---- one coupling ----------------------------------------------------------------------
     def step(self):
         p, fl = self.p, self.p.fluid
         dt_f = O.time - self.t_prev
+        self._update_geometry()
         phi = self._porosity()
         pb_new = float(forcing.base_pressure(p, O.time - self.t_start))
         if dt_f > 0:
             src = (phi - self.phi_prev) / ((1.0 - phi) * dt_f)
             k = carman_kozeny(phi, self.k_c)
-            x0, dx, y0, dy = self._geometry()
             self.P = native.theta_step(self.P, phi, k, src, self.pb, pb_new, fl.beta, fl.eta, dt_f,
-                                       self.theta, dx, dy)
+                                       self.theta, self.dx, self.dy)
         self.pb, self.phi_prev, self.t_prev = pb_new, phi, O.time
         self._apply(phi)
         self.calls += 1
 
     def gradient(self):
         """Node pressure gradient (dP/dx, dP/dy) [Pa/m]; dP/dy = 0 on the no-flux top row."""
-        _, dx, _, dy = self._geometry()
-        P = self.P
-        gx = (np.roll(P, -1, axis=1) - np.roll(P, 1, axis=1)) / (2 * dx) if self.nx > 2 else np.zeros_like(P)
+        P, dx, dy = self.P, self.dx, self.dy
+        gx = np.zeros_like(P)
+        if self.nx > 2:
+            gx[:, 1:-1] = (P[:, 2:] - P[:, :-2]) / (2 * dx)
+            gx[:, 0] = (P[:, 1] - P[:, -1]) / (2 * dx)                         # periodic in x
+            gx[:, -1] = (P[:, 0] - P[:, -2]) / (2 * dx)
         gy = np.empty_like(P)
         gy[1:-1] = (P[2:] - P[:-2]) / (2 * dy)
         gy[0] = (P[1] - P[0]) / dy
@@ -124,29 +122,30 @@ class PoreFluid:
 
     def _apply(self, phi):
         gx, gy = self.gradient()
-        x0, dx, y0, dy = self._geometry()
         n = self.gouge.size
-        g = native.interpolate(np.stack([gx, gy, phi]), self._x[:n], self._y[:n], x0, dx, y0, dy)
+        g = native.interpolate(np.stack([gx, gy, phi]), self._x[:n], self._y[:n], 0.0, self.dx,
+                               self.ids.y_bottom, self.dy)
         fac = -self.volume / (1.0 - g[2])
         fx, fy = fac * g[0], fac * g[1]
         setp = O.forces.setPermF
+        # tuples, not Vector3: YADE converts a tuple 3x faster than Python constructs a Vector3
+        # (0.20 against 0.61 us a call, benchmarks/README.md)
         for i, a, b in zip(self.gouge.tolist(), fx.tolist(), fy.tolist()):
-            setp(i, Vector3(a, b, 0.0))
+            setp(i, (a, b, 0.0))
         self.p_top = float(np.mean(self.P[-1]))
-        setp(self.ids.top_clump, Vector3(0.0, self.p_top * self.ids.wall_area, 0.0))
+        setp(self.ids.top_clump, (0.0, self.p_top * self.ids.wall_area, 0.0))
         self.drag = np.array([fx.sum(), fy.sum()])
 
     # ---- records ---------------------------------------------------------------------------
     def mean_pressure(self):
-        v = self._volumes()
-        return float(np.sum(self.P * v) / np.sum(v))
+        return float(np.sum(self.P * self.vol) / np.sum(self.vol))
 
     def series_row(self):
         return dict(P_base_applied=self.pb, P_mean=self.mean_pressure(), P_top=self.p_top,
                     drag_x=self.drag[0], drag_y=self.drag[1])
 
     def profile_row(self):
-        return dict(P_grid=self.P, phi_grid=self.phi_prev, grid_dy=self._geometry()[3])
+        return dict(P_grid=self.P, phi_grid=self.phi_prev, grid_dy=self.dy)
 
     def attrs(self):
         return dict(grid_nx=self.nx, grid_ny=self.ny, k_c=self.k_c, phi0_grid=self.phi0_grid,

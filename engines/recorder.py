@@ -125,7 +125,6 @@ class Recorder:
         if self.done:
             return
         self.done = True
-        O.pause()
         el = time.time() - self._wall0
         steps = O.iter - self._iter0
         extra = {}
@@ -140,3 +139,5 @@ class Recorder:
                        t_fail=self.t_fail if self.t_fail is not None else np.nan, **extra)
         self.log("run file %s: %d samples, %d steps in %.1f s (%.3g ms/step), status %s"
                  % (self.rf.path, self.n, steps, el, 1e3 * el / max(steps, 1), status))
+        # pause last: O.wait() in the driver returns as soon as the loop stops, and the file must be whole
+        O.pause()
