@@ -63,6 +63,7 @@ RANGES = {
     "prep.compaction_speed_over_vstar": (_pos, "> 0"),
     "prep.shear_ramp_t0": (_nonneg, ">= 0"),
     "prep.final_relax_t0": (_nonneg, ">= 0"),
+    "prep.dt_over_tcrit": (lambda v: 0 < v <= MAX_DT_OVER_TCRIT, "in (0, %g]" % MAX_DT_OVER_TCRIT),
     "forcing.kind": (lambda v: v in FORCING_KINDS, "one of %s" % (FORCING_KINDS,)),
     "forcing.frequency": (_pos, "> 0 Hz"),
     "forcing.h_ref_over_d": (_pos, "> 0"),

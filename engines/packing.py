@@ -35,7 +35,6 @@ CHECK_EVERY = 500   # steps between equilibrium checks (a check costs one unbala
 def packing_key(p):
     """Hash of every parameter the packing depends on."""
     items = sorted((k, v) for k, v in p.flat.items() if k.startswith(KEY_SECTIONS))
-    items.append(("numerics.dt_over_tcrit", p.numerics.dt_over_tcrit))
     items.append(("yade", VERSION))
     return hashlib.sha1(json.dumps(items).encode()).hexdigest()[:10]
 
@@ -99,6 +98,7 @@ def prepare(p, log=print):
     budget = p.prep.max_steps
     normal = w.ForceEngine(ids=[ids.top_clump], force=(0, 0, 0), label="normal_load")
     scene.install_engines(p, ids, damping=p.prep.damping, loads=[normal])
+    O.dt = p.prep.dt_over_tcrit * p.t_crit
     log("preparing %d gouge grains, L = %.3g m, target sigma0 = %.3g Pa (ocr %.2f)"
         % (len(ids.gouge), ids.length, s0, p.prep.ocr))
 
@@ -120,14 +120,14 @@ def prepare(p, log=print):
     tau = p.load.tau_over_sigma0 * s0
     if tau > 0:
         top.state.blockedDOFs = "zXYZ"
-        n_ramp = max(int(p.prep.shear_ramp_t0 * p.t0 / p.dt), 1)
+        n_ramp = max(int(p.prep.shear_ramp_t0 * p.t0 / O.dt), 1)
         for k in range(1, 21):
             normal.force = (tau * area * k / 20.0, -s0 * area, 0)
             O.run(max(n_ramp // 20, 1), True)
         _run_until(p, ids, lambda: _at_rest(p, ids), budget, log, "shear")
     # 5. undamped relaxation
     O.engines[-1].damping = 0.0
-    O.run(max(int(p.prep.final_relax_t0 * p.t0 / p.dt), 1), True)
+    O.run(max(int(p.prep.final_relax_t0 * p.t0 / O.dt), 1), True)
     h0, phi0 = layer_state(ids)
     fx, fy = top_reaction(ids)
     meta = dict(ids=ids.to_dict(), h0=h0, phi0=phi0, n_gouge=len(ids.gouge), n_bodies=len(O.bodies),
