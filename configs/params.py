@@ -25,6 +25,8 @@ SCHEMES = ("backward_euler", "crank_nicolson", "explicit")
 PHI_REF = 0.185        # paper Table 1 initial porosity, used only for the explicit-scheme limit estimate
 MAX_DT_OVER_TCRIT = 0.5  # dense 2D packings: ~4 contacts per grain raise the stiffness (docs/contact_law.md)
 MIN_STEPS_PER_PERIOD = 50
+MAX_COUPLING_T0 = 8.0          # fluid coupling interval [t0]: 7.6 t0 stable, 15 t0 blew up (docs/accuracy.md)
+CN_MAX_DIFFUSION_NUMBER = 2.0   # D dt_f / dx^2 above which CN coupled to the grains blew up (docs/stability.md)
 
 
 class ConfigError(ValueError):
@@ -344,13 +346,22 @@ def _validate_physics(p):
         raise ConfigError("layer.l_over_h = %g: periodic length %.3g m is under 4 d_max" % (p.layer.l_over_h, p.length))
     if p.wet:
         fl = p.fluid
+        dx = fl.grid_spacing_over_d * p.d
+        dt_f = fl.coupling_interval * p.dt
+        diff = fl.k_mean / (fl.beta * PHI_REF * fl.eta) if fl.beta > 0 else math.inf  # m2/s, ~54 for Table 1
+        if dt_f > MAX_COUPLING_T0 * p.t0:
+            raise ConfigError("fluid.coupling_interval = %d: %.3g t0 between fluid updates > %g t0; the staggered "
+                              "grain-fluid coupling blew up at 15 t0 (docs/accuracy.md)"
+                              % (fl.coupling_interval, dt_f / p.t0, MAX_COUPLING_T0))
+        if fl.scheme == "crank_nicolson" and diff * dt_f / dx ** 2 > CN_MAX_DIFFUSION_NUMBER:
+            raise ConfigError("fluid.scheme = 'crank_nicolson' with D dt_f/dx^2 = %.3g > %g: CN is not L-stable and "
+                              "its stiff pressure modes, driven by the grains, blew up in this regime; use "
+                              "backward_euler or a smaller fluid.coupling_interval"
+                              % (diff * dt_f / dx ** 2, CN_MAX_DIFFUSION_NUMBER))
         if fl.scheme == "explicit":
             if fl.beta == 0:
                 raise ConfigError("fluid.scheme = 'explicit' cannot solve the beta -> 0 (elliptic) limit")
-            dx = fl.grid_spacing_over_d * p.d
-            diff = fl.k_mean / (fl.beta * PHI_REF * fl.eta)   # m2/s, DESIGN: ~54 m2/s for Table 1
             limit = dx ** 2 / (4.0 * diff)
-            dt_f = fl.coupling_interval * p.dt
             if dt_f > limit:
                 raise ConfigError("fluid.scheme = 'explicit' is unstable here: fluid step %.3g s > dx^2/(4D) = "
                                   "%.3g s (D = %.3g m2/s); use an implicit scheme or a smaller "
