@@ -97,6 +97,8 @@ RANGES = {
     "output.profile_every": (lambda v: v >= 1, ">= 1"),
     "output.profile_bins_over_d": (_pos, "> 0"),
     "output.progress_s": (_pos, "> 0"),
+    "output.checkpoint_s": (_nonneg, ">= 0"),
+    "output.checkpoint_every": (_nonneg, ">= 0"),
 }
 
 

@@ -71,6 +71,8 @@ class PoreFluid:
         self.drag = np.zeros(2)
         self.p_top = self.pb
         self.calls = 0
+        self.last_iter = O.iter
+        self._fx = self._fy = np.zeros(self.gouge.size)
 
     # ---- grid geometry: x0 = 0, y0 = y_bottom; spacing follows the wall positions ------------
     def _h(self):
@@ -105,6 +107,7 @@ class PoreFluid:
         self.pb, self.phi_prev, self.t_prev = pb_new, phi, O.time
         self._apply(phi)
         self.calls += 1
+        self.last_iter = O.iter
 
     def gradient(self):
         """Node pressure gradient (dP/dx, dP/dy) [Pa/m]; dP/dy = 0 on the no-flux top row."""
@@ -126,15 +129,37 @@ class PoreFluid:
         g = native.interpolate(np.stack([gx, gy, phi]), self._x[:n], self._y[:n], 0.0, self.dx,
                                self.ids.y_bottom, self.dy)
         fac = -self.volume / (1.0 - g[2])
-        fx, fy = fac * g[0], fac * g[1]
+        self._fx, self._fy = fac * g[0], fac * g[1]
+        self.p_top = float(np.mean(self.P[-1]))
+        self._set_forces()
+
+    def _set_forces(self):
+        """Permanent forces on the gouge grains (drag) and on the top wall (pore pressure under it)."""
+        fx, fy = self._fx, self._fy
         setp = O.forces.setPermF
         # tuples, not Vector3: YADE converts a tuple 3x faster than Python constructs a Vector3
-        # (0.20 against 0.61 us a call, benchmarks/README.md)
+        # (0.20 against 0.61 us a call, docs/performance.md)
         for i, a, b in zip(self.gouge.tolist(), fx.tolist(), fy.tolist()):
             setp(i, (a, b, 0.0))
-        self.p_top = float(np.mean(self.P[-1]))
         setp(self.ids.top_clump, (0.0, self.p_top * self.ids.wall_area, 0.0))
         self.drag = np.array([fx.sum(), fy.sum()])
+
+    # ---- checkpoints -----------------------------------------------------------------------
+    def state(self):
+        """(arrays, scalars) a checkpoint keeps: O.load loses the permanent forces and this object."""
+        arrays = dict(P=self.P, phi_prev=self.phi_prev, fx=self._fx, fy=self._fy)
+        scalars = dict(t_prev=self.t_prev, pb=self.pb, p_top=self.p_top, calls=self.calls,
+                       last_iter=self.last_iter, drag=list(self.drag), k_c=self.k_c, phi0_grid=self.phi0_grid)
+        return arrays, scalars
+
+    def restore(self, arrays, scalars):
+        self.P, self.phi_prev = arrays["P"], arrays["phi_prev"]
+        self._fx, self._fy = arrays["fx"], arrays["fy"]
+        for k in ("t_prev", "pb", "p_top", "calls", "last_iter", "k_c", "phi0_grid"):
+            setattr(self, k, scalars[k])
+        self.drag = np.array(scalars["drag"])
+        self._update_geometry()
+        self._set_forces()
 
     # ---- records ---------------------------------------------------------------------------
     def mean_pressure(self):

@@ -44,8 +44,9 @@ def grain_arrays(ids, walls=False):
 class Recorder:
     """Samples the scene; owns the stop condition and the progress log."""
 
-    def __init__(self, p, ids, runfile, t_start, fluid=None, log=print):
+    def __init__(self, p, ids, runfile, t_start, fluid=None, log=print, checkpoint=None):
         self.p, self.ids, self.rf, self.t_start, self.fluid, self.log = p, ids, runfile, t_start, fluid, log
+        self.checkpoint = checkpoint        # called with the sample count after each sample (may arm one)
         self.end = p.ramp_time + p.duration
         self.n = 0
         self.t_fail = None
@@ -83,6 +84,18 @@ class Recorder:
         self._progress(t)
         if t >= self.end or self._stop_after_failure(t):
             self.finish()
+        elif self.checkpoint is not None:
+            self.checkpoint(self.n)
+
+    def state(self):
+        """What a checkpoint must keep to resume sampling as if never interrupted."""
+        return dict(n=self.n, t_fail=self.t_fail, n_slabs=self.n_slabs, steps=O.iter - self._iter0,
+                    wall=time.time() - self._wall0)
+
+    def restore(self, st):
+        self.n, self.t_fail, self.n_slabs = st["n"], st["t_fail"], st["n_slabs"]
+        self._iter0 = O.iter - st["steps"]
+        self._wall0 = time.time() - st["wall"]
 
     def profile(self, h):
         p, ids = self.p, self.ids

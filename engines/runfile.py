@@ -82,6 +82,28 @@ class RunFile:
                 buf.clear()
             f.flush()
 
+    @classmethod
+    def reopen(cls, path, rows, flush_rows=50):
+        """Continue an existing run file, cut back to ``rows`` = {"group/name": n} (a checkpoint's rows)."""
+        self = cls.__new__(cls)
+        self.path, self.flush_rows = path, flush_rows
+        self._buf = {"series": {}, "profiles": {}}
+        with h5py.File(path, "a") as f:
+            for group in ("series", "profiles"):
+                for name in list(f[group]):
+                    key = group + "/" + name
+                    if key in rows:
+                        f[group][name].resize(rows[key], axis=0)
+                    else:
+                        del f[group][name]
+            f.attrs["status"] = "running"
+        return self
+
+    def rows(self):
+        """{"group/name": rows on disk} (call after flush)."""
+        with h5py.File(self.path, "r") as f:
+            return {g + "/" + k: int(f[g][k].shape[0]) for g in ("series", "profiles") for k in f[g]}
+
     def set_attrs(self, **attrs):
         self.flush()
         with h5py.File(self.path, "a") as f:

@@ -127,12 +127,13 @@ def wall_load_engines(p, ids, t_start):
     return eng
 
 
-def install_engines(p, ids, extra=(), t_start=None, damping=0.0, loads=None):
-    """Replace O.engines with: stock engines, wall loads, Newton, then ``extra`` engines.
+def install_engines(p, ids, extra=(), t_start=None, damping=0.0, loads=None, first=()):
+    """Replace O.engines with: ``first`` engines, stock engines, wall loads, Newton, ``extra`` engines.
 
-    loads: the wall-load engines; None = those of the protocol (:func:`wall_load_engines`)."""
+    loads: the wall-load engines; None = those of the protocol (:func:`wall_load_engines`).
+    first: engines that must run at a step boundary (before ForceResetter), e.g. the checkpoint."""
     t_start = O.time if t_start is None else t_start
-    eng = base_engines()
+    eng = list(first) + base_engines()
     eng += wall_load_engines(p, ids, t_start) if loads is None else list(loads)
     eng.append(w.NewtonIntegrator(damping=damping, label="newton"))
     eng += list(extra)

@@ -9,6 +9,8 @@ Usage (from the repository root):
     yade-batch sweeps/small_dry.table yade_scripts/run.py     # columns are config keys
     yade yade_scripts/run.py configs/dry_cyclic.toml preset=small interactive=1   # inspect, then O.run()
 The packing is prepared on first use and cached in packings/. One HDF5 file per run goes to runs/.
+Runs checkpoint every output.checkpoint_s of wall clock; the same command after a kill resumes from the
+last checkpoint; a complete run file is skipped (output.overwrite=true runs it again).
 Cost: ~0.1 ms per DEM step at preset small (~250 grains), ~1.3 ms at paper (~2400 grains).
 """
 import os
@@ -26,7 +28,10 @@ if flags.get("interactive"):
     session = runner.build_run(p, ROOT)
     print("scene ready: O.step() / O.run(); session objects in _gouge (p, ids, recorder, fluid)")
 else:
-    runner.run(p, ROOT)
+    try:
+        runner.run(p, ROOT)
+    except runner.RunComplete as e:          # a rerun sweep skips what is done
+        print(e)
     if utils.runningInBatch():
         utils.waitIfBatch()
     else:

@@ -1,0 +1,62 @@
+"""A run killed with SIGKILL and started again with the same command resumes and ends with the samples of
+an uninterrupted run; a complete run is skipped, never overwritten."""
+import os
+import random
+import re
+import signal
+import subprocess
+import time
+
+import numpy as np
+
+from engines.runfile import read_run
+from tests.conftest import ROOT
+
+ARGS = ["configs/wet_cyclic.toml", "preset=tiny", "forcing.frequency=10", "forcing.cycles=2",
+        "output.checkpoint_every=20", "output.checkpoint_s=0", "output.min_sample_t0=1"]
+
+
+def yade_run(work_dir, name, wait=True):
+    cmd = ["yade", "-n", "-x", os.path.join(ROOT, "yade_scripts", "run.py")] + ARGS + [
+        "output.dir=" + os.path.join(work_dir, "ckruns"), "output.name=" + name,
+        "output.packing_dir=" + os.path.join(work_dir, "packings")]
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env, cwd=ROOT)
+    if wait:
+        out = proc.communicate(timeout=300)[0].decode()
+        assert proc.returncode == 0, out
+        return out
+    return proc
+
+
+def test_kill_and_resume_matches_uninterrupted_run(work_dir, tiny_packing):
+    yade_run(work_dir, "whole")
+    proc = yade_run(work_dir, "killed", wait=False)
+    pointer = os.path.join(work_dir, "ckruns", "killed.h5.ckpt.json")
+    t0 = time.time()
+    while not os.path.exists(pointer) and time.time() - t0 < 120:
+        time.sleep(0.05)
+    time.sleep(random.uniform(0.0, 1.0))           # a random moment after the first checkpoint
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    _, part, _ = read_run(os.path.join(work_dir, "ckruns", "killed.h5"))   # readable after the kill
+    out = yade_run(work_dir, "killed")
+    k = int(re.search(r"from checkpoint (\d+)", out).group(1))
+    resumed = 20 * k                                # rows kept from the checkpoint (checkpoint_every=20)
+    a, s, prof = read_run(os.path.join(work_dir, "ckruns", "killed.h5"))
+    aw, sw, profw = read_run(os.path.join(work_dir, "ckruns", "whole.h5"))
+    assert a["status"] == "complete" and resumed <= len(part["t"]) < len(sw["t"])
+    assert np.array_equal(s["t"], sw["t"]) and set(s) == set(sw)
+    for key in ("vx_top", "y_top", "phi", "P_top", "reaction_n"):
+        scale = np.max(np.abs(sw[key]))
+        # up to the checkpoint: the same bytes; the next 20 samples (~1000 steps): the same to round-off
+        assert np.array_equal(s[key][:resumed], sw[key][:resumed]), key
+        assert np.allclose(s[key][:resumed + 20], sw[key][:resumed + 20], rtol=0, atol=1e-9 * scale), key
+        # later, round-off differences (new contacts found by a freshly built collider) grow chaotically,
+        # as between any two runs differing at round-off (docs/accuracy.md, replicate); bounded here
+        assert np.max(np.abs(s[key] - sw[key])) < 0.2 * scale, key
+    assert prof["P_grid"].shape == profw["P_grid"].shape
+    assert not os.path.exists(os.path.join(work_dir, "ckruns", "killed.h5.ckpt.json"))   # cleaned when done
+    out = yade_run(work_dir, "killed")             # complete: skipped, file untouched
+    assert "is complete" in out
+    assert read_run(os.path.join(work_dir, "ckruns", "killed.h5"))[1]["t"].size == sw["t"].size
