@@ -25,7 +25,6 @@ SCHEMES = ("backward_euler", "crank_nicolson", "explicit")
 PHI_REF = 0.185        # paper Table 1 initial porosity, used only for the explicit-scheme limit estimate
 MAX_DT_OVER_TCRIT = 0.5  # dense 2D packings: ~4 contacts per grain raise the stiffness (docs/contact_law.md)
 MIN_STEPS_PER_PERIOD = 50
-MAX_COUPLING_T0 = 8.0          # fluid coupling interval [t0]: 7.6 t0 stable, 15 t0 blew up (docs/accuracy.md)
 CN_MAX_DIFFUSION_NUMBER = 2.0   # D dt_f / dx^2 above which CN coupled to the grains blew up (docs/stability.md)
 
 
@@ -298,6 +297,25 @@ class Params:
         return fc.cycles * self.period
 
     @property
+    def max_coupling_time(self):
+        """Longest stable fluid coupling interval [s] (docs/stability.md).
+
+        The pore fluid holds each grain with an undrained spring: moving a grain of area A = pi d^2/4 by
+        delta across a grid cell of size dx changes the cell's porosity by A delta/dx^2, the pressure by that
+        over beta phi (1 - phi) (Eq. 6), and the drag (Eq. 8, V = A D) by V/(1 - phi) dP/dx, so
+        k_f = D A^2 / ((1 - phi)^2 beta phi dx^4). Held constant over the coupling interval T (explicit
+        staggering), such a spring is stable for omega T <= 2, omega = sqrt(k_f/m). beta = 0 has no finite
+        spring: only coupling every step (measured stable) is allowed."""
+        fl = self.fluid
+        if fl.beta == 0:
+            return self.dt
+        area = math.pi * self.d ** 2 / 4
+        dx = fl.grid_spacing_over_d * self.d
+        thickness = math.pi * self.d / 4            # D = sum(pi r^2)/L for a row of mean grains
+        k_f = thickness * area ** 2 / ((1 - PHI_REF) ** 2 * fl.beta * PHI_REF * dx ** 4)
+        return 2.0 / math.sqrt(k_f / self.mass_mean)
+
+    @property
     def sample_dt(self):
         """Time-series sampling interval [s]."""
         o = self.output
@@ -351,10 +369,6 @@ def _validate_physics(p):
         dx = fl.grid_spacing_over_d * p.d
         dt_f = fl.coupling_interval * p.dt
         diff = fl.k_mean / (fl.beta * PHI_REF * fl.eta) if fl.beta > 0 else math.inf  # m2/s, ~54 for Table 1
-        if dt_f > MAX_COUPLING_T0 * p.t0:
-            raise ConfigError("fluid.coupling_interval = %d: %.3g t0 between fluid updates > %g t0; the staggered "
-                              "grain-fluid coupling blew up at 15 t0 (docs/accuracy.md)"
-                              % (fl.coupling_interval, dt_f / p.t0, MAX_COUPLING_T0))
         if fl.scheme == "crank_nicolson" and diff * dt_f / dx ** 2 > CN_MAX_DIFFUSION_NUMBER:
             raise ConfigError("fluid.scheme = 'crank_nicolson' with D dt_f/dx^2 = %.3g > %g: CN is not L-stable and "
                               "its stiff pressure modes, driven by the grains, blew up in this regime; use "
@@ -368,6 +382,11 @@ def _validate_physics(p):
                 raise ConfigError("fluid.scheme = 'explicit' is unstable here: fluid step %.3g s > dx^2/(4D) = "
                                   "%.3g s (D = %.3g m2/s); use an implicit scheme or a smaller "
                                   "fluid.coupling_interval" % (dt_f, limit, diff))
+        t_max = p.max_coupling_time
+        if dt_f > t_max:
+            raise ConfigError("fluid.coupling_interval = %d: %.3g t0 between fluid updates exceeds the stable %.3g t0 "
+                              "of the staggered grain-fluid coupling (fluid.beta = %g; docs/stability.md)"
+                              % (fl.coupling_interval, dt_f / p.t0, t_max / p.t0, fl.beta))
 
 
 def load_params(files=(), overrides=None, preset=None):

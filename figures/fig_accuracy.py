@@ -28,7 +28,7 @@ def main(summary, out):
     ax[0].set_ylabel("top-wall V: relative L2 error")
     ax[0].legend(fontsize=8)
     for prefix, label in (("wet1k_c", "coupling interval"), ("wet1k_g", "grid spacing / d")):
-        r = [(k, v) for k, v in rows.items() if k.startswith(prefix) and "P_top_max" in v and v["P_top_max"] < 1]
+        r = [(k, v) for k, v in rows.items() if k.startswith(prefix) and "P_top_max" in v]
         ax[1].loglog([v["seconds"] for _, v in r], [v["P_top_max"] for _, v in r], "o-", label=label)
         for k, v in r:
             ax[1].annotate(k[len(prefix):], (v["seconds"], v["P_top_max"]))

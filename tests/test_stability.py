@@ -12,7 +12,8 @@ SHORT = dict(forcing__frequency=100.0, forcing__cycles=3.0, forcing__ramp_t0=200
 @pytest.mark.parametrize("name,over", [
     ("k_low", dict(fluid__k_mean=1e-16)),
     ("k_high", dict(fluid__k_mean=1e-8)),
-    ("beta_zero", dict(fluid__beta=0.0)),
+    ("beta_zero", dict(fluid__beta=0.0, fluid__coupling_interval=1)),
+    ("beta_1e-12", dict(fluid__beta=1e-12, fluid__coupling_interval=2)),
     ("one_cell_row", dict(fluid__grid_spacing_over_d=16.0)),
     ("cn_coupling_25", dict(fluid__scheme="crank_nicolson", fluid__coupling_interval=25)),   # D dt/dx^2 = 1.9
 ])
@@ -39,7 +40,9 @@ def test_ten_times_stiffer_grains(work_dir):
     ([], dict(numerics__dt_over_tcrit=0.6), "dt_over_tcrit"),
     (["wet_cyclic.toml"], dict(fluid__scheme="crank_nicolson", fluid__coupling_interval=50), "L-stable"),
     (["wet_cyclic.toml"], dict(fluid__scheme="crank_nicolson", fluid__beta=0.0), "L-stable"),
-    (["wet_cyclic.toml"], dict(fluid__coupling_interval=100), "coupling"),
+    (["wet_cyclic.toml"], dict(fluid__coupling_interval=100), "coupling"),      # 15 t0 > 12.7 t0
+    (["wet_cyclic.toml"], dict(fluid__beta=1e-11), "coupling"),                 # 1.5 t0 > 1.27 t0
+    (["wet_cyclic.toml"], dict(fluid__beta=0.0, fluid__coupling_interval=2), "coupling"),
 ])
 def test_unstable_or_meaningless_cases_are_refused(files, over, words):
     with pytest.raises(ConfigError, match=words):

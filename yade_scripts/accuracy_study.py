@@ -21,7 +21,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0])))
 sys.path.insert(0, ROOT)
 
 from analysis import accuracy                  # noqa: E402
-from configs import load_params, parse_overrides  # noqa: E402
+from configs import ConfigError, load_params, parse_overrides  # noqa: E402
 from engines import runner                     # noqa: E402
 from engines.runfile import read_run           # noqa: E402
 
@@ -68,7 +68,12 @@ def main(argv):
     wet1k = dict(common, **{"forcing.frequency": 1000.0, "forcing.cycles": 3 * cycles})
     rows = {}
     for name, proto, o, ref in cases(dry10, dry1k, wet1k):
-        p = load_params([os.path.join(ROOT, "configs", proto)], dict(o, **{"output.name": name}))
+        try:
+            p = load_params([os.path.join(ROOT, "configs", proto)], dict(o, **{"output.name": name}))
+        except ConfigError as e:          # e.g. a coupling interval beyond the stable one
+            rows[name] = dict(case=name, reference=ref, refused=str(e))
+            print(json.dumps(rows[name]))
+            continue
         path = runner.run(p, ROOT, log=lambda *a: None)
         attrs, s, _ = read_run(path)
         row = dict(case=name, reference=ref, seconds=float(attrs["wall_seconds"]),

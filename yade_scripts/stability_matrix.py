@@ -25,8 +25,13 @@ WET = ("wet_cyclic.toml", {"preset": "small", "forcing.frequency": 100.0, "forci
                            "forcing.ramp_t0": 500.0})
 DRY = ("dry_cyclic.toml", dict(WET[1]))
 CASES = [("k_%g" % k, WET, {"fluid.k_mean": k}) for k in (1e-16, 1e-14, 1e-12, 1e-10, 1e-8)] + [
-    ("beta_1e-12", WET, {"fluid.beta": 1e-12}),
-    ("beta_0", WET, {"fluid.beta": 0.0}),
+    ("beta_1e-11_c10", WET, {"fluid.beta": 1e-11}),
+    ("beta_1e-11_c3", WET, {"fluid.beta": 1e-11, "fluid.coupling_interval": 3}),
+    ("beta_1e-12_c2", WET, {"fluid.beta": 1e-12, "fluid.coupling_interval": 2}),
+    ("beta_0_c10", WET, {"fluid.beta": 0.0}),
+    ("beta_0_c1", WET, {"fluid.beta": 0.0, "fluid.coupling_interval": 1}),
+    ("coupling_50", WET, {"fluid.coupling_interval": 50}),
+    ("coupling_100", WET, {"fluid.coupling_interval": 100}),
     ("stiff_E1e11", DRY, {"grains.E": 1e11}),
     ("tau_0", WET, {"load.tau_over_sigma0": 0.0}),
     ("one_cell_row", WET, {"fluid.grid_spacing_over_d": 16.0}),
