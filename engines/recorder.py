@@ -58,6 +58,7 @@ class Recorder:
         self.normal = eng.get("normal_load")
         h0, _ = layer_state(ids)            # slab count fixed at the start; slabs stretch with the layer
         self.n_slabs = max(int(round(h0 / (p.output.profile_bins_over_d * p.d))), 1)
+        self.rho_s = p.grains.rho_s
         self.shear = eng.get("shear_load")
 
     def sample(self):
@@ -103,14 +104,33 @@ class Recorder:
         edges = ids.y_bottom + np.linspace(0.0, h, self.n_slabs + 1)
         w = np.diff(geometry.disk_area_below(y[None, :], r[None, :], edges[:, None]), axis=0)  # (slab, grain)
         area = w.sum(axis=1)
+        mass = w @ (self.rho_s * 4.0 / 3.0 * r)       # sphere mass in the slab: rho (4/3) pi r^3 x area share
         with np.errstate(invalid="ignore", divide="ignore"):
-            mvx = np.where(area > 0, w @ vx / area, 0.0)
-            mvy = np.where(area > 0, w @ vy / area, 0.0)
+            mvx = np.where(mass > 0, w @ (vx * self.rho_s * 4.0 / 3.0 * r) / mass, 0.0)
+            mvy = np.where(mass > 0, w @ (vy * self.rho_s * 4.0 / 3.0 * r) / mass, 0.0)
+        volume = ids.length * np.diff(edges) * ids.wall_area / ids.length      # L dy D
         row = dict(y_centre=0.5 * (edges[1:] + edges[:-1]), solid_fraction=area / (ids.length * np.diff(edges)),
-                   vx=mvx, vy=mvy, t=O.time - self.t_start)
+                   density=mass / volume, vx=mvx, vy=mvy, t=O.time - self.t_start)
+        if p.output.stress_profiles:
+            row["sigma_yy"] = self.stress_profile(edges, volume)
         if self.fluid is not None:
             row.update(self.fluid.profile_row())
         return row
+
+    def stress_profile(self, edges, volume):
+        """Effective stress sigma'_yy [Pa] (compression > 0) per slab, Love-Weber sum f_y l_y / V over the
+        contacts whose contact point lies in the slab (l = branch vector n (r1 + r2 - overlap))."""
+        out = np.zeros(edges.size - 1)
+        for i in O.interactions:
+            if not i.isReal:
+                continue
+            g, ph = i.geom, i.phys
+            f = ph.normalForce + ph.shearForce            # force on body 2
+            ly = g.normal[1] * (g.refR1 + g.refR2 - g.penetrationDepth)
+            k = np.searchsorted(edges, g.contactPoint[1]) - 1
+            if 0 <= k < out.size:
+                out[k] += f[1] * ly
+        return out / volume
 
     def _check_failure(self, t, vx):
         if self.t_fail is None and t > self.p.ramp_time and abs(vx) / self.p.vstar > self.p.failure.velocity_over_vstar:

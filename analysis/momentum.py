@@ -1,0 +1,56 @@
+"""Momentum balance of the grain-fluid mixture normal to the layer (paper Eqs. 17-18), from profiles.
+
+  d/dy(rho v^2 / 2) + dP/dy + d sigma'_yy/dy + rho dv_y/dt = 0          (Eq. 18)
+
+Terms are evaluated on the slab profiles of a run file: rho [kg/m3] = slab density, v the slab
+mass-weighted velocity, sigma'_yy the slab effective stress (compression > 0), P the pore pressure
+(grid row means, linearly interpolated to the slab centres; 0 in a dry run). Gradients by central
+differences in y (one-sided at the end slabs), the time derivative by central differences between
+profile samples. Each term is returned normalised by E/d (the paper's "normalised by d/E" multiplies a
+force density by d/E), shape (samples, slabs). With our sign convention (compression positive) the
+stress term enters as -d sigma'_yy/dy; we report each term as it appears in Eq. 18 with that sign.
+"""
+import numpy as np
+
+__all__ = ["momentum_terms", "mean_magnitudes", "pressure_profile"]
+
+
+def _ddy(f, y):
+    return np.gradient(f, y, axis=-1)
+
+
+def pressure_profile(P_grid, y0, dy_grid, y_slabs):
+    """Row-mean pore pressure (samples, ny) interpolated at slab centres (samples, slabs)."""
+    P_row = np.asarray(P_grid).mean(axis=-1)
+    out = np.empty(np.shape(y_slabs))
+    for k in range(out.shape[0]):
+        yg = y0 + dy_grid[k] * np.arange(P_row.shape[1])
+        out[k] = np.interp(y_slabs[k], yg, P_row[k])
+    return out
+
+
+def momentum_terms(prof, E, d, y0=None):
+    """Dict of Eq. 18 terms / (E/d): kinetic, seepage (0 if dry), stress, inertia; plus 'residual'."""
+    t, y = prof["t"], prof["y_centre"]
+    rho, vx, vy = prof["density"], prof["vx"], prof["vy"]
+    scale = E / d
+    kin = np.array([_ddy(0.5 * rho[k] * (vx[k] ** 2 + vy[k] ** 2), y[k]) for k in range(t.size)])
+    stress = -np.array([_ddy(prof["sigma_yy"][k], y[k]) for k in range(t.size)])
+    inertia = rho * np.gradient(vy, t, axis=0) if t.size > 1 else np.zeros_like(vy)
+    if "P_grid" in prof:
+        P = pressure_profile(prof["P_grid"], y0, prof["grid_dy"], y)
+        seep = np.array([_ddy(P[k], y[k]) for k in range(t.size)])
+    else:
+        seep = np.zeros_like(kin)
+    terms = dict(kinetic=kin / scale, seepage=seep / scale, stress=stress / scale, inertia=inertia / scale)
+    terms["residual"] = sum(terms.values())
+    return terms
+
+
+def mean_magnitudes(terms, mask=None):
+    """Time- and slab-averaged |term| (Fig. 8); mask selects samples (e.g. pre-failure)."""
+    out = {}
+    for k, v in terms.items():
+        v = v if mask is None else v[mask]
+        out[k] = float(np.mean(np.abs(v))) if v.size else float("nan")
+    return out

@@ -1,0 +1,99 @@
+"""Analysis functions on synthetic series with known answers."""
+import numpy as np
+import pytest
+
+from analysis import accuracy, dilation, failure, momentum, stability, timescales
+
+VSTAR, TH, T = 1.0, 1e-4, 1.0
+
+
+def series(kind, n_cycles=6, pts=400):
+    t = np.linspace(0, n_cycles * T, n_cycles * pts, endpoint=False)
+    ph = 2 * np.pi * t / T
+    if kind == "creep":
+        v = 1e-5 * (1 + np.sin(ph))
+    elif kind == "I":        # fails at t = 2.25, then slips and arrests every cycle
+        v = np.where(t < 2, 1e-6, 1e-2 * np.clip(np.sin(ph), 0, None) ** 4)
+    elif kind == "II":       # above threshold, modulated by the cycle
+        v = np.where(t < 2, 1e-6, 1e-2 * (1.2 + np.sin(ph)))
+    else:                    # III: steady sliding with small ripple
+        v = np.where(t < 2, 1e-6, 1e-2 * (1 + 0.05 * np.sin(ph)))
+    return t, v
+
+
+@pytest.mark.parametrize("kind,mode", [("creep", "non-failure"), ("I", "I"), ("II", "II"), ("III", "III")])
+def test_modes_and_onset(kind, mode):
+    t, v = series(kind)
+    got, t_fail = failure.classify_mode(t, v, VSTAR, TH, T)
+    assert got == mode
+    if mode != "non-failure":
+        assert 2.0 <= t_fail < 2.1
+
+
+@pytest.mark.parametrize("kind", ["I", "II", "III"])
+def test_mode_does_not_hinge_on_the_threshold(kind):
+    t, v = series(kind)
+    modes = {failure.classify_mode(t, v, VSTAR, th, T)[0] for th in (3e-5, 1e-4, 3e-4)}
+    assert modes == {kind}
+
+
+def test_max_velocity_and_lags():
+    t, v = series("I")
+    assert failure.max_velocity(t, v, VSTAR) == pytest.approx(1e-2, rel=1e-3)
+    s = 1 - 0.1 * np.sin(2 * np.pi * t / T)                 # weakest at phase pi/2, V peaks at pi/2 too
+    assert failure.slip_lag(t[t >= 2], v[t >= 2], s[t >= 2], T, 2.0) == pytest.approx(0.0, abs=2e-3)
+    shifted = (t, np.roll(v, 40), s, 2.0)                   # 40 samples = 0.1 T later
+    assert failure.wet_dry_delay((t, v, s, 2.0), shifted, T) == pytest.approx(0.1, abs=3e-3)
+
+
+def test_ratchet_drift_and_failure_porosity():
+    t = np.linspace(0, 10, 4000, endpoint=False)
+    phi = 0.185 + 2e-4 * t / T + 1e-3 * np.sin(2 * np.pi * t)   # 2e-4 per cycle plus a reversible loop
+    assert dilation.ratchet_drift(t, phi, T, 0.0) == pytest.approx(2e-4, rel=1e-3)
+    assert dilation.ratchet_drift(t, 0.185 + 1e-3 * np.sin(2 * np.pi * t), T, 0.0) == pytest.approx(0, abs=1e-9)
+    assert dilation.failure_porosity(t, phi, 5.0) == pytest.approx(0.186, abs=1e-6)
+    assert dilation.thickness_change(np.array([2.0, 2.2]))[1] == pytest.approx(0.1)
+
+
+def test_chen_spiers_limits_and_fit():
+    assert dilation.chen_spiers_mu(0.2, 0.5, 1.0, 0.2) == pytest.approx(0.5)       # at phi_c: mu_sc
+    phi = np.linspace(0.17, 0.2, 20)
+    mu = dilation.chen_spiers_mu(phi, 0.3, 2.0, 0.21)
+    assert np.all(np.diff(mu) < 0)                                                  # d mu / d phi < 0
+    assert dilation.fit_chen_spiers(phi, mu, 0.3) == pytest.approx((2.0, 0.21), rel=1e-4)
+
+
+def test_timescales_of_table1():
+    # paper Sec. 3.4: zeta_v ~ 1e4 t0 ~ 0.04 s with lambda = 232.5 t0, h = 48 d, sigma' ~ 0.75 sigma0
+    t0 = 3.63e-6
+    z = timescales.zeta_v(2640, 0.185, 0.48, 0.75e7, 232.5 * t0)
+    assert 0.02 < z < 0.05
+    assert timescales.zeta_p(1e-9, 0.185, 1e-3, 0.48, 1e-11) == pytest.approx(0.185e-12 * 0.2304 / 1e-11)
+    v = np.linspace(0.1, 1, 50)
+    mu_k, lam, r2 = timescales.fit_lambda(v, np.full(50, 0.5), 0.3 + 0.01 * v / 0.5)
+    assert (mu_k, lam, r2) == pytest.approx((0.3, 0.01, 1.0))
+
+
+def test_momentum_terms_of_known_profiles():
+    y = np.linspace(0, 1, 11)[None, :].repeat(3, axis=0)
+    t = np.array([0.0, 1.0, 2.0])
+    prof = dict(t=t, y_centre=y, density=np.full_like(y, 2.0), vx=np.zeros_like(y), vy=np.sqrt(y) * t[:, None],
+                sigma_yy=5.0 * y)
+    terms = momentum.momentum_terms(prof, E=1.0, d=1.0)
+    assert np.allclose(terms["stress"], -5.0)                          # -d(5y)/dy
+    assert np.allclose(terms["kinetic"][1], 1.0, atol=1e-12)          # d/dy(1/2 2 y t^2) at t = 1
+    assert np.allclose(terms["inertia"][1], 2.0 * np.sqrt(y[1]))      # rho dv/dt
+    assert np.all(terms["seepage"] == 0)
+    assert momentum.mean_magnitudes(terms)["stress"] == pytest.approx(5.0)
+
+
+def test_error_norms_and_stability_checks():
+    s = dict(t=np.arange(5.0), t_forcing=np.arange(5.0), vx_top=np.ones(5), phi=np.full(5, 0.2))
+    r = dict(s, vx_top=np.full(5, 2.0), phi=np.full(5, 0.21))
+    assert accuracy.velocity_error(s, r, 1.0) == pytest.approx((0.5, 1.0))
+    assert accuracy.porosity_error(s, r) == pytest.approx(0.01)
+    attrs = dict(config={"load.sigma0": 1e7, "grains.E": 1e10}, vstar=1e3, length=1.0, thickness_D=0.01)
+    good = dict(vx_top=np.zeros(3), vy_top=np.zeros(3), h=np.ones(3), e_kin=np.zeros(3))
+    assert stability.violations(attrs, good) == []
+    assert stability.violations(attrs, dict(good, vx_top=np.array([0, np.nan, 0]))) == ["vx_top is not finite"]
+    assert "wall speed" in stability.violations(attrs, dict(good, vx_top=np.array([0, 500.0, 0])))[0]
