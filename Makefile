@@ -7,7 +7,7 @@ DEBS    := yade python3-yade python3-numpy python3-scipy python3-matplotlib pyth
            python3-future python3-pybind11 pybind11-dev python3-dev g++ make
 PRESET  ?= small
 
-.PHONY: deps build demo test figures bench accuracy clean
+.PHONY: deps build demo test figures bench accuracy stability clean
 
 deps:          ## install what is missing from Debian (needs root or sudo)
 	@missing=$$(for p in $(DEBS); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
@@ -31,7 +31,7 @@ test: build
 	$(PY) -m pytest -q tests
 
 figures: build
-	$(PY) figures/make_all.py
+	$(PY) figures/make_all.py preset=$(PRESET)
 
 bench: build
 	$(PY) benchmarks/step_cost.py preset=small steps=20000
@@ -40,3 +40,11 @@ bench: build
 clean:
 	rm -f $(NATIVE)
 	rm -rf figures/out benchmarks/out
+
+accuracy: build   ## error against run time (docs/accuracy.md)
+	$(YADE) -n -x yade_scripts/accuracy_study.py preset=$(PRESET)
+	$(PY) benchmarks/solver_accuracy.py
+	$(PY) figures/fig_accuracy.py
+
+stability: build  ## stiff and extreme cases (docs/stability.md)
+	$(YADE) -n -x yade_scripts/stability_matrix.py

@@ -1,0 +1,38 @@
+"""Fig. 1C/D: imposed forcing sigma_n/E (dry) and base P/E (wet, both pairs) against t/t0 at 1 Hz, with the
+measured quasi-static failure thresholds dashed (never crossed). Panels A/B of the paper are sketches.
+
+Usage: /usr/bin/python3 figures/fig1_forcing.py [preset=small]
+"""
+import sys
+
+from common import Missing, WET_PAIRS, find, load, plt, preset_from_argv, require, save
+
+
+def main(preset):
+    runs = require({"dry 1 Hz": find("cyclic_sigma", preset, 1.0),
+                    "wet (i) 1 Hz": find("cyclic_pressure", preset, 1.0, WET_PAIRS["i"]),
+                    "wet (ii) 1 Hz": find("cyclic_pressure", preset, 1.0, WET_PAIRS["ii"])})
+    fig, ax = plt.subplots(1, 2, figsize=(10, 3.6))
+    a, s, _ = load(runs["dry 1 Hz"])
+    E, s0 = a["config"]["grains.E"], a["config"]["load.sigma0"]
+    ax[0].plot(s["t"] / a["t0"], s["sigma_n"] / E, "g")
+    thr = a["config"]["forcing.failure_threshold_over_sigma0"]
+    ax[0].axhline(thr * s0 / E, color="k", ls="--", label="dry threshold")
+    ax[0].set(xlabel=r"$t/t_0$", ylabel=r"$\sigma_n/E$", title="(C) dry forcing")
+    ax[0].legend()
+    for key, c in (("wet (i) 1 Hz", "b"), ("wet (ii) 1 Hz", "r")):
+        a, s, _ = load(runs[key])
+        ax[1].plot(s["t"] / a["t0"], s["P_base"] / E, c, label=key)
+    thr = a["config"]["forcing.failure_threshold_over_sigma0"]
+    ax[1].axhline((1 - thr) * s0 / E, color="k", ls="--", label="wet threshold")
+    ax[1].set(xlabel=r"$t/t_0$", ylabel=r"$P/E$", title="(D) wet forcing")
+    ax[1].legend(fontsize=8)
+    fig.tight_layout()
+    save(fig, "fig1_forcing_" + preset)
+
+
+if __name__ == "__main__":
+    try:
+        main(preset_from_argv(sys.argv[1:]))
+    except Missing as e:
+        sys.exit("fig1: %s" % e)

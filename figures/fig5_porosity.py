@@ -1,0 +1,37 @@
+"""Fig. 5: porosity against t/t_fail at 1 Hz (red), 100 Hz (blue), 1000 Hz (magenta) and constant
+injection (green), wet pair (i); the failure porosity phi_f of each failing run marked.
+
+Usage: /usr/bin/python3 figures/fig5_porosity.py [preset=small]
+"""
+import sys
+
+import numpy as np
+
+from common import INJECTION_RATE, Missing, WET_PAIRS, find, load, plt, preset_from_argv, require, save
+from analysis.study import summarize
+
+
+def main(preset):
+    r = require({"1 Hz": find("cyclic_pressure", preset, 1.0, WET_PAIRS["i"]),
+                 "100 Hz": find("cyclic_pressure", preset, 100.0, WET_PAIRS["i"]),
+                 "1000 Hz": find("cyclic_pressure", preset, 1000.0, WET_PAIRS["i"]),
+                 "injection": find("ramp_pressure", preset, rate=INJECTION_RATE)})
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for (label, path), col in zip(r.items(), ("r", "b", "m", "g")):
+        a, s, p = load(path)
+        m = summarize(a, s, p)
+        ref = m["t_fail"] if m["t_fail"] is not None else s["t"][-1]
+        ax.plot(s["t"] / ref, s["phi"], col, lw=0.8,
+                label="%s (%s, $\\phi_f$ = %s)" % (label, m["mode"], "%.4f" % m["phi_f"] if np.isfinite(m["phi_f"]) else "-"))
+    ax.axvline(1.0, color="k", lw=0.5)
+    ax.set(xlabel=r"$t/t_{fail}$ (end of run if no failure)", ylabel=r"$\phi$", xlim=(0, 1.2))
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    save(fig, "fig5_porosity_" + preset)
+
+
+if __name__ == "__main__":
+    try:
+        main(preset_from_argv(sys.argv[1:]))
+    except Missing as e:
+        sys.exit("fig5: %s" % e)

@@ -1,0 +1,50 @@
+"""Fig. 7: momentum-balance terms of Eq. 18 (normalised by E/d, mean over the slabs) against t/t0, pre-failure,
+dry (top) and wet pair (i) (bottom) at 1, 100, 10^4 Hz. Green stress gradient, red kinetic-energy gradient,
+black inertia, blue seepage (wet).
+
+Usage: /usr/bin/python3 figures/fig7_momentum_time.py [preset=small]
+"""
+import sys
+
+from common import Missing, WET_PAIRS, find, load, plt, preset_from_argv, require, save
+from analysis.momentum import momentum_terms
+from analysis.study import summarize
+
+FREQS = (1.0, 100.0, 10000.0)
+COLOURS = dict(stress="g", kinetic="r", inertia="k", seepage="b")
+
+
+def main(preset):
+    found = {}
+    for f in FREQS:
+        found["dry %g Hz" % f] = find("cyclic_sigma", preset, f)
+        found["wet %g Hz" % f] = find("cyclic_pressure", preset, f, WET_PAIRS["i"])
+    require(found)
+    fig, axes = plt.subplots(2, 3, figsize=(13, 6.5))
+    for row, kind in enumerate(("dry", "wet")):
+        for col, f in enumerate(FREQS):
+            ax = axes[row, col]
+            a, s, prof = load(found["%s %g Hz" % (kind, f)])
+            if "sigma_yy" not in prof:
+                raise Missing("run %s has no stress profiles (output.stress_profiles)" % found["%s %g Hz" % (kind, f)])
+            m = summarize(a, s, prof)
+            terms = momentum_terms(prof, a["config"]["grains.E"], a["config"]["grains.d"], a["y_bottom"])
+            end = m["t_fail"] if m["t_fail"] is not None else prof["t"][-1]
+            on = (prof["t"] > a["ramp_time"]) & (prof["t"] <= end)
+            for name, c in COLOURS.items():
+                if kind == "dry" and name == "seepage":
+                    continue
+                ax.plot(prof["t"][on] / a["t0"], terms[name][on].mean(axis=1), c, lw=0.8, label=name)
+            ax.set(title="(%s) %s %g Hz" % ("ABCDEF"[3 * row + col], kind, f), xlabel=r"$t/t_0$")
+            if col == 0:
+                ax.set_ylabel("term / (E/d)")
+    axes[1, 0].legend(fontsize=8)
+    fig.tight_layout()
+    save(fig, "fig7_momentum_time_" + preset)
+
+
+if __name__ == "__main__":
+    try:
+        main(preset_from_argv(sys.argv[1:]))
+    except Missing as e:
+        sys.exit("fig7: %s" % e)

@@ -1,0 +1,42 @@
+"""Fig. 8: time-averaged magnitudes of the Eq. 18 terms (normalised by E/d, pre-failure) against frequency:
+(A) dry, (B) wet pair (i). Colours as Fig. 7.
+
+Usage: /usr/bin/python3 figures/fig8_momentum_freq.py [preset=small]
+"""
+import sys
+
+from common import Missing, WET_PAIRS, index, load, newest_per_frequency, plt, preset_from_argv, save
+from analysis.study import summarize
+from fig7_momentum_time import COLOURS
+
+
+def main(preset):
+    runs = index()
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    any_found = False
+    for ax, (kind, amp, lab) in zip(axes, (("cyclic_sigma", None, "(A) dry"),
+                                           ("cyclic_pressure", WET_PAIRS["i"], "(B) wet"))):
+        pts = []
+        for f, path in newest_per_frequency(runs, kind, preset, amp).items():
+            m = summarize(*load(path))
+            if "momentum" in m:
+                pts.append((f, m["momentum"]))
+        any_found |= bool(pts)
+        for name, col in COLOURS.items():
+            if kind == "cyclic_sigma" and name == "seepage":
+                continue
+            if pts:
+                ax.loglog([f for f, _ in pts], [mm[name] for _, mm in pts], "o-", color=col, label=name)
+        ax.set(xlabel="frequency [Hz] (paper-equivalent)", ylabel="<|term|> / (E/d)", title=lab)
+        ax.legend(fontsize=8)
+    if not any_found:
+        raise Missing("missing runs: cyclic sweeps with stress profiles, preset %s" % preset)
+    fig.tight_layout()
+    save(fig, "fig8_momentum_freq_" + preset)
+
+
+if __name__ == "__main__":
+    try:
+        main(preset_from_argv(sys.argv[1:]))
+    except Missing as e:
+        sys.exit("fig8: %s" % e)

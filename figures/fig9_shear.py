@@ -1,0 +1,36 @@
+"""Fig. 9: Delta h/h0 of sheared (tau = 0.2 sigma0, orange) and non-sheared (tau = 0, blue) wet layers,
+pair (i), at 1, 10, 100, 1000 Hz, against t/t0.
+
+Usage: /usr/bin/python3 figures/fig9_shear.py [preset=small]
+"""
+import sys
+
+from common import Missing, WET_PAIRS, find, load, plt, preset_from_argv, require, save
+from analysis.dilation import thickness_change
+
+FREQS = (1.0, 10.0, 100.0, 1000.0)
+
+
+def main(preset):
+    found = {}
+    for f in FREQS:
+        found["sheared %g Hz" % f] = find("cyclic_pressure", preset, f, WET_PAIRS["i"])
+        found["tau=0 %g Hz" % f] = find("cyclic_pressure", preset, f, WET_PAIRS["i"], tau0=True)
+    require(found)
+    fig, axes = plt.subplots(2, 2, figsize=(10, 6.5))
+    for ax, f, lab in zip(axes.flat, FREQS, "ABCD"):
+        for key, col in (("sheared", "tab:orange"), ("tau=0", "tab:blue")):
+            a, s, _ = load(found["%s %g Hz" % (key, f)])
+            on = s["t"] > a["ramp_time"]
+            ax.plot(s["t"][on] / a["t0"], thickness_change(s["h"][on]), color=col, lw=0.8, label=key)
+        ax.set(xlabel=r"$t/t_0$", ylabel=r"$\Delta h/h_0$", title="(%s) %g Hz" % (lab, f))
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    save(fig, "fig9_shear_" + preset)
+
+
+if __name__ == "__main__":
+    try:
+        main(preset_from_argv(sys.argv[1:]))
+    except Missing as e:
+        sys.exit("fig9: %s" % e)

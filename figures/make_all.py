@@ -1,0 +1,28 @@
+"""Render every paper figure from whatever run files exist; say which runs each figure still lacks.
+
+Usage: /usr/bin/python3 figures/make_all.py [preset=small]      (make figures PRESET=small)
+"""
+import importlib
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from common import Missing, preset_from_argv  # noqa: E402
+
+FIGURES = ("fig1_forcing", "fig2_delay", "fig3_modes", "fig4_vmax", "fig5_porosity", "fig6_phase_space",
+           "fig7_momentum_time", "fig8_momentum_freq", "fig9_shear")
+
+
+def main(preset):
+    missing = 0
+    for name in FIGURES:
+        try:
+            importlib.import_module(name).main(preset)
+        except Missing as e:
+            missing += 1
+            print("%s: not drawn, %s" % (name, e))
+    return missing
+
+
+if __name__ == "__main__":
+    main(preset_from_argv(sys.argv[1:]))
