@@ -93,7 +93,7 @@ RANGES = {
     "output.samples_per_period": (lambda v: v >= 4, ">= 4"),
     "output.min_sample_t0": (_pos, "> 0"),
     "output.max_samples": (_pos, "> 0"),
-    "output.profile_every": (lambda v: v >= 1, ">= 1"),
+    "output.profile_every": (_nonneg, ">= 0 (0 = no profiles)"),
     "output.profile_bins_over_d": (_pos, "> 0"),
     "output.progress_s": (_pos, "> 0"),
     "output.checkpoint_s": (_nonneg, ">= 0"),

@@ -78,7 +78,7 @@ class Recorder:
         if self.fluid is not None:
             row.update(self.fluid.series_row())
         self.rf.append("series", row)
-        if self.n % p.output.profile_every == 0:
+        if p.output.profile_every and self.n % p.output.profile_every == 0:
             self.rf.append("profiles", self.profile(h))
         self.n += 1
         self._check_failure(t, top.vel[0])

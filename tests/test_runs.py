@@ -26,7 +26,11 @@ def test_dry_cyclic_run_file_is_complete_and_follows_the_sinusoid(work_dir, tiny
     # applied load read back from YADE's engine vs Eq. 9 (table interpolation error 3e-4 of the amplitude)
     assert np.max(np.abs(s["sigma_n"][on] - sigma)) < 1e-3 * 0.07 * p.load.sigma0
     assert np.all(s["tau"] == pytest.approx(0.2 * p.load.sigma0))
-    assert {"y_centre", "solid_fraction", "vx", "vy"} <= set(prof)
+    assert {"y_centre", "solid_fraction", "vx", "vy", "density", "sigma_yy"} <= set(prof)
+    # Love-Weber stress averaged over the layer = the wall's reaction (quasi-static at 1 Hz)
+    r_at_prof = np.interp(prof["t"], s["t"], s["reaction_n"])
+    late = prof["t"] > p.ramp_time
+    assert np.allclose(prof["sigma_yy"][late].mean(axis=1), r_at_prof[late], rtol=0.1)
     # the dry scene has no fluid engine, grid or pressure fields
     assert "pore_fluid" not in labels(attrs) and "P_mean" not in s and "P_grid" not in prof
     assert "shear_load" in labels(attrs)
