@@ -51,7 +51,7 @@ def ours(over, n, files):
 def main(argv):
     _, over = parse_overrides(argv)
     n = int(over.pop("steps", 20000))
-    over.pop("tag", None)
+    tag = over.pop("tag", None)
     p = load_params([], over)
     res = {"preset": p.preset, "threads": p.numerics.threads, "steps": n}
     res["bare_s"], res["n_gouge"] = bare(p, n)
@@ -84,7 +84,7 @@ def main(argv):
         print("%-36s %s" % (k_, "%.4g" % v if isinstance(v, float) else v))
     out = os.path.join(ROOT, "benchmarks", "out")
     os.makedirs(out, exist_ok=True)
-    tag = over.get("tag", "%s_h%g_t%d" % (p.preset, p.layer.h_over_d, p.numerics.threads))
+    tag = tag or "%s_h%g_t%d" % (p.preset, p.layer.h_over_d, p.numerics.threads)
     with open(os.path.join(out, "step_cost_%s.json" % tag), "w") as f:
         json.dump(res, f, indent=1)
 
