@@ -2,9 +2,11 @@
 
 Inputs are plain arrays: time t [s], slip velocity V [m/s] (top-wall vx), V* [m/s], forcing period T [s]
 and the forcing clock's zero t_ramp [s]. Criteria (docs/analysis.md), with v_th the failure threshold
-(config ``failure.velocity_over_vstar``, 1e-4):
+(config ``failure.velocity_over_vstar``, 1e-4). V is first averaged over a window W (``running_mean``:
+the wall's net slip over W divided by W, W = min(T, ``failure.window_t0`` t0)), so that the elastic
+back-and-forth of the wall at the forcing frequency, which carries no net slip, is not taken for sliding:
 
-- failure onset t_fail: first time after the ramp with |V|/V* > v_th;
+- failure onset t_fail: first time after the ramp with |<V>_W|/V* > v_th;
 - per forcing cycle after t_fail: the cycle's maximum and minimum of |V|/V*;
 - Mode I  (failure and arrest): in most post-failure cycles |V| falls back below v_th (arrest) and rises
   above it again (slip in every cycle, locked to the forcing);
@@ -15,7 +17,7 @@ and the forcing clock's zero t_ramp [s]. Criteria (docs/analysis.md), with v_th 
 """
 import numpy as np
 
-__all__ = ["failure_onset", "cycle_extrema", "classify_mode", "max_velocity", "slip_lag", "wet_dry_delay", "MODES", "MODULATION",
+__all__ = ["running_mean", "failure_onset", "cycle_extrema", "classify_mode", "max_velocity", "slip_lag", "wet_dry_delay", "MODES", "MODULATION",
            "ARREST_FRACTION"]
 
 MODES = ("non-failure", "I", "II", "III")
@@ -23,8 +25,20 @@ MODULATION = 0.5        # per-cycle relative modulation separating Mode II (lock
 ARREST_FRACTION = 0.5   # share of post-failure cycles that must arrest for Mode I
 
 
+def running_mean(t, v, window):
+    """Mean of v over the trailing window [s] at each sample (net displacement / window); v itself where
+    less than a window has elapsed or window <= 0."""
+    t, v = np.asarray(t, float), np.asarray(v, float)
+    if window <= 0:
+        return v
+    x = np.concatenate([[0.0], np.cumsum(0.5 * (v[1:] + v[:-1]) * np.diff(t))])   # displacement
+    back = np.interp(t - window, t, x)
+    out = (x - back) / window
+    return np.where(t - t[0] >= window, out, v)
+
+
 def failure_onset(t, v, vstar, v_th, t_ramp=0.0):
-    """First time [s] after t_ramp with |V|/V* > v_th, or None."""
+    """First time [s] after t_ramp with |V|/V* > v_th, or None (pass V already averaged if wanted)."""
     t, v = np.asarray(t), np.abs(np.asarray(v)) / vstar
     idx = np.nonzero((t > t_ramp) & (v > v_th))[0]
     return float(t[idx[0]]) if idx.size else None
@@ -43,8 +57,10 @@ def cycle_extrema(t, v, vstar, period, t_start):
     return np.array(mx), np.array(mn)
 
 
-def classify_mode(t, v, vstar, v_th, period, t_ramp=0.0):
-    """(mode, t_fail) with mode one of MODES; cycles counted on the forcing clock from t_ramp."""
+def classify_mode(t, v, vstar, v_th, period, t_ramp=0.0, window=0.0):
+    """(mode, t_fail) with mode one of MODES; cycles counted on the forcing clock from t_ramp; V averaged
+    over min(period, window) first (window = 0: no averaging)."""
+    v = running_mean(t, v, min(period, window)) if window > 0 else np.asarray(v)
     t_fail = failure_onset(t, v, vstar, v_th, t_ramp)
     if t_fail is None:
         return "non-failure", None

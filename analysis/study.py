@@ -14,11 +14,13 @@ def summarize(attrs, s, prof):
     c = attrs["config"]
     t0, vstar, period, ramp = attrs["t0"], attrs["vstar"], attrs["period"], attrs["ramp_time"]
     v_th = c["failure.velocity_over_vstar"]
+    window = c.get("failure.window_t0", 1000.0) * t0
     cyclic = c["forcing.kind"].startswith("cyclic")
     if cyclic:
-        mode, t_fail = failure.classify_mode(s["t"], s["vx_top"], vstar, v_th, period, ramp)
+        mode, t_fail = failure.classify_mode(s["t"], s["vx_top"], vstar, v_th, period, ramp, window)
     else:
-        t_fail = failure.failure_onset(s["t"], s["vx_top"], vstar, v_th, ramp)
+        v_mean = failure.running_mean(s["t"], s["vx_top"], window)
+        t_fail = failure.failure_onset(s["t"], v_mean, vstar, v_th, ramp)
         mode = "ramp"
     end = t_fail if t_fail is not None else s["t"][-1]
     out = dict(kind=c["forcing.kind"], frequency=c["forcing.frequency"], f_sim=attrs["f_sim"], mode=mode,

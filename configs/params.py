@@ -78,6 +78,7 @@ RANGES = {
     "forcing.duration": (_nonneg, ">= 0 s"),
     "failure.velocity_over_vstar": (_pos, "> 0"),
     "failure.stop_after_t0": (_nonneg, ">= 0"),
+    "failure.window_t0": (_nonneg, ">= 0"),
     "fluid.beta": (_nonneg, ">= 0 1/Pa (0 = incompressible limit)"),
     "fluid.eta": (_pos, "> 0 Pa s"),
     "fluid.rho_f": (_pos, "> 0"),

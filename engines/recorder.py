@@ -58,6 +58,9 @@ class Recorder:
         self.normal = eng.get("normal_load")
         h0, _ = layer_state(ids)            # slab count fixed at the start; slabs stretch with the layer
         self.n_slabs = max(int(round(h0 / (p.output.profile_bins_over_d * p.d))), 1)
+        w = p.failure.window_t0 * p.t0
+        self.window = min(w, p.period) if p.forcing.kind.startswith("cyclic") else w
+        self._hist = []                     # (t, x_top) over the last window
         self.rho_s = p.grains.rho_s
         self.shear = eng.get("shear_load")
 
@@ -81,7 +84,7 @@ class Recorder:
         if p.output.profile_every and self.n % p.output.profile_every == 0:
             self.rf.append("profiles", self.profile(h))
         self.n += 1
-        self._check_failure(t, top.vel[0])
+        self._check_failure(t, top.pos[0])
         self._progress(t)
         if t >= self.end or self._stop_after_failure(t):
             self.finish()
@@ -91,10 +94,11 @@ class Recorder:
     def state(self):
         """What a checkpoint must keep to resume sampling as if never interrupted."""
         return dict(n=self.n, t_fail=self.t_fail, n_slabs=self.n_slabs, steps=O.iter - self._iter0,
-                    wall=time.time() - self._wall0)
+                    wall=time.time() - self._wall0, hist=self._hist)
 
     def restore(self, st):
         self.n, self.t_fail, self.n_slabs = st["n"], st["t_fail"], st["n_slabs"]
+        self._hist = [tuple(h) for h in st["hist"]]
         self._iter0 = O.iter - st["steps"]
         self._wall0 = time.time() - st["wall"]
 
@@ -132,10 +136,18 @@ class Recorder:
                 out[k] += f[1] * ly
         return out / volume
 
-    def _check_failure(self, t, vx):
-        if self.t_fail is None and t > self.p.ramp_time and abs(vx) / self.p.vstar > self.p.failure.velocity_over_vstar:
+    def _check_failure(self, t, x):
+        """Failure when the net slip over the window W, divided by W, exceeds v_th V* (analysis.failure)."""
+        if self.t_fail is not None:
+            return
+        self._hist.append((t, x))
+        while len(self._hist) > 2 and self._hist[1][0] <= t - self.window:
+            self._hist.pop(0)
+        t_old, x_old = self._hist[0]
+        if t > self.p.ramp_time and t - t_old >= self.window - 1e-15 and \
+                abs(x - x_old) / (t - t_old) / self.p.vstar > self.p.failure.velocity_over_vstar:
             self.t_fail = t
-            self.log("failure: |V|/V* > %g at t = %.4g s" % (self.p.failure.velocity_over_vstar, t))
+            self.log("failure: net slip rate / V* > %g at t = %.4g s" % (self.p.failure.velocity_over_vstar, t))
 
     def _stop_after_failure(self, t):
         stop = self.p.failure.stop_after_t0

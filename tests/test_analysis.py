@@ -97,3 +97,15 @@ def test_error_norms_and_stability_checks():
     assert stability.violations(attrs, good) == []
     assert stability.violations(attrs, dict(good, vx_top=np.array([0, np.nan, 0]))) == ["vx_top is not finite"]
     assert "wall speed" in stability.violations(attrs, dict(good, vx_top=np.array([0, 500.0, 0])))[0]
+
+
+def test_elastic_oscillation_is_not_failure_but_slip_is():
+    t = np.linspace(0, 20, 20000, endpoint=False)
+    wobble = 5e-4 * np.sin(2 * np.pi * t / T)                 # large elastic back-and-forth, no net slip
+    assert failure.classify_mode(t, wobble, VSTAR, TH, T)[0] != "non-failure"          # instantaneous: fooled
+    # averaged over a period (a full window after the ramp, here one period long): creep, no failure
+    assert failure.classify_mode(t, wobble, VSTAR, TH, T, t_ramp=T, window=T)[0] == "non-failure"
+    slip = wobble + np.where(t > 10, 5e-4, 0.0)              # plus steady sliding from t = 10
+    mode, t_fail = failure.classify_mode(t, slip, VSTAR, TH, T, t_ramp=T, window=T)
+    assert mode == "III" and 10 < t_fail < 11
+    assert np.allclose(failure.running_mean(t, np.full_like(t, 2.0), 1.0), 2.0)
