@@ -95,6 +95,24 @@ def require(found):
     return found
 
 
+def dry_wet(preset, freqs, runs=None):
+    """{"dry f Hz": path, "wet f Hz": path (pair i)} for each frequency; raises Missing if any is absent."""
+    runs = runs if runs is not None else index()
+    found = {}
+    for f in freqs:
+        found["dry %g Hz" % f] = find("cyclic_sigma", preset, f, runs=runs)
+        found["wet %g Hz" % f] = find("cyclic_pressure", preset, f, WET_PAIRS["i"], runs=runs)
+    return require(found)
+
+
+def script(main, name):
+    """Command-line entry of a figure script: main(preset) or a one-line message naming missing runs."""
+    try:
+        main(preset_from_argv(sys.argv[1:]))
+    except Missing as e:
+        sys.exit("%s: %s" % (name, e))
+
+
 def save(fig, name):
     os.makedirs(OUT, exist_ok=True)
     for ext in ("png", "pdf"):

@@ -3,9 +3,8 @@ measured quasi-static failure thresholds dashed (never crossed). Panels A/B of t
 
 Usage: /usr/bin/python3 figures/fig1_forcing.py [preset=small]
 """
-import sys
 
-from common import Missing, WET_PAIRS, find, load, plt, preset_from_argv, require, save
+from common import WET_PAIRS, find, load, plt, require, save, script
 
 
 def main(preset):
@@ -32,7 +31,4 @@ def main(preset):
 
 
 if __name__ == "__main__":
-    try:
-        main(preset_from_argv(sys.argv[1:]))
-    except Missing as e:
-        sys.exit("fig1: %s" % e)
+    script(main, "fig1")

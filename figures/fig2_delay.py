@@ -3,9 +3,8 @@ sigma_n/E (green); the delay (analysis.failure.wet_dry_delay) is printed on the 
 
 Usage: /usr/bin/python3 figures/fig2_delay.py [preset=small]
 """
-import sys
 
-from common import Missing, WET_PAIRS, find, load, plt, preset_from_argv, require, save
+from common import WET_PAIRS, find, load, plt, require, save, script
 from analysis.failure import wet_dry_delay
 
 
@@ -31,7 +30,4 @@ def main(preset):
 
 
 if __name__ == "__main__":
-    try:
-        main(preset_from_argv(sys.argv[1:]))
-    except Missing as e:
-        sys.exit("fig2: %s" % e)
+    script(main, "fig2")

@@ -3,9 +3,8 @@ the paper's non-failure window 30-200 Hz as a dashed box; the failure threshold 
 
 Usage: /usr/bin/python3 figures/fig4_vmax.py [preset=small]
 """
-import sys
 
-from common import Missing, WET_PAIRS, index, load, newest_per_frequency, plt, preset_from_argv, save
+from common import WET_PAIRS, index, load, Missing, newest_per_frequency, plt, save, script
 from analysis.study import summarize
 
 
@@ -33,7 +32,4 @@ def main(preset):
 
 
 if __name__ == "__main__":
-    try:
-        main(preset_from_argv(sys.argv[1:]))
-    except Missing as e:
-        sys.exit("fig4: %s" % e)
+    script(main, "fig4")

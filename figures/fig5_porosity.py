@@ -3,11 +3,10 @@ injection (green), wet pair (i); the failure porosity phi_f of each failing run 
 
 Usage: /usr/bin/python3 figures/fig5_porosity.py [preset=small]
 """
-import sys
 
 import numpy as np
 
-from common import INJECTION_RATE, Missing, WET_PAIRS, find, load, plt, preset_from_argv, require, save
+from common import INJECTION_RATE, WET_PAIRS, find, load, plt, require, save, script
 from analysis.study import summarize
 
 
@@ -31,7 +30,4 @@ def main(preset):
 
 
 if __name__ == "__main__":
-    try:
-        main(preset_from_argv(sys.argv[1:]))
-    except Missing as e:
-        sys.exit("fig5: %s" % e)
+    script(main, "fig5")

@@ -3,9 +3,8 @@
 
 Usage: /usr/bin/python3 figures/fig6_phase_space.py [preset=small]
 """
-import sys
 
-from common import INJECTION_RATE, Missing, WET_PAIRS, find, load, plt, preset_from_argv, require, save
+from common import INJECTION_RATE, WET_PAIRS, find, load, plt, require, save, script
 from analysis.dilation import phase_space
 from analysis.study import summarize
 
@@ -29,7 +28,4 @@ def main(preset):
 
 
 if __name__ == "__main__":
-    try:
-        main(preset_from_argv(sys.argv[1:]))
-    except Missing as e:
-        sys.exit("fig6: %s" % e)
+    script(main, "fig6")

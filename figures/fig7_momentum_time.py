@@ -4,9 +4,8 @@ black inertia, blue seepage (wet).
 
 Usage: /usr/bin/python3 figures/fig7_momentum_time.py [preset=small]
 """
-import sys
 
-from common import Missing, WET_PAIRS, find, load, plt, preset_from_argv, require, save
+from common import dry_wet, load, Missing, plt, save, script
 from analysis.momentum import momentum_terms
 from analysis.study import summarize
 
@@ -15,11 +14,7 @@ COLOURS = dict(stress="g", kinetic="r", inertia="k", seepage="b")
 
 
 def main(preset):
-    found = {}
-    for f in FREQS:
-        found["dry %g Hz" % f] = find("cyclic_sigma", preset, f)
-        found["wet %g Hz" % f] = find("cyclic_pressure", preset, f, WET_PAIRS["i"])
-    require(found)
+    found = dry_wet(preset, FREQS)
     fig, axes = plt.subplots(2, 3, figsize=(13, 6.5))
     for row, kind in enumerate(("dry", "wet")):
         for col, f in enumerate(FREQS):
@@ -44,7 +39,4 @@ def main(preset):
 
 
 if __name__ == "__main__":
-    try:
-        main(preset_from_argv(sys.argv[1:]))
-    except Missing as e:
-        sys.exit("fig7: %s" % e)
+    script(main, "fig7")

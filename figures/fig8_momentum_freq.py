@@ -3,9 +3,8 @@
 
 Usage: /usr/bin/python3 figures/fig8_momentum_freq.py [preset=small]
 """
-import sys
 
-from common import Missing, WET_PAIRS, index, load, newest_per_frequency, plt, preset_from_argv, save
+from common import WET_PAIRS, index, load, Missing, newest_per_frequency, plt, save, script
 from analysis.study import summarize
 from fig7_momentum_time import COLOURS
 
@@ -36,7 +35,4 @@ def main(preset):
 
 
 if __name__ == "__main__":
-    try:
-        main(preset_from_argv(sys.argv[1:]))
-    except Missing as e:
-        sys.exit("fig8: %s" % e)
+    script(main, "fig8")

@@ -3,9 +3,8 @@ pair (i), at 1, 10, 100, 1000 Hz, against t/t0.
 
 Usage: /usr/bin/python3 figures/fig9_shear.py [preset=small]
 """
-import sys
 
-from common import Missing, WET_PAIRS, find, load, plt, preset_from_argv, require, save
+from common import WET_PAIRS, find, load, plt, require, save, script
 from analysis.dilation import thickness_change
 
 FREQS = (1.0, 10.0, 100.0, 1000.0)
@@ -30,7 +29,4 @@ def main(preset):
 
 
 if __name__ == "__main__":
-    try:
-        main(preset_from_argv(sys.argv[1:]))
-    except Missing as e:
-        sys.exit("fig9: %s" % e)
+    script(main, "fig9")
