@@ -71,7 +71,6 @@ class PoreFluid:
         self.drag = np.zeros(2)
         self.p_top = self.pb
         self.calls = 0
-        self.last_iter = O.iter
         self._fx = self._fy = np.zeros(self.gouge.size)
 
     # ---- grid geometry: x0 = 0, y0 = y_bottom; spacing follows the wall positions ------------
@@ -107,7 +106,6 @@ class PoreFluid:
         self.pb, self.phi_prev, self.t_prev = pb_new, phi, O.time
         self._apply(phi)
         self.calls += 1
-        self.last_iter = O.iter
 
     def gradient(self):
         """Node pressure gradient (dP/dx, dP/dy) [Pa/m]; dP/dy = 0 on the no-flux top row."""
@@ -149,13 +147,13 @@ class PoreFluid:
         """(arrays, scalars) a checkpoint keeps: O.load loses the permanent forces and this object."""
         arrays = dict(P=self.P, phi_prev=self.phi_prev, fx=self._fx, fy=self._fy)
         scalars = dict(t_prev=self.t_prev, pb=self.pb, p_top=self.p_top, calls=self.calls,
-                       last_iter=self.last_iter, drag=list(self.drag), k_c=self.k_c, phi0_grid=self.phi0_grid)
+                       drag=list(self.drag), k_c=self.k_c, phi0_grid=self.phi0_grid)
         return arrays, scalars
 
     def restore(self, arrays, scalars):
         self.P, self.phi_prev = arrays["P"], arrays["phi_prev"]
         self._fx, self._fy = arrays["fx"], arrays["fy"]
-        for k in ("t_prev", "pb", "p_top", "calls", "last_iter", "k_c", "phi0_grid"):
+        for k in ("t_prev", "pb", "p_top", "calls", "k_c", "phi0_grid"):
             setattr(self, k, scalars[k])
         self.drag = np.array(scalars["drag"])
         self._update_geometry()
