@@ -20,7 +20,7 @@ deps:          ## install what is missing from Debian (needs root or sudo)
 build: deps $(NATIVE)
 
 $(NATIVE): engines/native/porefluid.cpp
-	g++ -O3 -Wall -shared -std=c++17 -fPIC $$($(PY) -m pybind11 --includes) $< -o $@
+	g++ -O3 -Wall -shared -std=c++17 -fPIC $$($(PY) -m pybind11 --includes) $< -o $@.tmp && mv $@.tmp $@   # atomic: running jobs keep theirs
 
 demo: build    ## short real dry cyclic scene at preset small: one HDF5 run file and one PNG
 	$(YADE) -n -x yade_scripts/run.py configs/dry_cyclic.toml preset=$(PRESET) forcing.frequency=1 \

@@ -15,8 +15,8 @@ Called from a PyRunner every ``fluid.coupling_interval`` DEM steps. Each call:
    the scene's out-of-plane thickness D = wall_area/L, set as permanent forces (kept between couplings);
    the top wall gets the pore pressure under it, mean(P_top) * wall_area, so sigma'_n = sigma_n - P.
 
-The numerics are in the compiled helper ``engines.native.porefluid_native`` (``make build``); the numpy
-reference of the same operators is ``engines.pore_fluid_ref``.
+Steps 2-6 are one call of the compiled helper ``engines.native.porefluid_native.couple`` (``make build``);
+``engines.pore_fluid_ref.couple`` is the same computation in numpy/scipy (tests compare them).
 """
 import numpy as np
 
@@ -93,43 +93,22 @@ class PoreFluid:
 
     # ---- one coupling ----------------------------------------------------------------------
     def step(self):
+        """One coupling: all of steps 2-6 in one call of the helper, then the permanent forces."""
         p, fl = self.p, self.p.fluid
         dt_f = O.time - self.t_prev
         self._update_geometry()
-        phi = self._porosity()
+        xs = np.asarray(utils.coordsAndDisplacements(0)[0])
+        ys = np.asarray(utils.coordsAndDisplacements(1)[0])
+        self._x, self._y = xs[self._idx] % self.ids.length, ys[self._idx]
         pb_new = float(forcing.base_pressure(p, O.time - self.t_start))
-        if dt_f > 0:
-            src = (phi - self.phi_prev) / ((1.0 - phi) * dt_f)
-            k = carman_kozeny(phi, self.k_c)
-            self.P = native.theta_step(self.P, phi, k, src, self.pb, pb_new, fl.beta, fl.eta, dt_f,
-                                       self.theta, self.dx, self.dy)
+        self.P, phi, self._fx, self._fy = native.couple(
+            self._x, self._y, self.area, self.volume, self.P, self.phi_prev, self.k_c, fl.beta, fl.eta, dt_f,
+            self.theta, self.pb, pb_new, self.dx, self.nx, self.ids.y_bottom, self.dy, self.ny, fl.phi_clip_max,
+            self.gouge.size)
         self.pb, self.phi_prev, self.t_prev = pb_new, phi, O.time
-        self._apply(phi)
-        self.calls += 1
-
-    def gradient(self):
-        """Node pressure gradient (dP/dx, dP/dy) [Pa/m]; dP/dy = 0 on the no-flux top row."""
-        P, dx, dy = self.P, self.dx, self.dy
-        gx = np.zeros_like(P)
-        if self.nx > 2:
-            gx[:, 1:-1] = (P[:, 2:] - P[:, :-2]) / (2 * dx)
-            gx[:, 0] = (P[:, 1] - P[:, -1]) / (2 * dx)                         # periodic in x
-            gx[:, -1] = (P[:, 0] - P[:, -2]) / (2 * dx)
-        gy = np.empty_like(P)
-        gy[1:-1] = (P[2:] - P[:-2]) / (2 * dy)
-        gy[0] = (P[1] - P[0]) / dy
-        gy[-1] = 0.0
-        return gx, gy
-
-    def _apply(self, phi):
-        gx, gy = self.gradient()
-        n = self.gouge.size
-        g = native.interpolate(np.stack([gx, gy, phi]), self._x[:n], self._y[:n], 0.0, self.dx,
-                               self.ids.y_bottom, self.dy)
-        fac = -self.volume / (1.0 - g[2])
-        self._fx, self._fy = fac * g[0], fac * g[1]
         self.p_top = float(np.mean(self.P[-1]))
         self._set_forces()
+        self.calls += 1
 
     def _set_forces(self):
         """Permanent forces on the gouge grains (drag) and on the top wall (pore pressure under it)."""

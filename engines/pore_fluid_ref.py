@@ -11,7 +11,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-__all__ = ["bilinear_weights", "spread", "interpolate", "theta_step", "control_volumes"]
+__all__ = ["bilinear_weights", "spread", "interpolate", "theta_step", "control_volumes", "gradient", "couple"]
 
 
 def bilinear_weights(x, y, x0, dx, nx, y0, dy, ny):
@@ -104,3 +104,28 @@ def theta_step(P, phi, k, src, pb_old, pb_new, beta, eta, dt, theta, dx, dy):
     out[0] = pb_new
     out[1:] = p_new.reshape(ny - 1, nx)
     return out
+
+
+def gradient(P, dx, dy):
+    """Node (dP/dx, dP/dy): central, periodic in x (zero if nx <= 2), one-sided at the base, 0 at the top."""
+    nx = P.shape[1]
+    gx = (np.roll(P, -1, axis=1) - np.roll(P, 1, axis=1)) / (2 * dx) if nx > 2 else np.zeros_like(P)
+    gy = np.empty_like(P)
+    gy[1:-1] = (P[2:] - P[:-2]) / (2 * dy)
+    gy[0] = (P[1] - P[0]) / dy
+    gy[-1] = 0.0
+    return gx, gy
+
+
+def couple(x, y, area, vol_i, P, phi_prev, k_c, beta, eta, dt_f, theta, pb_old, pb_new, dx, nx, y0, dy, ny,
+           phi_max, n_drag):
+    """One coupling (see engines.pore_fluid): returns (P, phi, fx, fy) like the helper's ``couple``."""
+    phi = np.clip(1.0 - spread(x, y, area, 0.0, dx, nx, y0, dy, ny) / control_volumes(nx, ny, dx, dy), 0.0, phi_max)
+    k = k_c * (1 + 2 * phi) ** 2 / (1 - phi) ** 2                 # Eq. 7
+    if dt_f > 0:
+        src = (phi - phi_prev) / ((1.0 - phi) * dt_f)
+        P = theta_step(P, phi, k, src, pb_old, pb_new, beta, eta, dt_f, theta, dx, dy)
+    gx, gy = gradient(P, dx, dy)
+    g = interpolate(np.stack([gx, gy, phi]), x[:n_drag], y[:n_drag], 0.0, dx, y0, dy)
+    fac = -np.asarray(vol_i) / (1.0 - g[2])                       # Eq. 8
+    return P, phi, fac * g[0], fac * g[1]

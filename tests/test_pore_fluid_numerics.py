@@ -31,6 +31,20 @@ def test_helper_matches_reference_to_roundoff(theta):
     assert np.allclose(native.interpolate(f, x, y, 0, dx, 0, dy), ref.interpolate(f, x, y, 0, dx, 0, dy))
 
 
+@pytest.mark.parametrize("dt_f,theta", [(1e-6, 1.0), (1e-6, 0.5), (0.0, 1.0)])
+def test_fused_coupling_matches_reference(dt_f, theta):
+    nx, ny, dx, dy, y0 = 6, 8, 0.02, 0.021, 0.006
+    n, n_drag = 120, 100
+    x, y = RNG.uniform(-0.05, 0.2, n), RNG.uniform(y0, y0 + dy * (ny - 1), n)
+    area = RNG.uniform(0.5, 1.5, n) * np.pi * 0.005 ** 2
+    vol = area[:n_drag] * 0.008
+    P = RNG.uniform(0, 1e6, (ny, nx))
+    phi_prev = RNG.uniform(0.15, 0.3, (ny, nx))
+    args = (x, y, area, vol, P, phi_prev, 3.6e-12, 1e-9, 1e-3, dt_f, theta, 1e5, 2e5, dx, nx, y0, dy, ny, 0.9, n_drag)
+    for a, b in zip(native.couple(*args), ref.couple(*args)):
+        assert np.allclose(a, b, rtol=1e-9, atol=1e-9 * np.max(np.abs(b)))
+
+
 def test_bilinear_weights_sum_to_one_and_are_periodic():
     nx, ny, dx, dy = 4, 5, 0.1, 0.1
     x, y = RNG.uniform(-1, 1, 200), RNG.uniform(0, 0.4, 200)

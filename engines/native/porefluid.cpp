@@ -153,6 +153,63 @@ Arr theta_step(Arr P, Arr phi, Arr k, Arr src, double pb_old, double pb_new, dou
     return out;
 }
 
+// Node pressure gradient: central differences, periodic in x (zero if nx <= 2), one-sided at the base
+// row, zero on the no-flux top row. Same as engines.pore_fluid.PoreFluid.gradient.
+void gradient(const double* P, long ny, long nx, double dx, double dy, double* gx, double* gy) {
+    for (long j = 0; j < ny; ++j)
+        for (long i = 0; i < nx; ++i) {
+            const long c = j * nx + i;
+            gx[c] = nx > 2 ? (P[j * nx + (i + 1) % nx] - P[j * nx + (i + nx - 1) % nx]) / (2 * dx) : 0.0;
+            if (j == 0) gy[c] = (P[nx + i] - P[i]) / dy;
+            else if (j == ny - 1) gy[c] = 0.0;
+            else gy[c] = (P[(j + 1) * nx + i] - P[(j - 1) * nx + i]) / (2 * dy);
+        }
+}
+
+// One whole coupling in a single call (the numpy path of engines.pore_fluid, fused to save ~15 array
+// round trips): porosity from the disk areas of all points, compaction source from phi_prev over dt_f,
+// Carman-Kozeny k (Eq. 7), theta-step of P (skipped when dt_f <= 0), gradient, and the drag
+// -V_i/(1-phi) grad P (Eq. 8) on the first n_drag points. Returns (P, phi, fx, fy).
+py::tuple couple(Arr x, Arr y, Arr area, Arr vol_i, Arr P, Arr phi_prev, double k_c, double beta, double eta,
+                 double dt_f, double theta, double pb_old, double pb_new, double dx, long nx, double y0,
+                 double dy, long ny, double phi_max, long n_drag) {
+    Arr solid = spread(x, y, area, 0.0, dx, nx, y0, dy, ny);
+    auto S = solid.mutable_unchecked<2>();
+    auto PP = phi_prev.unchecked<2>();
+    Arr phi({ny, nx}), src({ny, nx}), k({ny, nx});
+    auto PH = phi.mutable_unchecked<2>(), SR = src.mutable_unchecked<2>(), K = k.mutable_unchecked<2>();
+    for (long j = 0; j < ny; ++j) {
+        const double cv = (j == 0 || j == ny - 1) ? 0.5 * dx * dy : dx * dy;
+        for (long i = 0; i < nx; ++i) {
+            double ph = 1.0 - S(j, i) / cv;
+            ph = ph < 0.0 ? 0.0 : (ph > phi_max ? phi_max : ph);
+            PH(j, i) = ph;
+            SR(j, i) = dt_f > 0 ? (ph - PP(j, i)) / ((1.0 - ph) * dt_f) : 0.0;
+            K(j, i) = k_c * (1 + 2 * ph) * (1 + 2 * ph) / ((1 - ph) * (1 - ph));
+        }
+    }
+    Arr Pn = dt_f > 0 ? theta_step(P, phi, k, src, pb_old, pb_new, beta, eta, dt_f, theta, dx, dy) : Arr(P);
+    std::vector<double> gx(ny * nx), gy(ny * nx);
+    auto Pv = Pn.unchecked<2>();
+    gradient(Pv.data(0, 0), ny, nx, dx, dy, gx.data(), gy.data());
+    auto X = x.unchecked<1>(), Y = y.unchecked<1>(), V = vol_i.unchecked<1>();
+    Arr fx(n_drag), fy(n_drag);
+    auto FX = fx.mutable_unchecked<1>(), FY = fy.mutable_unchecked<1>();
+    for (long n = 0; n < n_drag; ++n) {
+        Cell c = locate(X(n), Y(n), 0.0, dx, nx, y0, dy, ny);
+        const double w00 = (1 - c.fx) * (1 - c.fy), w01 = c.fx * (1 - c.fy), w10 = (1 - c.fx) * c.fy,
+                     w11 = c.fx * c.fy;
+        const long a = c.j0 * nx + c.i0, b = c.j0 * nx + c.i1, d = (c.j0 + 1) * nx + c.i0, e = (c.j0 + 1) * nx + c.i1;
+        const double g1 = gx[a] * w00 + gx[b] * w01 + gx[d] * w10 + gx[e] * w11;
+        const double g2 = gy[a] * w00 + gy[b] * w01 + gy[d] * w10 + gy[e] * w11;
+        const double ph = PH(c.j0, c.i0) * w00 + PH(c.j0, c.i1) * w01 + PH(c.j0 + 1, c.i0) * w10 + PH(c.j0 + 1, c.i1) * w11;
+        const double fac = -V(n) / (1.0 - ph);
+        FX(n) = fac * g1;
+        FY(n) = fac * g2;
+    }
+    return py::make_tuple(Pn, phi, fx, fy);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(porefluid_native, m) {
@@ -160,4 +217,5 @@ PYBIND11_MODULE(porefluid_native, m) {
     m.def("spread", &spread, "bilinear spreading of grain quantities onto nodes");
     m.def("interpolate", &interpolate, "bilinear interpolation of node fields at points");
     m.def("theta_step", &theta_step, "one theta-scheme step of the pore-pressure equation");
+    m.def("couple", &couple, "one whole grain-fluid coupling: porosity, source, k, solve, drag");
 }
