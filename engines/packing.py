@@ -116,15 +116,17 @@ def prepare(p, log=print):
     scene.set_friction(p.grains.mu_g)
     normal.force = (0, -s0 * area, 0)
     _run_until(p, ids, lambda: _at_rest(p, ids), budget, log, "unload")
-    # 4. shear stress
+    # 4. shear stress; the wall is freed in x even when tau = 0 (the runs need it free)
     tau = p.load.tau_over_sigma0 * s0
+    top.state.blockedDOFs = "zXYZ"
     if tau > 0:
-        top.state.blockedDOFs = "zXYZ"
         n_ramp = max(int(p.prep.shear_ramp_t0 * p.t0 / O.dt), 1)
         for k in range(1, 21):
             normal.force = (tau * area * k / 20.0, -s0 * area, 0)
             O.run(max(n_ramp // 20, 1), True)
         _run_until(p, ids, lambda: _at_rest(p, ids), budget, log, "shear")
+    else:
+        _run_until(p, ids, lambda: _at_rest(p, ids), budget, log, "free in x")
     # 5. undamped relaxation
     O.engines[-1].damping = 0.0
     O.run(max(int(p.prep.final_relax_t0 * p.t0 / O.dt), 1), True)

@@ -84,6 +84,14 @@ def test_measured_restitution_of_a_binary_collision():
     assert e > p.grains.restitution        # the no-tension cut removes part of the dashpot work
 
 
+def test_top_wall_is_free_in_x_after_preparation_also_without_shear(tiny_packing, work_dir):
+    import os
+    p0 = tiny_params(load__tau_over_sigma0=0.0, output__packing_dir=os.path.join(work_dir, "packings"))
+    ids, meta, _ = packing.ensure_packing(p0, ROOT, log=lambda *a: None)
+    assert O.bodies[ids.top_clump].state.blockedDOFs == "zXYZ"
+    assert abs(meta["reaction_tau_over_sigma0"]) < 0.01
+
+
 def test_prepared_packing_holds_sigma_and_tau(tiny_packing):
     p, ids, meta = tiny_packing
     assert meta["reaction_sigma_over_sigma0"] == pytest.approx(1.0, rel=0.02)
