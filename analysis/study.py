@@ -1,7 +1,7 @@
 """Per-run summary used by the frequency figures and docs/results.md: one dict of numbers per run file.
 
 summarize(attrs, series, profiles) -> mode, t_fail [s and t0], max V/V*, phi0, phi_f, ratchet drift per
-cycle (pre-failure), peak Delta h/h0, and time-averaged momentum-balance magnitudes (pre-failure).
+cycle (pre-failure), peak Delta h/h0 after the ramp, and time-averaged momentum-balance magnitudes (pre-failure).
 """
 import numpy as np
 
@@ -27,7 +27,7 @@ def summarize(attrs, s, prof):
                t_fail=t_fail, t_fail_t0=(t_fail - ramp) / t0 if t_fail is not None else None,
                vmax=failure.max_velocity(s["t"], s["vx_top"], vstar, ramp), phi0=float(s["phi"][0]),
                phi_f=dilation.failure_porosity(s["t"], s["phi"], t_fail),
-               dh_max=float(np.max(dilation.thickness_change(s["h"]))),
+               dh_max=float(np.max(dilation.thickness_change(s["h"][s["t"] >= ramp]))),   # from the ramp's end
                drift=dilation.ratchet_drift(s["t"], s["phi"], period, ramp, end) if cyclic else float("nan"),
                seconds=float(attrs.get("wall_seconds", np.nan)), tau0=c["load.tau_over_sigma0"] == 0)
     if "sigma_yy" in prof and prof["t"].size > 2:

@@ -122,19 +122,28 @@ class Recorder:
         return row
 
     def stress_profile(self, edges, volume):
-        """Effective stress sigma'_yy [Pa] (compression > 0) per slab, Love-Weber sum f_y l_y / V over the
-        contacts whose contact point lies in the slab (l = branch vector n (r1 + r2 - overlap))."""
-        out = np.zeros(edges.size - 1)
+        """Effective stress sigma'_yy [Pa] (compression > 0) per slab, Irving-Kirkwood/Love: each contact's
+        f_y l_y spread along its branch vector l (from the centre of body 1 to that of body 2) in proportion
+        to the branch length inside each slab. Unlike binning by contact point this is the method of planes
+        averaged over the slab, so a static layer gives a flat profile and Eq. 18 balances."""
+        y1, ly, fl = [], [], []
         for i in O.interactions:
             if not i.isReal:
                 continue
             g, ph = i.geom, i.phys
             f = ph.normalForce + ph.shearForce            # force on body 2
-            ly = g.normal[1] * (g.refR1 + g.refR2 - g.penetrationDepth)
-            k = np.searchsorted(edges, g.contactPoint[1]) - 1
-            if 0 <= k < out.size:
-                out[k] += f[1] * ly
-        return out / volume
+            l = g.normal * (g.refR1 + g.refR2 - g.penetrationDepth)
+            y1.append(g.contactPoint[1] - g.normal[1] * (g.refR1 - 0.5 * g.penetrationDepth))
+            ly.append(l[1])
+            fl.append(f[1] * l[1])
+        if not fl:
+            return np.zeros(edges.size - 1)
+        y1, ly, fl = np.array(y1), np.array(ly), np.array(fl)
+        lo, hi = np.minimum(y1, y1 + ly), np.maximum(y1, y1 + ly)
+        span = np.maximum(hi - lo, 1e-12 * np.abs(edges[-1] - edges[0]))
+        inside = np.clip(np.minimum(hi[None, :], edges[1:, None]) - np.maximum(lo[None, :], edges[:-1, None]), 0, None)
+        frac = np.where(hi - lo > 0, inside / span, 0.0)
+        return (frac @ fl) / volume
 
     def _check_failure(self, t, x):
         """Failure when the net slip over the window W, divided by W, exceeds v_th V* (analysis.failure)."""
