@@ -26,11 +26,14 @@ def main(preset):
             terms = momentum_terms(prof, a["config"]["grains.E"], a["config"]["grains.d"], a["y_bottom"])
             end = m["t_fail"] if m["t_fail"] is not None else prof["t"][-1]
             on = (prof["t"] > a["ramp_time"]) & (prof["t"] <= end)
+            note = "pre-failure"
+            if on.sum() < 3:                    # failed too early to show: the whole forcing phase instead
+                on, note = prof["t"] > a["ramp_time"], "whole run (fails early)"
             for name, c in COLOURS.items():
                 if kind == "dry" and name == "seepage":
                     continue
                 ax.plot(prof["t"][on] / a["t0"], terms[name][on].mean(axis=1), c, lw=0.8, label=name)
-            ax.set(title="(%s) %s %g Hz" % ("ABCDEF"[3 * row + col], kind, f), xlabel=r"$t/t_0$")
+            ax.set(title="(%s) %s %g Hz, %s" % ("ABCDEF"[3 * row + col], kind, f, note), xlabel=r"$t/t_0$")
             if col == 0:
                 ax.set_ylabel("term / (E/d)")
     axes[1, 0].legend(fontsize=8)
