@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 __all__ = ["truncated_gaussian_diameters", "wall_row", "gouge_count", "loose_lattice", "layer_porosity",
-           "disk_area_below", "slab_solid_area",
+           "disk_area_below",
            "LayerLayout", "layout"]
 
 
@@ -119,9 +119,3 @@ def disk_area_below(yc, r, y):
     """Area [m2] of disks (centres yc, radii r; arrays) below the horizontal line(s) y (broadcast)."""
     u = np.clip((y - yc) / r, -1.0, 1.0)
     return r ** 2 * (u * np.sqrt(1.0 - u ** 2) + np.arcsin(u) + 0.5 * np.pi)
-
-
-def slab_solid_area(yc, r, edges):
-    """Exact disk area [m2] in each slab between consecutive edges: shape (len(edges)-1,)."""
-    below = disk_area_below(yc[None, :], r[None, :], np.asarray(edges)[:, None])   # (edges, disks)
-    return np.diff(below.sum(axis=1))

@@ -28,14 +28,9 @@ try:
 except ImportError as e:      # pragma: no cover - build step missing
     raise ImportError("the pore-fluid helper is not built: run `make build` (%s)" % e) from None
 
-__all__ = ["PoreFluid", "carman_kozeny", "THETA"]
+__all__ = ["PoreFluid", "THETA"]
 
 THETA = {"backward_euler": 1.0, "crank_nicolson": 0.5, "explicit": 0.0}
-
-
-def carman_kozeny(phi, k_c):
-    """Permeability [m2] of paper Eq. 7, k = k_c (1 + 2 phi)^2 / (1 - phi)^2, phi the 2D porosity."""
-    return k_c * (1 + 2 * phi) ** 2 / (1 - phi) ** 2
 
 
 class PoreFluid:

@@ -11,7 +11,8 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-__all__ = ["bilinear_weights", "spread", "interpolate", "theta_step", "control_volumes", "gradient", "couple"]
+__all__ = ["bilinear_weights", "spread", "interpolate", "theta_step", "control_volumes", "gradient", "carman_kozeny",
+           "couple"]
 
 
 def bilinear_weights(x, y, x0, dx, nx, y0, dy, ny):
@@ -117,11 +118,16 @@ def gradient(P, dx, dy):
     return gx, gy
 
 
+def carman_kozeny(phi, k_c):
+    """Permeability [m2] of paper Eq. 7, k = k_c (1 + 2 phi)^2 / (1 - phi)^2, phi the 2D porosity."""
+    return k_c * (1 + 2 * phi) ** 2 / (1 - phi) ** 2
+
+
 def couple(x, y, area, vol_i, P, phi_prev, k_c, beta, eta, dt_f, theta, pb_old, pb_new, dx, nx, y0, dy, ny,
            phi_max, n_drag):
     """One coupling (see engines.pore_fluid): returns (P, phi, fx, fy) like the helper's ``couple``."""
     phi = np.clip(1.0 - spread(x, y, area, 0.0, dx, nx, y0, dy, ny) / control_volumes(nx, ny, dx, dy), 0.0, phi_max)
-    k = k_c * (1 + 2 * phi) ** 2 / (1 - phi) ** 2                 # Eq. 7
+    k = carman_kozeny(phi, k_c)
     if dt_f > 0:
         src = (phi - phi_prev) / ((1.0 - phi) * dt_f)
         P = theta_step(P, phi, k, src, pb_old, pb_new, beta, eta, dt_f, theta, dx, dy)

@@ -56,6 +56,10 @@ def test_static_saturated_layer_obeys_terzaghi(work_dir, tiny_packing):
     assert np.mean(s["reaction_n"][late] + s["P_top"][late]) == pytest.approx(s0, rel=0.02)
     assert np.mean(s["P_top"][late]) == pytest.approx(0.25 * s0, rel=0.1)   # near P0: diffusion + dilatancy
     assert prof["P_grid"].shape[1:] == (attrs["grid_ny"], attrs["grid_nx"])
+    # Carman-Kozeny (Eq. 7) calibrated so that the mean permeability at phi0 is Table 1's k
+    from engines.pore_fluid_ref import carman_kozeny
+    assert carman_kozeny(attrs["phi0_grid"], attrs["k_c"]) == pytest.approx(p.fluid.k_mean)
+    assert attrs["phi0_grid"] == pytest.approx(attrs["phi0"], abs=1e-9)   # grid and layer porosity agree
 
 
 def test_dry_and_wet_agree_in_the_first_cycle(work_dir, tiny_packing):
