@@ -8,6 +8,7 @@ import sys
 import numpy as np
 
 from common import WET_PAIRS, find, index, load, newest_per_frequency, preset_from_argv
+from analysis.dilation import chen_spiers_mu, fit_chen_spiers
 from analysis.study import summarize
 from analysis.timescales import fit_lambda, zeta_p, zeta_v
 
@@ -64,5 +65,33 @@ def main(preset):
                      fmt(1 / zv), fmt(1 / zv / (a["f_sim"] / c["forcing.frequency"])), zp))
 
 
+def chen_spiers(runs, preset):
+    """Eq. 2 against the failure points of every failing sheared run: mu_f = tau / sigma'_n(t_fail), phi_f."""
+    pts = []
+    for path, c in runs:
+        if c["preset"] != preset or c["load.tau_over_sigma0"] == 0:
+            continue
+        a, s, p = load(path)
+        m = summarize(a, s, p)
+        if m["t_fail"] is not None:
+            seff = np.interp(m["t_fail"], s["t"], s["reaction_n"])
+            pts.append((m["phi_f"], c["load.tau_over_sigma0"] * c["load.sigma0"] / seff))
+    if len(pts) < 3:
+        return
+    phi, mu = map(np.array, zip(*pts))
+    mu_sc = load(runs[0][0])[0]["config"]["grains.mu_g"]
+    line = "\nChen-Spiers (Eq. 2) at the failure points of %d runs: phi_f %.4f-%.4f, mu_f %.3f-%.3f, " \
+           "correlation %.2f" % (len(pts), phi.min(), phi.max(), mu.min(), mu.max(), np.corrcoef(phi, mu)[0, 1])
+    try:
+        H, pc = fit_chen_spiers(phi, mu, mu_sc)
+        pred = chen_spiers_mu(phi, mu_sc, H, pc)
+        line += "; fit with mu_sc = %.2f: H = %.3g, phi_c = %.4f, r^2 = %.2f" % (
+            mu_sc, H, pc, 1 - np.sum((mu - pred) ** 2) / np.sum((mu - mu.mean()) ** 2))
+    except RuntimeError:
+        line += "; the fit did not converge"
+    print(line)
+
+
 if __name__ == "__main__":
     main(preset_from_argv(sys.argv[1:]))
+    chen_spiers(index(), preset_from_argv(sys.argv[1:]))
