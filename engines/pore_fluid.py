@@ -55,7 +55,8 @@ class PoreFluid:
         self._cv = c[:, None] * np.ones(self.nx)                              # control area / (dx dy)
         self._idx = np.concatenate([self.gouge, self.walls])
         self._update_geometry()
-        phi = self._porosity()
+        self.P = np.zeros((self.ny, self.nx))
+        phi = self._couple(np.zeros_like(self.P), 0.0, 0.0, 0.0, 0.0)[1]   # dt_f = 0: porosity only
         phi0 = float(np.sum(phi * self.vol) / np.sum(self.vol))
         self.k_c = fl.k_mean * (1 - phi0) ** 2 / (1 + 2 * phi0) ** 2        # so that k(phi0) = k_mean
         self.phi0_grid = phi0
@@ -77,29 +78,27 @@ class PoreFluid:
         self.dy = self._h() / (self.ny - 1)
         self.vol = self._cv * (self.dx * self.dy)                              # node control areas [m2]
 
-    def _porosity(self):
-        """Nodal 2D porosity from the current positions (also kept in self._x, self._y)."""
+    def _read_positions(self):
+        """Grain and wall-grain centres (x wrapped into the cell) in two C++ calls, no per-body loop."""
         xs = np.asarray(utils.coordsAndDisplacements(0)[0])
         ys = np.asarray(utils.coordsAndDisplacements(1)[0])
         self._x, self._y = xs[self._idx] % self.ids.length, ys[self._idx]
-        solid = native.spread(self._x, self._y, self.area, 0.0, self.dx, self.nx, self.ids.y_bottom,
-                              self.dy, self.ny) / self.vol
-        return np.clip(1.0 - solid, 0.0, self.p.fluid.phi_clip_max)
+
+    def _couple(self, phi_prev, k_c, dt_f, pb_old, pb_new):
+        """(P, phi, fx, fy) from the helper at the current positions (steps 2-6 of the module docstring)."""
+        fl = self.p.fluid
+        self._read_positions()
+        return native.couple(self._x, self._y, self.area, self.volume, self.P, phi_prev, k_c, fl.beta, fl.eta,
+                             dt_f, self.theta, pb_old, pb_new, self.dx, self.nx, self.ids.y_bottom, self.dy,
+                             self.ny, fl.phi_clip_max, self.gouge.size)
 
     # ---- one coupling ----------------------------------------------------------------------
     def step(self):
         """One coupling: all of steps 2-6 in one call of the helper, then the permanent forces."""
-        p, fl = self.p, self.p.fluid
         dt_f = O.time - self.t_prev
         self._update_geometry()
-        xs = np.asarray(utils.coordsAndDisplacements(0)[0])
-        ys = np.asarray(utils.coordsAndDisplacements(1)[0])
-        self._x, self._y = xs[self._idx] % self.ids.length, ys[self._idx]
-        pb_new = float(forcing.base_pressure(p, O.time - self.t_start))
-        self.P, phi, self._fx, self._fy = native.couple(
-            self._x, self._y, self.area, self.volume, self.P, self.phi_prev, self.k_c, fl.beta, fl.eta, dt_f,
-            self.theta, self.pb, pb_new, self.dx, self.nx, self.ids.y_bottom, self.dy, self.ny, fl.phi_clip_max,
-            self.gouge.size)
+        pb_new = float(forcing.base_pressure(self.p, O.time - self.t_start))
+        self.P, phi, self._fx, self._fy = self._couple(self.phi_prev, self.k_c, dt_f, self.pb, pb_new)
         self.pb, self.phi_prev, self.t_prev = pb_new, phi, O.time
         self.p_top = float(np.mean(self.P[-1]))
         self._set_forces()
