@@ -14,15 +14,131 @@ back-and-forth of the wall at the forcing frequency, which carries no net slip, 
   per-cycle (max - min)/max > ``MODULATION``;
 - Mode III (continuous sliding not locked to the cycle): above v_th, modulation below ``MODULATION``;
 - non-failure (cyclic creep): |V|/V* never exceeds v_th.
+
+Two onsets of failure under a quasi-static ramp (docs/analysis.md, "first slip and continuous sliding"):
+the *first slip* is the first time the windowed slip rate exceeds v_th; the onset of *continuous
+sliding* is the first time t1 from which it stays above v_th for ``failure.sustain_t0`` (3000 t0, as
+measured on GranFrix in ../shared/DESIGN.md). A layer that slips and arrests before it slides has the
+first well before the second. The same definitions run online in the recorder (:class:`OnsetTracker`)
+and offline on a run's series (:func:`slip_onsets`); tests check they agree.
 """
 import numpy as np
 
-__all__ = ["running_mean", "failure_onset", "cycle_extrema", "classify_mode", "max_velocity", "slip_lag", "wet_dry_delay", "MODES", "MODULATION",
+__all__ = ["windowed_slip_rate", "slip_onsets", "WindowRate", "OnsetTracker", "RestTest", "running_mean", "failure_onset", "cycle_extrema", "classify_mode", "max_velocity", "slip_lag", "wet_dry_delay", "MODES", "MODULATION",
            "ARREST_FRACTION"]
 
 MODES = ("non-failure", "I", "II", "III")
 MODULATION = 0.5        # per-cycle relative modulation separating Mode II (locked) from Mode III
 ARREST_FRACTION = 0.5   # share of post-failure cycles that must arrest for Mode I
+
+
+def windowed_slip_rate(t, x, window):
+    """Net slip rate [m/s] of the top wall over the trailing window [s]: (x(t) - x(t - W)) / W, with x(t - W)
+    linearly interpolated; NaN until a whole window has elapsed. t, x: samples [s], [m]."""
+    t, x = np.asarray(t, float), np.asarray(x, float)
+    if window <= 0:
+        return np.gradient(x, t) if t.size > 1 else np.zeros_like(t)
+    back = np.interp(t - window, t, x)
+    return np.where(t - t[0] >= window - 1e-15 * max(abs(t[-1]), 1.0), (x - back) / window, np.nan)
+
+
+def slip_onsets(t, x, vstar, v_th, window, sustain, t_after=0.0):
+    """(first slip, onset of continuous sliding) [s] or None each, from top-wall positions x [m] at t [s].
+
+    first slip: first sample after t_after with |windowed slip rate|/V* > v_th; continuous sliding: first
+    such sample t1 from which every sample up to t1 + sustain [s] stays above (the series must reach it)."""
+    t = np.asarray(t, float)
+    above = np.abs(windowed_slip_rate(t, x, window)) / vstar > v_th
+    above &= t > t_after
+    idx = np.nonzero(above)[0]
+    first = float(t[idx[0]]) if idx.size else None
+    sliding = None
+    if idx.size:
+        # runs of consecutive True samples: start index and the time the run lasts to
+        starts = idx[np.concatenate([[True], np.diff(idx) > 1])]
+        ends = idx[np.concatenate([np.diff(idx) > 1, [True]])]
+        for s, e in zip(starts, ends):
+            if t[e] - t[s] >= sustain - 1e-12 * max(abs(t[-1]), 1.0):
+                sliding = float(t[s])
+                break
+    return first, sliding
+
+
+class WindowRate:
+    """Online :func:`windowed_slip_rate` of one coordinate: feed (t, x) samples, get the rate [m/s] over the
+    trailing window [s] (None until a whole window has elapsed)."""
+
+    def __init__(self, window):
+        self.window = window
+        self.hist = []              # (t, x) over the last window and one sample before it
+
+    def __call__(self, t, x):
+        self.hist.append((t, x))
+        while len(self.hist) > 2 and self.hist[1][0] <= t - self.window:
+            self.hist.pop(0)
+        if self.window <= 0:
+            if len(self.hist) < 2:
+                return None
+            (t1, x1), (t2, x2) = self.hist[-2], self.hist[-1]
+            return (x2 - x1) / (t2 - t1)
+        (ta, xa), (tb, xb) = self.hist[0], self.hist[1] if len(self.hist) > 1 else self.hist[0]
+        if t - ta < self.window - 1e-15 * max(abs(t), 1.0):
+            return None
+        tw = t - self.window
+        xw = xa + (xb - xa) * (tw - ta) / (tb - ta) if tb > ta else xa
+        return (x - xw) / self.window
+
+
+class OnsetTracker:
+    """Online version of :func:`slip_onsets`, fed one (t, x) sample at a time by the recorder."""
+
+    def __init__(self, vstar, v_th, window, sustain, t_after=0.0):
+        self.vstar, self.v_th, self.sustain, self.t_after = vstar, v_th, sustain, t_after
+        self.rate = WindowRate(window)
+        self.first = None           # first slip [s]
+        self.sliding = None         # onset of continuous sliding [s]
+        self.candidate = None       # start of the current run of samples above v_th
+
+    def state(self):
+        return dict(hist=self.rate.hist, first=self.first, sliding=self.sliding, candidate=self.candidate)
+
+    def restore(self, st):
+        self.rate.hist = [tuple(h) for h in st["hist"]]
+        self.first, self.sliding, self.candidate = st["first"], st["sliding"], st["candidate"]
+
+    def update(self, t, x):
+        """Feed one sample; returns True when this sample is the first slip."""
+        r = self.rate(t, x)
+        above = r is not None and t > self.t_after and abs(r) / self.vstar > self.v_th
+        new_first = False
+        if above:
+            if self.first is None:
+                self.first, new_first = t, True
+            if self.candidate is None:
+                self.candidate = t
+            if self.sliding is None and t - self.candidate >= self.sustain - 1e-12 * max(abs(t), 1.0):
+                self.sliding = self.candidate
+        else:
+            self.candidate = None
+        return new_first
+
+
+class RestTest:
+    """At rest (docs/choices.md, "start from rest"): after t_after, the top wall's net slip rate and its
+    rate of thickness change over the trailing window both below rate [m/s] in absolute value."""
+
+    def __init__(self, rate, window, t_after=0.0):
+        self.limit, self.t_after = rate, t_after
+        self.vx, self.vy = WindowRate(window), WindowRate(window)
+        self.since = None            # first sample at rest [s]
+
+    def update(self, t, x, h):
+        """Feed one sample (t [s], wall x [m], thickness h [m]); True once at rest."""
+        rx, ry = self.vx(t, x), self.vy(t, h)
+        if self.since is None and t > self.t_after and rx is not None and ry is not None and \
+                abs(rx) < self.limit and abs(ry) < self.limit and t - self.t_after >= self.vx.window:
+            self.since = t
+        return self.since is not None
 
 
 def running_mean(t, v, window):

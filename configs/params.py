@@ -19,9 +19,12 @@ CONFIG_DIR = os.path.dirname(os.path.abspath(__file__))
 PRESETS = os.path.join(CONFIG_DIR, "presets.toml")
 BASE = os.path.join(CONFIG_DIR, "base.toml")
 
-FORCING_KINDS = ("none", "cyclic_sigma", "cyclic_pressure", "ramp_sigma", "ramp_pressure")
-WET_KINDS = ("cyclic_pressure", "ramp_pressure")
+from engines.forcing import KINDS as FORCING_KINDS, is_hold, is_periodic, is_ramp, is_wet  # noqa: E402 (pure numpy)
+START_KINDS = ("rest", "ramp")                  # engines/start.py; docs/choices.md "start from rest"
 SCHEMES = ("backward_euler", "crank_nicolson", "explicit")
+PREP_KINDS = ("compaction", "granfrix")         # engines/packing.py PREPARATIONS
+WALL_KINDS = ("uniform", "alternating")         # engines/geometry.py WALL_ROWS
+WALL_MASSES = ("sum", "mean_per_grain")
 PHI_REF = 0.185        # paper Table 1 initial porosity, used only for the explicit-scheme limit estimate
 MAX_DT_OVER_TCRIT = 0.5  # dense 2D packings: ~4 contacts per grain raise the stiffness (docs/contact_law.md)
 MIN_STEPS_PER_PERIOD = 50
@@ -53,6 +56,14 @@ RANGES = {
     "layer.h_over_d": (lambda v: v >= 4, ">= 4"),
     "layer.l_over_h": (_pos, "> 0"),
     "layer.seed": (_nonneg, ">= 0"),
+    "layer.walls": (lambda v: v in WALL_KINDS, "one of %s" % (WALL_KINDS,)),
+    "layer.top_wall_mass": (lambda v: v in WALL_MASSES, "one of %s" % (WALL_MASSES,)),
+    "prep.kind": (lambda v: v in PREP_KINDS, "one of %s" % (PREP_KINDS,)),
+    "prep.fill_porosity": (lambda v: 0.1 <= v < 0.5, "in [0.1, 0.5)"),
+    "prep.box_ratio": (lambda v: v > 1.2, "> 1.2 (room above the draped rows)"),
+    "prep.settle_accel": (_nonneg, ">= 0 d/t0^2"),
+    "prep.settle_t0": (_nonneg, ">= 0"),
+    "prep.load_min_t0": (_nonneg, ">= 0"),
     "load.sigma0": (_pos, "> 0 Pa"),
     "load.tau_over_sigma0": (lambda v: 0 <= v < 1, "in [0, 1)"),
     "prep.ocr": (lambda v: v >= 1, ">= 1"),
@@ -65,7 +76,13 @@ RANGES = {
     "prep.shear_ramp_t0": (_nonneg, ">= 0"),
     "prep.final_relax_t0": (_nonneg, ">= 0"),
     "prep.dt_over_tcrit": (lambda v: 0 < v <= MAX_DT_OVER_TCRIT, "in (0, %g]" % MAX_DT_OVER_TCRIT),
-    "forcing.kind": (lambda v: v in FORCING_KINDS, "one of %s" % (FORCING_KINDS,)),
+    "forcing.kind": (lambda v: v in FORCING_KINDS, "one of %s" % (tuple(FORCING_KINDS),)),
+    "start.kind": (lambda v: v in START_KINDS, "one of %s" % (START_KINDS,)),
+    "start.rest_rate_over_vstar": (_pos, "> 0"),
+    "start.window_t0": (_pos, "> 0"),
+    "start.max_hold_t0": (_pos, "> 0"),
+    "start.replicate": (_nonneg, ">= 0"),
+    "start.perturbation_over_vstar": (_nonneg, ">= 0"),
     "forcing.frequency": (_pos, "> 0 Hz"),
     "forcing.h_ref_over_d": (_pos, "> 0"),
     "forcing.mean_over_sigma0": (lambda v: v >= 0, ">= 0"),
@@ -79,6 +96,7 @@ RANGES = {
     "failure.velocity_over_vstar": (_pos, "> 0"),
     "failure.stop_after_t0": (_nonneg, ">= 0"),
     "failure.window_t0": (_nonneg, ">= 0"),
+    "failure.sustain_t0": (_nonneg, ">= 0 (0: continuous sliding = first slip)"),
     "fluid.beta": (_nonneg, ">= 0 1/Pa (0 = incompressible limit)"),
     "fluid.eta": (_pos, "> 0 Pa s"),
     "fluid.rho_f": (_pos, "> 0"),
@@ -257,8 +275,23 @@ class Params:
     # ---- forcing -----------------------------------------------------------------------------
     @property
     def wet(self):
-        """True when the protocol needs the pore fluid (pressure-driven kinds)."""
-        return self.forcing.kind in WET_KINDS
+        """True when the protocol needs the pore fluid (the base pressure carries the forcing)."""
+        return is_wet(self.forcing.kind)
+
+    @property
+    def periodic(self):
+        """True for cyclic forcings (a period, cycles, a frequency in the run name)."""
+        return is_periodic(self.forcing.kind)
+
+    @property
+    def ramp(self):
+        """True for the quasi-static threshold ramps."""
+        return is_ramp(self.forcing.kind)
+
+    @property
+    def from_rest(self):
+        """True when the run starts from its protocol's state at rest at the mean load (engines/start.py)."""
+        return self.periodic and self.start.kind == "rest"
 
     @property
     def time_scale(self):
@@ -279,8 +312,9 @@ class Params:
 
     @property
     def ramp_time(self):
-        """Initial ramp duration [s]."""
-        return self.forcing.ramp_t0 * self.t0
+        """Time from the run's t = 0 to the forcing clock's zero [s]: forcing.ramp_t0, or 0 for a run that
+        starts from rest (its ramp belongs to the shared start, engines/start.py)."""
+        return 0.0 if self.from_rest else self.forcing.ramp_t0 * self.t0
 
     @property
     def rate_sim(self):
@@ -293,8 +327,11 @@ class Params:
         fc = self.forcing
         if fc.duration > 0:
             return fc.duration
-        if fc.kind.startswith("ramp"):
-            return (1.0 - fc.ramp_stop_over_sigma0) * self.load.sigma0 / self.rate_sim
+        if self.ramp:       # down to ramp_stop, then held long enough to tell continuous sliding
+            return ((1.0 - fc.ramp_stop_over_sigma0) * self.load.sigma0 / self.rate_sim
+                    + (self.failure.sustain_t0 + self.failure.window_t0) * self.t0)
+        if is_hold(fc.kind):
+            return self.start.max_hold_t0 * self.t0
         return fc.cycles * self.period
 
     @property
@@ -321,7 +358,7 @@ class Params:
         """Time-series sampling interval [s]."""
         o = self.output
         dt = o.min_sample_t0 * self.t0            # ramps: as often as allowed, within max_samples
-        if self.forcing.kind.startswith("cyclic"):
+        if self.periodic:
             dt = max(self.period / o.samples_per_period, dt)
         return max(dt, (self.ramp_time + self.duration) / o.max_samples)
 
@@ -338,7 +375,7 @@ def _validate(flat):
 def _validate_physics(p):
     fc = p.forcing
     thr = fc.failure_threshold_over_sigma0
-    if fc.kind == "cyclic_sigma":
+    if p.periodic and not p.wet:
         low = fc.mean_over_sigma0 - fc.amplitude_over_sigma0
         if low <= 0:
             raise ConfigError("forcing.amplitude_over_sigma0 = %g: sigma_n would reach %g sigma0 <= 0"
@@ -346,8 +383,11 @@ def _validate_physics(p):
         if thr and low <= thr:
             raise ConfigError("forcing.amplitude_over_sigma0 = %g crosses the failure threshold: trough "
                               "sigma_n = %g sigma0 <= threshold %g sigma0" % (fc.amplitude_over_sigma0, low, thr))
-    if fc.kind == "cyclic_pressure":
+    if p.periodic and p.wet:
         low = 1.0 - fc.mean_over_sigma0 - fc.amplitude_over_sigma0
+        if fc.amplitude_over_sigma0 > fc.mean_over_sigma0:
+            raise ConfigError("forcing.amplitude_over_sigma0 = %g > forcing.mean_over_sigma0 = %g: the base "
+                              "pressure P0 - Delta P would be negative" % (fc.amplitude_over_sigma0, fc.mean_over_sigma0))
         if low <= 0:
             raise ConfigError("forcing.amplitude_over_sigma0 = %g: peak P would exceed sigma0"
                               % fc.amplitude_over_sigma0)
@@ -355,9 +395,9 @@ def _validate_physics(p):
             raise ConfigError("forcing.amplitude_over_sigma0 = %g crosses the failure threshold: peak P "
                               "leaves sigma'_n = %g sigma0 <= threshold %g sigma0"
                               % (fc.amplitude_over_sigma0, low, thr))
-    if fc.kind.startswith("ramp") and fc.rate_over_sigma0 <= 0:
+    if p.ramp and fc.rate_over_sigma0 <= 0:
         raise ConfigError("forcing.rate_over_sigma0 must be > 0 for %s" % fc.kind)
-    if fc.kind.startswith("cyclic"):
+    if p.periodic:
         steps = p.period / p.dt
         if steps < MIN_STEPS_PER_PERIOD:
             raise ConfigError("forcing.frequency = %g Hz: simulated period %.3g s is only %.1f DEM steps "

@@ -1,21 +1,80 @@
-"""Imposed loads as functions of run time t [s] (t = 0 when the run starts from the prepared packing).
+"""Imposed loads as functions of run time t [s] (t = 0 when the run starts from its initial state).
 
-Pure numpy. Every protocol is written as a target effective normal stress sigma'_n(t) [Pa], then split
-into what the top wall carries (sigma_n) and what the base of the fluid carries (P):
+Pure numpy, no YADE (configs.params imports the vocabulary). Every protocol is a target effective
+normal stress sigma'_n(t) [Pa], split into what carries it:
 
-- dry kinds (cyclic_sigma, ramp_sigma, none): sigma_n = sigma'_n, no fluid;
-- wet kinds (cyclic_pressure, ramp_pressure): sigma_n = sigma0, P_base = sigma0 - sigma'_n.
+- carrier "wall": the top wall is pushed with sigma_n = sigma'_n, no fluid (dry);
+- carrier "base": sigma_n = sigma0 on the wall and P_base = sigma0 - sigma'_n at the base (wet).
 
-A linear ramp of ``forcing.ramp_t0`` brings the load from the prepared state (sigma_n = sigma0, P = 0)
-to the forcing's value at the forcing clock's zero, so the cycle starts without a shock.
+Forcing kinds (``forcing.kind``) are declared once in :data:`KINDS` as (carrier, waveform); everything
+else reads the derived flags :func:`is_periodic`, :func:`is_wet`, :func:`is_ramp`, :func:`is_hold`.
+An unknown kind is refused by the config validation. Waveforms, tau = forcing clock, s0 = sigma0,
+m = forcing.mean_over_sigma0, a = forcing.amplitude_over_sigma0:
 
-Protocol 1 (Eq. 9):  sigma_n = sigma_m + Delta sin(w tau),   tau = t - t_ramp.
-Protocol 2 (Eq. 10): P = P0 + Delta P cos(w tau).
-Ramps: sigma'_n decreases at rate_sim from sigma0 down to ramp_stop*sigma0 and then stays there.
+- "sine"   (Protocol 1, Eq. 9):   sigma_n = s0 (m + a sin(w tau + phase))
+- "cosine" (Protocol 2, Eq. 10):  P = s0 (m + a cos(w tau + phase))
+- "square" (sigma_n):             sigma_n = s0 (m + a sgn(sin(w tau + phase)))
+- "ramp":  sigma'_n falls at rate_sim from s0 to ramp_stop*s0, then stays (quasi-static thresholds)
+- "hold":  the mean load of a cyclic protocol, held (the start from rest, engines/start.py)
+- "none":  sigma'_n = s0
+
+Entry into the cycle (docs/choices.md, "start from rest"): with ``start.kind = "rest"`` a cyclic run
+begins from the state held at rest at its mean load, with phase 0 for the sine (sigma_n at its mean,
+rising) and pi/2 for the cosine (P at P0, falling): both enter at the mean effective stress, moving to
+the safe side first, with no jump and no hold at the critical load, and dry and wet runs are aligned in
+sigma'_n(tau). With ``start.kind = "ramp"`` (the first sweeps) a linear ramp of ``forcing.ramp_t0``
+brings the load from the prepared state to the forcing's value at tau = 0 (phase 0: the cosine starts
+at its peak pressure), and the forcing clock starts after it.
 """
+from collections import namedtuple
+
 import numpy as np
 
-__all__ = ["effective_stress", "top_normal_stress", "base_pressure", "force_table", "forcing_clock"]
+__all__ = ["Kind", "KINDS", "is_periodic", "is_wet", "is_ramp", "is_hold", "entry_phase", "effective_stress",
+           "top_normal_stress", "base_pressure", "force_table", "forcing_clock", "hold_kind"]
+
+Kind = namedtuple("Kind", "carrier waveform")
+KINDS = {
+    "none": Kind("wall", "none"),
+    "cyclic_sigma": Kind("wall", "sine"),
+    "square_sigma": Kind("wall", "square"),
+    "cyclic_pressure": Kind("base", "cosine"),
+    "ramp_sigma": Kind("wall", "ramp"),
+    "ramp_pressure": Kind("base", "ramp"),
+    "hold_sigma": Kind("wall", "hold"),
+    "hold_pressure": Kind("base", "hold"),
+}
+PERIODIC = ("sine", "cosine", "square")
+JUMPS = ("square",)          # waveforms with discontinuities: the force table gets knots at the jumps
+
+
+def is_periodic(kind):
+    return KINDS[kind].waveform in PERIODIC
+
+
+def is_wet(kind):
+    return KINDS[kind].carrier == "base"
+
+
+def is_ramp(kind):
+    return KINDS[kind].waveform == "ramp"
+
+
+def is_hold(kind):
+    return KINDS[kind].waveform == "hold"
+
+
+def hold_kind(kind):
+    """The hold kind with the same carrier as kind (the start from rest of a cyclic protocol)."""
+    return "hold_pressure" if is_wet(kind) else "hold_sigma"
+
+
+def entry_phase(p):
+    """Phase [rad] of the waveform at the forcing clock's zero (module docstring)."""
+    wave = KINDS[p.forcing.kind].waveform
+    if p.start.kind == "rest" and wave == "cosine":
+        return 0.5 * np.pi
+    return 0.0
 
 
 def forcing_clock(p, t):
@@ -23,15 +82,32 @@ def forcing_clock(p, t):
     return np.asarray(t, dtype=float) - p.ramp_time
 
 
+def _wall_level(p, x):
+    """sigma'_n [Pa] when the wall carries x*sigma0."""
+    return p.load.sigma0 * x
+
+
+def _base_level(p, x):
+    """sigma'_n [Pa] when the base carries a pressure x*sigma0."""
+    return p.load.sigma0 * (1.0 - x)
+
+
 def _forcing_value(p, tau):
     """Forcing-phase sigma'_n [Pa] at forcing clock tau >= 0."""
     fc, s0 = p.forcing, p.load.sigma0
-    w = 2 * np.pi * p.f_sim
-    if fc.kind == "cyclic_sigma":
-        return s0 * (fc.mean_over_sigma0 + fc.amplitude_over_sigma0 * np.sin(w * tau))
-    if fc.kind == "cyclic_pressure":
-        return s0 * (1.0 - fc.mean_over_sigma0 - fc.amplitude_over_sigma0 * np.cos(w * tau))
-    if fc.kind in ("ramp_sigma", "ramp_pressure"):
+    kind = KINDS[fc.kind]
+    level = _base_level if kind.carrier == "base" else _wall_level
+    arg = 2 * np.pi * p.f_sim * tau + entry_phase(p)
+    m, a = fc.mean_over_sigma0, fc.amplitude_over_sigma0
+    if kind.waveform == "sine":
+        return level(p, m + a * np.sin(arg))
+    if kind.waveform == "cosine":
+        return level(p, m + a * np.cos(arg))
+    if kind.waveform == "square":
+        return level(p, m + a * np.where(np.sin(arg) >= 0, 1.0, -1.0))
+    if kind.waveform == "hold":
+        return level(p, m + 0 * tau)
+    if kind.waveform == "ramp":
         return np.maximum(s0 - p.rate_sim * tau, fc.ramp_stop_over_sigma0 * s0)
     return np.full_like(tau, s0)
 
@@ -66,17 +142,27 @@ def base_pressure(p, t):
 def force_table(p):
     """(times [s], sigma_n [Pa]) for YADE's InterpolatingDirectedForceEngine over the whole run.
 
-    Cyclic kinds: numerics.force_table_per_period points per period; ramps: their corner points."""
+    Periodic kinds: numerics.force_table_per_period points per period, plus a knot on each side of every
+    jump of a discontinuous waveform; ramps and holds: their corner points."""
     end = p.ramp_time + p.duration
     knots = [0.0, p.ramp_time] if p.ramp_time > 0 else [0.0]
-    if p.forcing.kind.startswith("cyclic"):
+    wave = KINDS[p.forcing.kind].waveform
+    extra = np.array([])
+    if wave in PERIODIC:
         n = int(np.ceil(p.duration / p.period * p.numerics.force_table_per_period)) + 2
         tail = p.ramp_time + np.arange(n) * (p.period / p.numerics.force_table_per_period)
-    elif p.forcing.kind.startswith("ramp"):
+        if wave in JUMPS:           # sgn(sin) jumps where the phase crosses k pi: a knot just before each
+            k0 = entry_phase(p) / np.pi
+            jumps = p.ramp_time + (np.arange(np.ceil(k0), k0 + 2 * p.duration / p.period + 2) - k0) * 0.5 * p.period
+            eps = 1e-9 * p.period
+            extra = np.concatenate([jumps - eps, jumps + eps])
+            tail = tail[np.min(np.abs(tail[:, None] - jumps[None, :]), axis=1) > 2 * eps]
+    elif wave == "ramp":
         t_stop = (1.0 - p.forcing.ramp_stop_over_sigma0) * p.load.sigma0 / p.rate_sim
         tail = p.ramp_time + np.array([0.0, t_stop])
     else:
         tail = np.array([])
     # one knot past the last sample, so the engine never extrapolates
-    t = np.unique(np.concatenate([knots, tail, [end + p.sample_dt + p.dt]]))
+    t = np.unique(np.concatenate([knots, tail, extra, [end + p.sample_dt + p.dt]]))
+    t = t[t >= 0]
     return t, top_normal_stress(p, t)

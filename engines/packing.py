@@ -1,18 +1,17 @@
-"""Prepare, save and reload the dense, over-consolidated, pre-sheared packing every protocol starts from.
+"""Prepare, save and reload the dense, pre-sheared packing every protocol starts from.
 
-Preparation (:func:`prepare`), all with Newton numerical damping ``prep.damping`` except the last stage:
+Two preparations (``prep.kind``, docs/preparation.md), each ending in static equilibrium under sigma0:
 
-1. compaction: grain friction prep.mu_compaction (0: frictionless), top wall driven down at ``prep.compaction_speed_over_vstar`` V*
-   until its reaction reaches ocr*sigma0 (frictionless and over-loaded: as dense as it gets);
-2. over-consolidation: the wall switches to force control at ocr*sigma0 and the layer is brought to
-   static equilibrium (YADE's unbalanced force < ``prep.unbalanced_tol``, wall at rest);
-3. friction mu_g is switched on and the load lowered to sigma0, equilibrium again;
-4. the wall is freed in x and tau is raised linearly to tau_over_sigma0*sigma0, equilibrium again;
-5. ``prep.final_relax_t0`` of undamped relaxation (the runs use no numerical damping), then saved.
+- "compaction" (this project's first): grain friction prep.mu_compaction, the top wall driven down at
+  ``prep.compaction_speed_over_vstar`` V* until its reaction reaches ocr*sigma0; force control at
+  ocr*sigma0 to static equilibrium (gouge unbalanced force < ``prep.unbalanced_tol``, wall at rest);
+  friction mu_g on and the load lowered to sigma0, equilibrium again; Newton damping ``prep.damping``.
+- "granfrix" (a port of the authors' code): draped rows settled under a body force with friction mu_g
+  and the top wall fixed, then the wall set on the highest grain and sigma0 applied at once, to
+  equilibrium; no damping, no over-consolidation.
 
-The packing is saved once per (grains, layer, load, prep) configuration as ``<stem>.yade.gz`` (YADE's
-O.save, which keeps contact history) with a ``<stem>.json`` of metadata (ids, phi0, h0, ...), written
-atomically, so dry and wet runs start from the same grains.
+Then for both: the wall is freed in x and tau raised linearly to tau_over_sigma0*sigma0, equilibrium
+again, and ``prep.final_relax_t0`` of undamped relaxation (the runs use no numerical damping).
 """
 import fcntl
 import hashlib
@@ -41,7 +40,7 @@ def packing_key(p):
 
 def packing_paths(p, root):
     """(scene file, metadata file) of the packing for p, under root/output.packing_dir."""
-    stem = "%s_h%g_seed%d_%s" % (p.preset, p.layer.h_over_d, p.layer.seed, packing_key(p))
+    stem = "%s_h%g_%s_seed%d_%s" % (p.preset, p.layer.h_over_d, p.prep.kind, p.layer.seed, packing_key(p))
     folder = os.path.join(root, p.output.packing_dir)
     return os.path.join(folder, stem + ".yade.gz"), os.path.join(folder, stem + ".json")
 
@@ -87,36 +86,71 @@ def _run_until(p, ids, done, budget, log, stage):
                        "raise prep.max_steps or prep.damping" % (stage, budget, gouge_unbalanced(ids)))
 
 
-def prepare(p, log=print):
-    """Build and equilibrate the packing for p in the current YADE scene; return its metadata dict."""
-    t_wall = time.time()
-    lay = geometry.layout(p)
-    ids = scene.create_bodies(p, lay, friction=False)
-    scene.set_friction(p.prep.mu_compaction)
-    s0, area = p.load.sigma0, ids.wall_area
+def _compaction(p, ids, normal, log):
+    """Stages 1-3 of prep.kind = "compaction": close the loose lattice at controlled wall speed with
+    friction prep.mu_compaction, over-consolidate at ocr*sigma0, friction mu_g on, unload to sigma0."""
+    s0, area, budget = p.load.sigma0, ids.wall_area, p.prep.max_steps
     top = O.bodies[ids.top_clump]
-    budget = p.prep.max_steps
-    normal = w.ForceEngine(ids=[ids.top_clump], force=(0, 0, 0), label="normal_load")
-    scene.install_engines(p, ids, damping=p.prep.damping, loads=[normal])
-    O.dt = p.prep.dt_over_tcrit * p.t_crit
-    log("preparing %d gouge grains, L = %.3g m, target sigma0 = %.3g Pa (ocr %.2f)"
-        % (len(ids.gouge), ids.length, s0, p.prep.ocr))
-
-    # 1. kinematic compaction
+    scene.set_friction(p.prep.mu_compaction)
     top.state.blockedDOFs = "xyzXYZ"
     top.state.vel = (0, -p.prep.compaction_speed_over_vstar * p.vstar, 0)
     target = p.prep.ocr * s0 * area
     _run_until(p, ids, lambda: top_reaction(ids)[1] >= target, budget, log, "compaction")
-    # 2. force control at ocr*sigma0, frictionless
     top.state.vel = (0, 0, 0)
     top.state.blockedDOFs = "xzXYZ"
     normal.force = (0, -target, 0)
     _run_until(p, ids, lambda: _at_rest(p, ids), budget, log, "over-consolidate")
-    # 3. friction on, unload to sigma0
     scene.set_friction(p.grains.mu_g)
     normal.force = (0, -s0 * area, 0)
     _run_until(p, ids, lambda: _at_rest(p, ids), budget, log, "unload")
-    # 4. shear stress; the wall is freed in x even when tau = 0 (the runs need it free)
+
+
+def _granfrix(p, ids, normal, log):
+    """Stages 1-2 of prep.kind = "granfrix" (GranFrix GranLayer.f90 with examples/init/gran.init):
+    settle the draped rows for prep.settle_t0 under a body force of prep.settle_accel d/t0^2, full
+    friction mu_g, top wall fixed; then gravity off, the top wall set down on the highest grain (its
+    largest grain touching it, GranFrix set_phi) and sigma0 applied at once, held at least
+    prep.load_min_t0 and until at rest."""
+    top = O.bodies[ids.top_clump]
+    newton = O.engines[-1]
+    scene.set_friction(p.grains.mu_g)
+    top.state.blockedDOFs = "xyzXYZ"
+    newton.gravity = (0, -p.prep.settle_accel * p.d / p.t0 ** 2, 0)
+    O.run(max(int(p.prep.settle_t0 * p.t0 / O.dt), 1), True)
+    log("  %-16s done after %7d steps, unbalanced %.2e" % ("settle", O.iter, gouge_unbalanced(ids)))
+    newton.gravity = (0, 0, 0)
+    highest = max(O.bodies[i].state.pos[1] + O.bodies[i].shape.radius for i in ids.gouge)
+    w_max = max(O.bodies[i].shape.radius for i in ids.top_members)
+    pos = top.state.pos
+    top.state.pos = (pos[0], highest + w_max, pos[2])
+    top.state.vel = (0, 0, 0)
+    top.state.blockedDOFs = "xzXYZ"
+    normal.force = (0, -p.load.sigma0 * ids.wall_area, 0)
+    O.run(max(int(p.prep.load_min_t0 * p.t0 / O.dt), 1), True)
+    _run_until(p, ids, lambda: _at_rest(p, ids), p.prep.max_steps, log, "sigma0 at once")
+
+
+PREPARATIONS = {"compaction": _compaction, "granfrix": _granfrix}   # prep.kind -> stages up to sigma0
+
+
+def prepare(p, log=print):
+    """Build and equilibrate the packing for p in the current YADE scene; return its metadata dict.
+
+    Stages up to static equilibrium under sigma0 by prep.kind (:data:`PREPARATIONS`), then for every
+    kind: the wall freed in x and tau ramped over prep.shear_ramp_t0, equilibrium, and
+    prep.final_relax_t0 of undamped relaxation."""
+    t_wall = time.time()
+    lay = geometry.layout(p)
+    ids = scene.create_bodies(p, lay, friction=False)
+    s0, area = p.load.sigma0, ids.wall_area
+    top = O.bodies[ids.top_clump]
+    normal = w.ForceEngine(ids=[ids.top_clump], force=(0, 0, 0), label="normal_load")
+    scene.install_engines(p, ids, damping=p.prep.damping, loads=[normal])
+    O.dt = p.prep.dt_over_tcrit * p.t_crit
+    log("preparing %d gouge grains (%s, %s walls), L = %.3g m, target sigma0 = %.3g Pa"
+        % (len(ids.gouge), p.prep.kind, p.layer.walls, ids.length, s0))
+    PREPARATIONS[p.prep.kind](p, ids, normal, log)
+    # shear stress; the wall is freed in x even when tau = 0 (the runs need it free)
     tau = p.load.tau_over_sigma0 * s0
     top.state.blockedDOFs = "zXYZ"
     if tau > 0:
@@ -124,10 +158,10 @@ def prepare(p, log=print):
         for k in range(1, 21):
             normal.force = (tau * area * k / 20.0, -s0 * area, 0)
             O.run(max(n_ramp // 20, 1), True)
-        _run_until(p, ids, lambda: _at_rest(p, ids), budget, log, "shear")
+        _run_until(p, ids, lambda: _at_rest(p, ids), p.prep.max_steps, log, "shear")
     else:
-        _run_until(p, ids, lambda: _at_rest(p, ids), budget, log, "free in x")
-    # 5. undamped relaxation
+        _run_until(p, ids, lambda: _at_rest(p, ids), p.prep.max_steps, log, "free in x")
+    # undamped relaxation
     O.engines[-1].damping = 0.0
     O.run(max(int(p.prep.final_relax_t0 * p.t0 / O.dt), 1), True)
     h0, phi0 = layer_state(ids)
@@ -136,7 +170,8 @@ def prepare(p, log=print):
                 unbalanced=gouge_unbalanced(ids), reaction_sigma_over_sigma0=fy / area / s0,
                 reaction_tau_over_sigma0=-fx / area / s0, steps=O.iter, sim_time=O.time,
                 wall_seconds=time.time() - t_wall, key=packing_key(p), preset=p.preset, yade=VERSION,
-                n_contacts=O.interactions.countReal(), config=p.flat)
+                n_contacts=O.interactions.countReal(), config=p.flat, prep_kind=p.prep.kind,
+                walls=p.layer.walls)
     log("  phi0 = %.4f, h0/d = %.2f, unbalanced %.2e, wall reaction sigma/sigma0 = %.4f, tau/sigma0 = %.4f"
         % (phi0, h0 / p.d, meta["unbalanced"], meta["reaction_sigma_over_sigma0"], meta["reaction_tau_over_sigma0"]))
     return meta

@@ -21,6 +21,7 @@ import time
 
 import numpy as np
 
+from analysis.failure import OnsetTracker, RestTest
 from engines import forcing, geometry
 from engines.packing import layer_state, top_reaction
 from engines.yade_env import O, utils
@@ -49,7 +50,6 @@ class Recorder:
         self.checkpoint = checkpoint        # called with the sample count after each sample (may arm one)
         self.end = p.ramp_time + p.duration
         self.n = 0
-        self.t_fail = None
         self.done = False
         self._wall0 = time.time()
         self._iter0 = O.iter
@@ -59,8 +59,11 @@ class Recorder:
         h0, _ = layer_state(ids)            # slab count fixed at the start; slabs stretch with the layer
         self.n_slabs = max(int(round(h0 / (p.output.profile_bins_over_d * p.d))), 1)
         w = p.failure.window_t0 * p.t0
-        self.window = min(w, p.period) if p.forcing.kind.startswith("cyclic") else w
-        self._hist = []                     # (t, x_top) over the last window
+        self.window = min(w, p.period) if p.periodic else w
+        self.onsets = OnsetTracker(p.vstar, p.failure.velocity_over_vstar, self.window,
+                                   p.failure.sustain_t0 * p.t0, t_after=p.ramp_time)
+        self.hold = forcing.is_hold(p.forcing.kind)      # a start from rest: stop once at rest
+        self.rest = RestTest(p.start.rest_rate_over_vstar * p.vstar, p.start.window_t0 * p.t0, p.ramp_time)
         self.rho_s = p.grains.rho_s
         self.shear = eng.get("shear_load")
 
@@ -86,19 +89,27 @@ class Recorder:
         self.n += 1
         self._check_failure(t, top.pos[0])
         self._progress(t)
-        if t >= self.end or self._stop_after_failure(t):
+        if self.hold and self.rest.update(t, top.pos[0], h):
+            self.finish(at_rest_t0=(t - p.ramp_time) / p.t0)
+        elif t >= self.end:
+            self.finish("failed" if self.hold else "complete")   # a hold that never came to rest failed
+        elif self._stop_after_failure(t):
             self.finish()
         elif self.checkpoint is not None:
             self.checkpoint(self.n)
 
     def state(self):
         """What a checkpoint must keep to resume sampling as if never interrupted."""
-        return dict(n=self.n, t_fail=self.t_fail, n_slabs=self.n_slabs, steps=O.iter - self._iter0,
-                    wall=time.time() - self._wall0, hist=self._hist)
+        return dict(n=self.n, n_slabs=self.n_slabs, steps=O.iter - self._iter0,
+                    wall=time.time() - self._wall0, onsets=self.onsets.state(),
+                    rest=[self.rest.vx.hist, self.rest.vy.hist, self.rest.since])
 
     def restore(self, st):
-        self.n, self.t_fail, self.n_slabs = st["n"], st["t_fail"], st["n_slabs"]
-        self._hist = [tuple(h) for h in st["hist"]]
+        self.n, self.n_slabs = st["n"], st["n_slabs"]
+        self.onsets.restore(st["onsets"])
+        if "rest" in st:
+            self.rest.vx.hist, self.rest.vy.hist = [tuple(h) for h in st["rest"][0]], [tuple(h) for h in st["rest"][1]]
+            self.rest.since = st["rest"][2]
         self._iter0 = O.iter - st["steps"]
         self._wall0 = time.time() - st["wall"]
 
@@ -145,22 +156,25 @@ class Recorder:
         frac = np.where(hi - lo > 0, inside / span, 0.0)
         return (frac @ fl) / volume
 
+    @property
+    def t_fail(self):
+        """First slip [s] (analysis.failure.slip_onsets), None before."""
+        return self.onsets.first
+
     def _check_failure(self, t, x):
-        """Failure when the net slip over the window W, divided by W, exceeds v_th V* (analysis.failure)."""
-        if self.t_fail is not None:
-            return
-        self._hist.append((t, x))
-        while len(self._hist) > 2 and self._hist[1][0] <= t - self.window:
-            self._hist.pop(0)
-        t_old, x_old = self._hist[0]
-        if t > self.p.ramp_time and t - t_old >= self.window - 1e-15 and \
-                abs(x - x_old) / (t - t_old) / self.p.vstar > self.p.failure.velocity_over_vstar:
-            self.t_fail = t
-            self.log("failure: net slip rate / V* > %g at t = %.4g s" % (self.p.failure.velocity_over_vstar, t))
+        """Feed the onset tracker (first slip, continuous sliding: analysis.failure)."""
+        was_sliding = self.onsets.sliding
+        if self.onsets.update(t, x):
+            self.log("first slip: net slip rate / V* > %g at t = %.4g s" % (self.p.failure.velocity_over_vstar, t))
+        if was_sliding is None and self.onsets.sliding is not None:
+            self.log("continuous sliding since t = %.4g s (above for %g t0)" % (self.onsets.sliding, self.p.failure.sustain_t0))
 
     def _stop_after_failure(self, t):
+        """Ramps stop failure.stop_after_t0 after the onset of continuous sliding (after the first slip
+        when failure.sustain_t0 = 0); 0 = never stop early."""
         stop = self.p.failure.stop_after_t0
-        return stop > 0 and self.t_fail is not None and t - self.t_fail > stop * self.p.t0
+        onset = self.onsets.sliding if self.p.failure.sustain_t0 > 0 else self.onsets.first
+        return stop > 0 and onset is not None and t - onset > stop * self.p.t0
 
     def _progress(self, t):
         now = time.time()
@@ -170,27 +184,34 @@ class Recorder:
         el = now - self._wall0
         rate = (O.iter - self._iter0) / max(el, 1e-9)
         eta = (self.end - t) / max(t, 1e-30) * el
-        cyc = max(t - self.p.ramp_time, 0.0) / self.p.period if self.p.forcing.kind.startswith("cyclic") else 0.0
+        cyc = max(t - self.p.ramp_time, 0.0) / self.p.period if self.p.periodic else 0.0
         self.log("t = %.4g / %.4g s (%.1f%%), cycles %.2f, %.0f steps/s, ETA %.0f s"
                  % (t, self.end, 100 * t / self.end, cyc, rate, eta))
         sys.stdout.flush()
 
-    def finish(self, status="complete"):
+    def finish(self, status="complete", **more):
         if self.done:
             return
         self.done = True
         el = time.time() - self._wall0
         steps = O.iter - self._iter0
         extra = {}
-        if self.t_fail is not None:
-            # quasi-static threshold: effective normal stress at failure and the layer's static friction
-            s_fail = float(forcing.effective_stress(self.p, self.t_fail))
-            extra = dict(failure_sigma_eff_over_sigma0=s_fail / self.p.load.sigma0,
-                         static_friction=self.p.load.tau_over_sigma0 * self.p.load.sigma0 / s_fail)
-            self.log("failure at sigma'_n/sigma0 = %.4f, static friction tau/sigma'_n = %.4f"
-                     % (extra["failure_sigma_eff_over_sigma0"], extra["static_friction"]))
+        for name, onset in (("failure", self.onsets.first), ("sliding", self.onsets.sliding)):
+            if onset is None:
+                continue
+            # quasi-static threshold: effective normal stress at the onset and the layer's static friction
+            s_fail = float(forcing.effective_stress(self.p, onset))
+            extra["%s_sigma_eff_over_sigma0" % name] = s_fail / self.p.load.sigma0
+            extra["%s_friction" % name] = self.p.load.tau_over_sigma0 * self.p.load.sigma0 / s_fail
+            self.log("%s at sigma'_n/sigma0 = %.4f, tau/sigma'_n = %.4f"
+                     % ("first slip" if name == "failure" else "continuous sliding",
+                        extra["%s_sigma_eff_over_sigma0" % name], extra["%s_friction" % name]))
+        if "failure_friction" in extra:
+            extra["static_friction"] = extra["failure_friction"]
+        extra.update(more)
         self.rf.finish(status, steps=steps, wall_seconds=el, seconds_per_step=el / max(steps, 1),
-                       t_fail=self.t_fail if self.t_fail is not None else np.nan, **extra)
+                       t_fail=self.t_fail if self.t_fail is not None else np.nan,
+                       t_sliding=self.onsets.sliding if self.onsets.sliding is not None else np.nan, **extra)
         self.log("run file %s: %d samples, %d steps in %.1f s (%.3g ms/step), status %s"
                  % (self.rf.path, self.n, steps, el, 1e3 * el / max(steps, 1), status))
         # pause last: O.wait() in the driver returns as soon as the loop stops, and the file must be whole

@@ -1,8 +1,10 @@
-"""Assemble and run one protocol scene: packing -> engines the scene needs -> recorder -> run file.
+"""Assemble and run one protocol scene: initial state -> engines the scene needs -> recorder -> run file.
 
-An existing run file is never overwritten without ``output.overwrite=true``: a complete one raises
-:class:`RunComplete` (drivers skip it, so a rerun sweep only runs what is missing), an unfinished one
-with a checkpoint is resumed (engines/checkpoint.py), an unfinished one without is refused.
+A run holds its run file's lock (catalog/status.py) from start to end: a second process on the same run
+is refused at once, naming the holder. An existing run file is never overwritten without
+``output.overwrite=true``: a complete one raises :class:`RunComplete` (drivers skip it, so a rerun
+sweep only runs what is missing); an unfinished one nobody holds is a dead run, resumed from its
+checkpoint (engines/checkpoint.py) or started again when it has none.
 
 ``build_run`` leaves a ready scene in ``O`` (used as is by an interactive ``yade`` session) and returns
 the session objects; ``run`` also steps it to the end. The engines are, in order: YADE's stock loop, the
@@ -13,58 +15,32 @@ import builtins
 import os
 import types
 
-import h5py
 import numpy as np
 
-from engines import checkpoint, packing, scene
+from catalog import naming
+from catalog.naming import run_name
+from catalog.status import RunLock, RunLocked, run_status
+from engines import checkpoint, forcing, packing, scene, start
 from engines.recorder import Recorder
 from engines.runfile import RunFile, git_commit
 from engines.yade_env import O, VERSION, wrapper as w
 
-__all__ = ["REPO", "RunComplete", "run_name", "run_path", "run_status", "build_run", "run"]
+__all__ = ["REPO", "RunComplete", "RunLocked", "run_name", "run_path", "run_status", "build_run", "run", "run_session"]
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-
-def run_name(p):
-    """Run-file stem built from the protocol, preset, frequency, seed and tau (unless output.name is set)."""
-    if p.output.name:
-        return p.output.name
-    fc = p.forcing
-    parts = [fc.kind, p.preset]
-    if fc.kind.startswith("cyclic"):
-        parts.append("f%g" % fc.frequency)
-        parts.append("m%g_a%g" % (fc.mean_over_sigma0, fc.amplitude_over_sigma0))
-    elif fc.kind.startswith("ramp"):
-        parts.append("rate%g" % fc.rate_over_sigma0)
-    if p.load.tau_over_sigma0 == 0:
-        parts.append("tau0")
-    parts.append("s%d" % p.layer.seed)
-    return "_".join(parts)
-
-
-def run_path(p, root=REPO):
-    out = p.output.dir if os.path.isabs(p.output.dir) else os.path.join(root, p.output.dir)
-    return os.path.join(out, run_name(p) + ".h5")
 
 
 class RunComplete(FileExistsError):
     """The run file exists and is complete."""
 
 
-def run_status(path):
-    """'complete', 'running' (unfinished: killed or still going), 'failed', or 'missing'."""
-    if not os.path.exists(path):
-        return "missing"
-    try:
-        with h5py.File(path, "r") as f:
-            return str(f.attrs.get("status", "running"))
-    except OSError:
-        return "unreadable"
+def run_path(p, root=REPO):
+    return naming.run_path(p, root)
 
 
-def _check_existing(p, path):
-    """None for a fresh start, or (folder, state) of the checkpoint to resume from."""
+def _check_existing(p, path, log):
+    """None for a fresh start, or (folder, state) of the checkpoint to resume from (the caller holds the
+    run's lock, so an unfinished file is a dead run: resumed from its checkpoint, or started again)."""
     if not os.path.exists(path):
         return None
     if p.output.overwrite:
@@ -75,8 +51,9 @@ def _check_existing(p, path):
         raise RunComplete("run file %s is complete; pass output.overwrite=true to run it again" % path)
     resume = checkpoint.latest(path)
     if resume is None:
-        raise FileExistsError("run file %s exists (status %s) and has no checkpoint; pass "
-                              "output.overwrite=true to start it again" % (path, status))
+        log("run file %s is unfinished (%s) with no checkpoint: starting it again" % (path, status))
+        checkpoint.remove_all(path)
+        os.remove(path)
     return resume
 
 
@@ -87,17 +64,36 @@ def _set_threads(n):
 
 
 def build_run(p, root=REPO, log=print, path=None):
-    """Load (or prepare) the packing of p and install the protocol's engines; returns a namespace."""
+    """Load the run's initial state and install the protocol's engines; returns the session namespace.
+
+    Steps: lock the run file (refused if another process holds it); resume from its checkpoint, or
+    load the packing (preparing it if missing) and, for cyclic runs starting from rest, the shared start
+    state (engines/start.py, made if missing) and the replicate's perturbation; then the pore fluid (wet),
+    the recorder's sampling, the checkpoint engine, the wall loads; then the run file with its provenance."""
+    # 1. the run file and its lock
     path = path or run_path(p, root)
-    resume = _check_existing(p, path)
+    lock = RunLock(path).acquire()
+    try:
+        return _build(p, root, log, path, lock)
+    except BaseException:
+        lock.release()
+        raise
+
+
+def _build(p, root, log, path, lock):
+    # 2. the initial state: checkpoint, or packing (+ start from rest)
+    resume = _check_existing(p, path, log)
     ids, meta, pack_path = packing.ensure_packing(p, root, log)
-    state = None
+    state, start_meta, start_fluid = None, None, None
     if resume is not None:
         folder, state = resume
         O.load(os.path.join(folder, "scene.yade.gz"))
         log("resuming %s from checkpoint %d at t = %.4g s" % (os.path.basename(path), state["k"], state["time"]))
+    elif p.from_rest:
+        start_meta, start_fluid = start.ensure_start(p, root, log)
+        start.perturb(p, ids)
     t_start = state["t_start"] if state else O.time
-    session = types.SimpleNamespace(p=p, ids=ids, meta=meta, fluid=None, recorder=None, t_start=t_start)
+    session = types.SimpleNamespace(p=p, ids=ids, meta=meta, fluid=None, recorder=None, t_start=t_start, lock=lock)
     builtins._gouge = session
     extra = []
     if p.wet:
@@ -105,6 +101,8 @@ def build_run(p, root=REPO, log=print, path=None):
         session.fluid = PoreFluid(p, ids, t_start)
         if state:
             session.fluid.restore(dict(np.load(os.path.join(folder, "fluid.npz"))), state["fluid"])
+        elif start_fluid is not None:
+            session.fluid.restore(start_fluid, start_meta["fluid"])
         extra.append(w.PyRunner(command="_gouge.fluid.step()", iterPeriod=p.fluid.coupling_interval,
                                 label="pore_fluid"))
     n_sample = max(int(round(p.sample_dt / p.dt)), 1)
@@ -123,6 +121,8 @@ def build_run(p, root=REPO, log=print, path=None):
                  length=ids.length, wall_area=ids.wall_area, thickness_D=ids.wall_area / ids.length,
                  y_bottom=ids.y_bottom, packing=os.path.relpath(pack_path, root), phi0=meta["phi0"],
                  h0=meta["h0"], n_gouge=meta["n_gouge"], sample_dt=n_sample * p.dt, wet=p.wet,
+                 entry_phase=float(forcing.entry_phase(p)), run_name=os.path.basename(path)[:-3],
+                 start_state=start_meta["path"] if start_meta else "", hold_t0=start_meta["at_rest_t0"] if start_meta else np.nan,
                  engines=[type(e).__name__ + (":" + e.label if e.label else "") for e in O.engines])
     if session.fluid is not None:
         attrs.update(session.fluid.attrs())
@@ -137,8 +137,8 @@ def build_run(p, root=REPO, log=print, path=None):
     return session
 
 
-def run(p, root=REPO, log=print, path=None):
-    """Build and run the scene to its end; returns the run-file path."""
+def run_session(p, root=REPO, log=print, path=None):
+    """Build and run the scene to its end; returns the session (its scene left in O, lock released)."""
     s = build_run(p, root, log, path)
     log("running %s: %d gouge grains, dt = %.3g t0, %.4g s of simulated time (%.3g steps)"
         % (os.path.basename(s.runfile.path), len(s.ids.gouge), p.dt / p.t0, p.ramp_time + p.duration,
@@ -148,9 +148,16 @@ def run(p, root=REPO, log=print, path=None):
         O.wait()
     except BaseException:
         s.recorder.finish("failed")
+        s.lock.release()
         raise
     if not s.recorder.done:
         s.recorder.finish("failed")
     elif run_status(s.runfile.path) == "complete":
         checkpoint.remove_all(s.runfile.path)
-    return s.runfile.path
+    s.lock.release()
+    return s
+
+
+def run(p, root=REPO, log=print, path=None):
+    """Build and run the scene to its end; returns the run-file path."""
+    return run_session(p, root, log, path).runfile.path

@@ -79,7 +79,8 @@ def create_bodies(p, lay, friction=False):
     """Reset YADE and create the periodic cell and bodies of layout ``lay`` (engines.geometry.layout)."""
     O.reset()
     O.periodic = True
-    lz = 3.0 * p.d_max                      # > 2 d_max, or the collider aborts (DESIGN.md)
+    d_big = max(p.d_max, float(np.max(lay.bottom[0])), float(np.max(lay.top[0])))
+    lz = 3.0 * d_big                        # > 2 x the largest diameter, or the collider aborts (DESIGN.md)
     O.cell.hSize = Matrix3(lay.length, 0, 0, 0, lay.cell_height, 0, 0, 0, lz)
     mat = O.materials.append(contact_material(p, friction))
     mat = O.materials[mat]
@@ -90,6 +91,8 @@ def create_bodies(p, lay, friction=False):
     O.bodies[bottom_id].state.blockedDOFs = "xyzXYZ"
     O.bodies[bottom_id].dynamic = False      # fixed: excluded from the unbalanced-force measure
     O.bodies[top_id].state.blockedDOFs = "zXYZ"
+    if p.layer.top_wall_mass == "mean_per_grain":     # GranFrix: one mean-grain mass per wall grain
+        O.bodies[top_id].state.mass = len(top_members) * p.mass_mean
     for i in gouge:
         O.bodies[i].state.blockedDOFs = "zXY"
     O.dt = p.dt

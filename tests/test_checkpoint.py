@@ -12,7 +12,7 @@ import numpy as np
 from engines.runfile import read_run
 from tests.conftest import ROOT
 
-ARGS = ["configs/wet_cyclic.toml", "preset=tiny", "forcing.frequency=10", "forcing.cycles=2",
+ARGS = ["configs/wet_cyclic.toml", "preset=tiny", "forcing.frequency=10", "forcing.cycles=10",
         "output.checkpoint_every=20", "output.checkpoint_s=0", "output.min_sample_t0=1"]
 
 

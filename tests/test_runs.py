@@ -65,8 +65,9 @@ def test_static_saturated_layer_obeys_terzaghi(work_dir, tiny_packing):
 def test_dry_and_wet_agree_in_the_first_cycle(work_dir, tiny_packing):
     """Same packing, same effective-stress forcing (sin for dry, cos for wet: compare sigma'_n in phase)."""
     common = dict(forcing__cycles=1.0, forcing__frequency=1.0)
-    pd, dry = run_tiny(work_dir, ["dry_cyclic.toml"], "eq_dry", **common)
-    pw, wet = run_tiny(work_dir, ["wet_cyclic.toml"], "eq_wet", **common)
+    # loads well above the tiny layer's threshold (~0.73 sigma0): a failing layer's reaction is dynamic
+    pd, dry = run_tiny(work_dir, ["dry_cyclic.toml"], "eq_dry", forcing__mean_over_sigma0=0.85, **common)
+    pw, wet = run_tiny(work_dir, ["wet_cyclic.toml"], "eq_wet", forcing__mean_over_sigma0=0.15, **common)
     _, sd, _ = read_run(dry)
     _, sw, _ = read_run(wet)
     # dry follows sin, wet cos: each is compared with its own target sigma'_n(t), then their porosity

@@ -1,0 +1,42 @@
+"""Quasi-static thresholds of a ramp run (dashed lines of Fig. 1C/D), by both failure criteria.
+
+From a threshold run's attributes and series (configs/dry_threshold.toml, wet_threshold.toml): the
+effective normal stress sigma'_n/sigma0 at the *first slip* and at the onset of *continuous sliding*
+(analysis.failure.slip_onsets, docs/analysis.md), the layer's friction tau/sigma'_n at each, phi0 and the
+porosity at each onset. Pure numpy.
+"""
+import numpy as np
+
+from analysis import failure
+
+__all__ = ["ramp_thresholds", "spread"]
+
+
+def ramp_thresholds(attrs, s):
+    """dict(phi0, first, sliding, mu_first, mu_sliding, phi_first, phi_sliding) [sigma'/sigma0, -] of one
+    ramp run; None entries where the criterion was never met."""
+    c = attrs["config"]
+    t0, vstar = attrs["t0"], attrs["vstar"]
+    first, sliding = failure.slip_onsets(s["t"], s["x_top"], vstar, c["failure.velocity_over_vstar"],
+                                         c["failure.window_t0"] * t0, c.get("failure.sustain_t0", 3000.0) * t0,
+                                         attrs["ramp_time"])
+    s0 = c["load.sigma0"]
+    tau = c["load.tau_over_sigma0"]
+    out = dict(phi0=float(s["phi"][0]), h0_over_d=float(s["h"][0] / c["grains.d"]))
+    for name, onset in (("first", first), ("sliding", sliding)):
+        if onset is None:
+            out.update({name: None, "mu_" + name: None, "phi_" + name: None})
+            continue
+        sig = float(np.interp(onset, s["t"], s["sigma_eff_target"])) / s0
+        out[name] = sig
+        out["mu_" + name] = tau / sig
+        out["phi_" + name] = float(np.interp(onset, s["t"], s["phi"]))
+    return out
+
+
+def spread(values):
+    """(mean, sample std, n) of the finite values (std = nan for n < 2)."""
+    v = np.array([x for x in values if x is not None and np.isfinite(x)], float)
+    if v.size == 0:
+        return float("nan"), float("nan"), 0
+    return float(v.mean()), float(v.std(ddof=1)) if v.size > 1 else float("nan"), int(v.size)

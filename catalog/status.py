@@ -1,0 +1,89 @@
+"""Status of a run file, and the exclusive lock a live run holds on it.
+
+A run holds ``<run>.h5.lock`` (fcntl.flock, exclusive, non-blocking) for its whole life and writes its
+host and pid into it. A second process on the same run is refused at once, naming the holder. The lock
+dies with its process (kill -9 included), so a run file whose status is "running" and whose lock is free
+is *dead*: its next run resumes it from its checkpoint, or starts it again.
+"""
+import fcntl
+import os
+import socket
+
+import h5py
+
+__all__ = ["RunLocked", "RunLock", "lock_holder", "run_status", "STATUSES"]
+
+STATUSES = ("complete", "running", "dead", "failed", "unreadable", "missing")
+
+
+class RunLocked(RuntimeError):
+    """Another live process holds the run's lock."""
+
+
+def _lock_path(path):
+    return path + ".lock"
+
+
+class RunLock:
+    """Exclusive lock of one run file, held from acquire() until release() or the process's end."""
+
+    def __init__(self, path):
+        self.path = path
+        self._fd = None
+
+    def acquire(self):
+        os.makedirs(os.path.dirname(os.path.abspath(self.path)) or ".", exist_ok=True)
+        fd = os.open(_lock_path(self.path), os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            holder = os.read(fd, 200).decode(errors="replace").strip() or "unknown process"
+            os.close(fd)
+            raise RunLocked("run file %s is in use by %s: wait for it, or stop that process" % (self.path, holder)) from None
+        os.ftruncate(fd, 0)
+        os.write(fd, ("%s pid %d" % (socket.gethostname(), os.getpid())).encode())
+        self._fd = fd
+        return self
+
+    def release(self):
+        if self._fd is not None:
+            os.close(self._fd)
+            self._fd = None
+
+    def __enter__(self):
+        return self.acquire()
+
+    def __exit__(self, *exc):
+        self.release()
+
+
+def lock_holder(path):
+    """'host pid N' of the live process holding the run's lock, or None if nobody holds it."""
+    lp = _lock_path(path)
+    if not os.path.exists(lp):
+        return None
+    fd = os.open(lp, os.O_RDONLY)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)
+    except BlockingIOError:
+        text = os.read(fd, 200).decode(errors="replace").strip()
+        return text or "unknown process"
+    else:
+        fcntl.flock(fd, fcntl.LOCK_UN)
+        return None
+    finally:
+        os.close(fd)
+
+
+def run_status(path):
+    """One of STATUSES: 'running' is a live run (its lock held), 'dead' an unfinished one nobody runs."""
+    if not os.path.exists(path):
+        return "missing"
+    try:
+        with h5py.File(path, "r") as f:
+            st = str(f.attrs.get("status", "running"))
+    except OSError:
+        return "running" if lock_holder(path) else "unreadable"
+    if st == "running" and not lock_holder(path):
+        return "dead"
+    return st

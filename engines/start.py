@@ -1,0 +1,119 @@
+"""The start from rest shared by a protocol's cyclic runs (paper Sec. 3.1: "identical initial configuration").
+
+A cyclic run with ``start.kind = "rest"`` does not begin from the prepared packing but from the state its
+protocol reaches when the load is ramped from the packing's (sigma_n = sigma0, P = 0) to the cycle's mean
+over ``forcing.ramp_t0`` and then held there until the top wall is at rest: its net slip rate and its rate
+of thickness change over ``start.window_t0`` both below ``start.rest_rate_over_vstar`` V*
+(analysis.failure.RestTest; docs/choices.md, "start from rest"). That hold is a run of its own (forcing
+kind hold_sigma / hold_pressure, its run file beside the packings under ``<packing_dir>/starts/``); its
+last state (scene, pore-fluid field) is saved once, atomically, and loaded by every frequency and
+amplitude of the same protocol, mean load, packing and numerics. It depends on no key of the cycle, so
+it costs nothing per frequency. A hold that does not reach rest within ``start.max_hold_t0`` is an error
+naming that key.
+
+Replicates (``start.replicate = k > 0``): after loading the start state, every gouge grain gets a random
+velocity of rms ``start.perturbation_over_vstar`` V* (numpy generator seeded by k), far below the creep of
+the non-failure window (~1e-5 V*); near the threshold the trajectories diverge and each replicate is an
+independent draw of the run's outcome (../shared/DESIGN.md, "the mode of one run is a random draw").
+"""
+import fcntl
+import json
+import os
+import shutil
+
+import numpy as np
+
+from catalog.naming import run_path
+from catalog.status import run_status
+from configs.params import Params
+from engines import forcing
+from engines.yade_env import O
+
+__all__ = ["StartError", "hold_params", "ensure_start", "perturb"]
+
+
+class StartError(RuntimeError):
+    """The start from rest could not be made (names the key to change)."""
+
+
+def hold_params(p):
+    """Params of the hold run that makes the start state of cyclic Params p."""
+    flat = dict(p.flat)
+    flat.update({
+        "forcing.kind": forcing.hold_kind(p.forcing.kind), "forcing.frequency": 1.0,
+        "forcing.amplitude_over_sigma0": 0.0, "forcing.cycles": 1.0, "forcing.duration": 0.0,
+        "forcing.failure_threshold_over_sigma0": 0.0, "forcing.rate_over_sigma0": 0.0,
+        "forcing.ramp_stop_over_sigma0": 0.0, "start.replicate": 0, "start.perturbation_over_vstar": 0.0,
+        "failure.stop_after_t0": 0.0, "output.name": "", "output.overwrite": False, "output.profile_every": 0,
+        "output.dir": os.path.join(p.output.packing_dir, "starts"),
+    })
+    return Params(flat, p.preset, p.sources)
+
+
+def _state_dir(path):
+    return path[:-3] + ".state"
+
+
+def _save_state(folder, session, hold_path):
+    """Scene, fluid field and metadata of the held state, written to a temporary folder and renamed."""
+    tmp = folder + ".part"
+    shutil.rmtree(tmp, ignore_errors=True)
+    os.makedirs(tmp)
+    O.save(os.path.join(tmp, "scene.yade.gz"))
+    meta = dict(time=O.time, iter=O.iter, hold_run=os.path.basename(hold_path),
+                at_rest_t0=float(session.recorder.rest.since - session.p.ramp_time) / session.p.t0)
+    if session.fluid is not None:
+        arrays, scalars = session.fluid.state()
+        np.savez(os.path.join(tmp, "fluid.npz"), **arrays)
+        meta["fluid"] = scalars
+    with open(os.path.join(tmp, "state.json"), "w") as f:
+        json.dump(meta, f)
+    shutil.rmtree(folder, ignore_errors=True)
+    os.replace(tmp, folder)
+
+
+def ensure_start(p, root, log=print):
+    """Load the start state of cyclic Params p into O, making it first if missing.
+
+    Returns (meta, fluid arrays or None): meta holds ``time`` (O.time of the state), ``at_rest_t0`` (how long
+    the hold took after its ramp) and, for wet runs, the fluid scalars. A lock serialises yade-batch jobs
+    that share a start: one makes it, the others wait and load it."""
+    from engines import runner          # runner imports this module
+    hp = hold_params(p)
+    path = run_path(hp, root)
+    folder = _state_dir(path)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path + ".startlock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not os.path.exists(os.path.join(folder, "state.json")):
+            status = run_status(path)
+            if status == "failed":
+                raise StartError("start from rest %s did not come to rest within start.max_hold_t0 = %g t0 "
+                                 "(|slip rate|, |dh/dt| < start.rest_rate_over_vstar = %g V*): raise one of them, "
+                                 "or lower the mean load" % (path, p.start.max_hold_t0, p.start.rest_rate_over_vstar))
+            if status == "complete":            # killed between the hold's end and its state: hold again
+                os.remove(path)
+            log("start from rest: ramp to the mean load, hold until at rest -> %s" % os.path.relpath(path, root))
+            session = runner.run_session(hp, root, log)
+            if run_status(path) != "complete":
+                raise StartError("start from rest %s did not come to rest within start.max_hold_t0 = %g t0: raise "
+                                 "start.max_hold_t0 or start.rest_rate_over_vstar" % (path, p.start.max_hold_t0))
+            _save_state(folder, session, path)
+        with open(os.path.join(folder, "state.json")) as f:
+            meta = json.load(f)
+        O.load(os.path.join(folder, "scene.yade.gz"))
+        arrays = dict(np.load(os.path.join(folder, "fluid.npz"))) if p.wet else None
+    meta["path"] = os.path.relpath(path, root)
+    return meta, arrays
+
+
+def perturb(p, ids):
+    """Replicate k > 0: random gouge velocities of rms start.perturbation_over_vstar V* (seeded by k)."""
+    k = p.start.replicate
+    if not k:
+        return
+    rng = np.random.default_rng(1000003 * k + p.layer.seed)
+    amp = p.start.perturbation_over_vstar * p.vstar / np.sqrt(2.0)      # per component: rms of |v| is amp*sqrt(2)
+    for i, (a, b) in zip(ids.gouge, rng.normal(0.0, amp, size=(len(ids.gouge), 2))):
+        v = O.bodies[i].state.vel
+        O.bodies[i].state.vel = (v[0] + a, v[1] + b, 0.0)
