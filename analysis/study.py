@@ -1,35 +1,68 @@
-"""Per-run summary used by the frequency figures and docs/results.md: one dict of numbers per run file.
+"""Per-run summary used by the frequency figures, the results records and docs/results.md.
 
-summarize(attrs, series, profiles) -> mode, t_fail [s and t0], max V/V*, phi0, phi_f, ratchet drift per
-cycle (pre-failure), peak Delta h/h0 after the ramp, and time-averaged momentum-balance magnitudes (pre-failure).
+summarize(attrs, series, profiles) -> one dict of numbers per run:
+- every run: kind, frequency, phi0, max V/V* after the ramp, wall seconds, tau = 0 flag;
+- cyclic runs: mode and onset (analysis.failure.classify_mode on the net slip rate of the top wall over
+  min(T, failure.window_t0) -- the recorder's criterion), onset in t0 and in cycles, phi_f, ratchet
+  drift per cycle (pre-failure), peak Delta h/h0, the first cycle's max net slip rate / V*
+  (``first_cycle_vmax``: the start's imprint, issue on the initial state), the hold before the cycles
+  (``hold_t0``), time-averaged momentum-balance magnitudes (pre-failure, Eq. 18);
+- ramps: the thresholds by both criteria (analysis.thresholds.ramp_thresholds).
 """
 import numpy as np
 
 from analysis import dilation, failure, momentum
+from analysis.thresholds import ramp_thresholds
+from engines.forcing import is_periodic, is_ramp
 
-__all__ = ["summarize"]
+__all__ = ["summarize", "slip_rate"]
+
+
+def slip_rate(attrs, s):
+    """Net slip rate of the top wall [m/s] over min(T, failure.window_t0) (cyclic) or the window (ramps);
+    0 where less than a window has elapsed."""
+    c = attrs["config"]
+    w = c.get("failure.window_t0", 1000.0) * attrs["t0"]
+    if is_periodic(c["forcing.kind"]):
+        w = min(w, attrs["period"])
+    return np.nan_to_num(failure.windowed_slip_rate(s["t"], s["x_top"], w), nan=0.0)
 
 
 def summarize(attrs, s, prof):
     c = attrs["config"]
     t0, vstar, period, ramp = attrs["t0"], attrs["vstar"], attrs["period"], attrs["ramp_time"]
     v_th = c["failure.velocity_over_vstar"]
-    window = c.get("failure.window_t0", 1000.0) * t0
-    cyclic = c["forcing.kind"].startswith("cyclic")
+    cyclic = is_periodic(c["forcing.kind"])
+    rate = slip_rate(attrs, s) if "x_top" in s else np.asarray(s["vx_top"])
+    out = dict(kind=c["forcing.kind"], frequency=c["forcing.frequency"], f_sim=attrs["f_sim"],
+               phi0=float(s["phi"][0]), seconds=float(attrs.get("wall_seconds", np.nan)),
+               tau0=c["load.tau_over_sigma0"] == 0, seed=int(c["layer.seed"]), prep=c.get("prep.kind", "compaction"),
+               replicate=int(c.get("start.replicate", 0)), start=c.get("start.kind", "ramp"),
+               hold_t0=float(attrs.get("hold_t0", np.nan)), mean=c["forcing.mean_over_sigma0"],
+               amplitude=c["forcing.amplitude_over_sigma0"], sim_t0=float((s["t"][-1] - ramp) / t0))
+    if is_ramp(c["forcing.kind"]):
+        out.update(mode="ramp", **ramp_thresholds(attrs, s))
+        t_fail = failure.failure_onset(s["t"], rate, vstar, v_th, ramp)
+        out.update(t_fail=t_fail, t_fail_t0=(t_fail - ramp) / t0 if t_fail is not None else None,
+                   vmax=failure.max_velocity(s["t"], s["vx_top"], vstar, ramp))
+        return out
     if cyclic:
-        mode, t_fail = failure.classify_mode(s["t"], s["vx_top"], vstar, v_th, period, ramp, window)
+        mode, t_fail = failure.classify_mode(s["t"], rate, vstar, v_th, period, ramp)
     else:
-        v_mean = failure.running_mean(s["t"], s["vx_top"], window)
-        t_fail = failure.failure_onset(s["t"], v_mean, vstar, v_th, ramp)
-        mode = "ramp"
+        mode, t_fail = "none", None
     end = t_fail if t_fail is not None else s["t"][-1]
-    out = dict(kind=c["forcing.kind"], frequency=c["forcing.frequency"], f_sim=attrs["f_sim"], mode=mode,
-               t_fail=t_fail, t_fail_t0=(t_fail - ramp) / t0 if t_fail is not None else None,
-               vmax=failure.max_velocity(s["t"], s["vx_top"], vstar, ramp), phi0=float(s["phi"][0]),
+    after = s["t"] >= ramp
+    first = after & (s["t"] < ramp + period) if cyclic else after
+    out.update(mode=mode, t_fail=t_fail, t_fail_t0=(t_fail - ramp) / t0 if t_fail is not None else None,
+               t_fail_cycles=(t_fail - ramp) / period if (t_fail is not None and cyclic) else None,
+               vmax=failure.max_velocity(s["t"], s["vx_top"], vstar, ramp),
+               vmax_rate=float(np.max(np.abs(rate[after])) / vstar) if after.any() else float("nan"),
+               first_cycle_vmax=float(np.max(np.abs(rate[first])) / vstar) if first.any() else float("nan"),
+               first_cycle_vmax_inst=float(np.max(np.abs(s["vx_top"][first])) / vstar) if first.any() else float("nan"),
                phi_f=dilation.failure_porosity(s["t"], s["phi"], t_fail),
-               dh_max=float(np.max(dilation.thickness_change(s["h"][s["t"] >= ramp]))),   # from the ramp's end
+               dh_max=float(np.max(dilation.thickness_change(s["h"][after]))) if after.any() else float("nan"),
                drift=dilation.ratchet_drift(s["t"], s["phi"], period, ramp, end) if cyclic else float("nan"),
-               seconds=float(attrs.get("wall_seconds", np.nan)), tau0=c["load.tau_over_sigma0"] == 0)
+               cycles=float((s["t"][-1] - ramp) / period) if cyclic else float("nan"))
     if "sigma_yy" in prof and prof["t"].size > 2:
         terms = momentum.momentum_terms(prof, c["grains.E"], c["grains.d"], attrs["y_bottom"])
         mask = (prof["t"] > ramp) & (prof["t"] < end)

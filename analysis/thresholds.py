@@ -9,7 +9,7 @@ import numpy as np
 
 from analysis import failure
 
-__all__ = ["ramp_thresholds", "spread"]
+__all__ = ["ramp_thresholds", "arrested_slips", "spread"]
 
 
 def ramp_thresholds(attrs, s):
@@ -22,7 +22,9 @@ def ramp_thresholds(attrs, s):
                                          attrs["ramp_time"])
     s0 = c["load.sigma0"]
     tau = c["load.tau_over_sigma0"]
-    out = dict(phi0=float(s["phi"][0]), h0_over_d=float(s["h"][0] / c["grains.d"]))
+    out = dict(phi0=float(s["phi"][0]), h0_over_d=float(s["h"][0] / c["grains.d"]),
+               arrested_slips=arrested_slips(s["t"], s["x_top"], vstar, c["failure.velocity_over_vstar"],
+                                             c["failure.window_t0"] * t0, attrs["ramp_time"], sliding))
     for name, onset in (("first", first), ("sliding", sliding)):
         if onset is None:
             out.update({name: None, "mu_" + name: None, "phi_" + name: None})
@@ -32,6 +34,17 @@ def ramp_thresholds(attrs, s):
         out["mu_" + name] = tau / sig
         out["phi_" + name] = float(np.interp(onset, s["t"], s["phi"]))
     return out
+
+
+def arrested_slips(t, x, vstar, v_th, window, t_after, until):
+    """Number of slip episodes (windowed rate above v_th, then back below) that end before ``until`` [s]
+    (the onset of continuous sliding; None = the whole series): slips that arrested."""
+    t = np.asarray(t, float)
+    above = (np.abs(failure.windowed_slip_rate(t, x, window)) / vstar > v_th) & (t > t_after)
+    ends = np.nonzero(above[:-1] & ~above[1:])[0]
+    if until is not None:
+        ends = ends[t[ends] < until]
+    return int(ends.size)
 
 
 def spread(values):

@@ -8,7 +8,6 @@ line number in ``$YADE_BATCH`` as ``table:line``): columns are config keys with 
 Driver flags that are not config keys: ``interactive=1`` (build the scene, do not run).
 """
 import os
-import shlex
 
 from .params import ConfigError, load_params, parse_overrides, parse_value
 
@@ -19,22 +18,11 @@ DRIVER_FLAGS = ("interactive",)
 
 def read_table_row(table_file, line):
     """{column: value string} of the given (1-based, as in an editor) line of a yade-batch table."""
-    header = None
-    with open(table_file) as f:
-        lines = f.read().splitlines()
-    for i, text in enumerate(lines, start=1):
-        body = text.split("#", 1)[0].strip()
-        if not body:
-            continue
-        cols = shlex.split(body)
-        if header is None:
-            header = cols
-            continue
-        if i == line:
-            if len(cols) != len(header):
-                raise ConfigError("%s:%d has %d values for %d columns" % (table_file, i, len(cols), len(header)))
-            return dict(zip(header, cols))
-    raise ConfigError("%s has no job on line %d" % (table_file, line))
+    from catalog.study import read_row
+    try:
+        return read_row(table_file, line)
+    except (OSError, ValueError) as e:
+        raise ConfigError(str(e)) from None
 
 
 def resolve(argv, root, environ=os.environ):

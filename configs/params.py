@@ -31,6 +31,23 @@ MIN_STEPS_PER_PERIOD = 50
 CN_MAX_DIFFUSION_NUMBER = 2.0   # D dt_f / dx^2 above which CN coupled to the grains blew up (docs/stability.md)
 
 
+def tension_free_rebound(zeta):
+    """Restitution of a linear spring-dashpot whose contact ends when its force k x + c x' reaches zero
+    (YADE's ViscEl law, no tension): -x'(t_s)/x'(0) with omega_d t_s = pi - atan(2 z sqrt(1-z^2)/(1-2z^2))."""
+    wd = math.sqrt(1.0 - zeta * zeta)
+    ts = (math.pi - math.atan2(2.0 * zeta * wd, 1.0 - 2.0 * zeta * zeta)) / wd      # in 1/omega_0
+    return -math.exp(-zeta * ts) * (math.cos(wd * ts) - zeta / wd * math.sin(wd * ts))
+
+
+def zeta_for_tension_free_rebound(e):
+    """Damping ratio whose tension-free rebound (:func:`tension_free_rebound`) is e, by bisection."""
+    lo, hi = 0.0, 0.7
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if tension_free_rebound(mid) > e else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
 class ConfigError(ValueError):
     """A configuration key is unknown, of the wrong type or out of range (message names the key)."""
 
@@ -53,6 +70,7 @@ RANGES = {
     "grains.mu_g": (_nonneg, ">= 0"),
     "grains.restitution": (lambda v: 0 < v <= 1, "in (0, 1]"),
     "grains.ks_over_kn": (_nonneg, ">= 0"),
+    "grains.restitution_match": (lambda v: v in ("coefficient", "rebound"), "one of ('coefficient', 'rebound')"),
     "layer.h_over_d": (lambda v: v >= 4, ">= 4"),
     "layer.l_over_h": (_pos, "> 0"),
     "layer.seed": (_nonneg, ">= 0"),
@@ -95,6 +113,7 @@ RANGES = {
     "forcing.duration": (_nonneg, ">= 0 s"),
     "failure.velocity_over_vstar": (_pos, "> 0"),
     "failure.stop_after_t0": (_nonneg, ">= 0"),
+    "failure.stop_cycles": (_nonneg, ">= 0"),
     "failure.window_t0": (_nonneg, ">= 0"),
     "failure.sustain_t0": (_nonneg, ">= 0 (0: continuous sliding = first slip)"),
     "fluid.beta": (_nonneg, ">= 0 1/Pa (0 = incompressible limit)"),
@@ -252,14 +271,23 @@ class Params:
         return self.numerics.dt_over_tcrit * self.t_crit
 
     @property
-    def cn(self):
-        """Normal viscous coefficient [N s/m] giving restitution e for a pair of mean grains."""
+    def damping_ratio(self):
+        """Normal damping ratio zeta = cn / (2 sqrt(kn m*)) of a pair of mean grains (docs/contact_law.md).
+
+        grains.restitution_match = "coefficient": the e of a dashpot that may pull (the authors' law; e = 0.3
+        gives their damping 0.5 in E, d, m units); "rebound": the e that YADE's tension-free law gives."""
         e = self.grains.restitution
-        m_red = 0.5 * self.mass_mean
         if e >= 1.0:
             return 0.0
+        if self.grains.restitution_match == "rebound":
+            return zeta_for_tension_free_rebound(e)
         le = math.log(e)
-        return -2.0 * le * math.sqrt(self.kn * m_red / (math.pi ** 2 + le ** 2))
+        return -le / math.sqrt(math.pi ** 2 + le ** 2)
+
+    @property
+    def cn(self):
+        """Normal viscous coefficient [N s/m] of a pair of mean grains: 2 zeta sqrt(kn m*), m* = m/2."""
+        return 2.0 * self.damping_ratio * math.sqrt(self.kn * 0.5 * self.mass_mean)
 
     # ---- geometry ----------------------------------------------------------------------------
     @property

@@ -4,6 +4,8 @@ import math
 import numpy as np
 import pytest
 
+from configs.params import tension_free_rebound
+
 from engines import geometry, packing, scene
 from engines.yade_env import Matrix3, O, utils, wrapper as w
 from tests.conftest import ROOT, tiny_params
@@ -82,6 +84,17 @@ def test_measured_restitution_of_a_binary_collision():
     e_clamped = clamped_dashpot_restitution(p.kn, p.cn, 0.5 * p.mass_mean)
     assert e == pytest.approx(e_clamped, rel=0.02)
     assert e > p.grains.restitution        # the no-tension cut removes part of the dashpot work
+    assert e == pytest.approx(tension_free_rebound(p.damping_ratio), rel=0.02)    # the closed form
+
+
+def test_rebound_matched_damping_gives_the_authors_rebound():
+    """restitution_match = "rebound": YADE's tension-free law rebounds at grains.restitution (0.30, the
+    authors' law's rebound), with cn 1.39 times the coefficient-matched one."""
+    p = tiny_params(numerics__dt_over_tcrit=0.015, grains__restitution_match="rebound")
+    assert tension_free_rebound(p.damping_ratio) == pytest.approx(0.3, abs=1e-9)
+    assert p.cn / tiny_params().cn == pytest.approx(1.389, abs=0.002)
+    e_clamped = clamped_dashpot_restitution(p.kn, p.cn, 0.5 * p.mass_mean)
+    assert e_clamped == pytest.approx(0.3, rel=0.01)
 
 
 def test_top_wall_is_free_in_x_after_preparation_also_without_shear(tiny_packing, work_dir):

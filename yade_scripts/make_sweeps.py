@@ -1,119 +1,163 @@
-"""Write the yade-batch tables of the study for one preset, with loads set from the measured thresholds.
+"""Write the yade-batch tables of a preset's study, with each packing's loads set from its own thresholds.
 
-Amplitudes (docs/choices.md, "loading against the measured threshold"): the paper keeps the wet peak
-P0 + dP "just below" the quasi-static failure pressure and the dry trough "just above" the dry threshold,
-with dP = dsigma_n = 0.07 sigma0 (pair i) and 0.05 sigma0 (pair ii). Our packings are stronger than the
-authors' (static friction 0.32-0.38 against ~0.29), so the paper's P0 = 0.25/0.27 sigma0 would sit far from
-failure. We keep the paper's amplitudes and its margin to the threshold instead: peak P = P_fail - margin,
-trough sigma_n = sigma'_fail + margin, margin = forcing margin (default 0.02 sigma0, the pair-(i) peak 0.32
-against the ~0.33-0.34 failure pressure that tau = 0.2 sigma0 at "~70 % of strength" implies).
-The thresholds come from the run files of configs/dry_threshold.toml and configs/wet_threshold.toml.
+Thresholds: the quasi-static runs of configs/sweeps/<preset>_thresholds.table (dry lowering of sigma_n,
+wet raising of P), read from their results records (or complete run files), by the onset of
+*continuous sliding* (analysis/thresholds.py; docs/choices.md "which threshold sets the loads": at the
+paper scale the paper's "~70 % of strength" is the onset of continuous sliding, the first slip comes
+earlier and arrests). Loads (docs/choices.md, "loading against the measured threshold"): the paper's
+amplitudes, dP = dsigma_n = 0.07 sigma0 (pair i) and 0.05 (pair ii), and the peak load ``margin`` (0.02
+sigma0) short of the packing's threshold: dry trough sigma_n = sigma'_slide(dry) + margin, wet peak
+P0 + dP = 1 - sigma'_slide(wet) - margin. Every row names its packing (layer.seed, prep) and replicate.
 
-Frequencies: the paper's 0.5 Hz - 10 kHz. Duration: 4 cycles up to 10 Hz (Modes I/II show within a cycle
-or two), 10 cycles at 30-200 Hz, 0.1 paper-seconds from 500 Hz (Mode III needs many cycles). Rows whose
-period would be under 50 DEM steps get a smaller numerics.dt_over_tcrit.
+Frequencies: the paper's 0.5 Hz - 10 kHz (Sec. 2.2). Durations (docs/choices.md, "durations"): 4 cycles
+up to 10 Hz (the stop rule ends a failing run 2 cycles after its onset), 10 cycles at 30-200 Hz, and
+``HIGH_F_T0`` = 1e5 t0 from 500 Hz (Mode III appears "after many cycles", Fig. 3D). Rows whose period
+would be under ``STEPS_PER_PERIOD`` DEM steps get a smaller numerics.dt_over_tcrit.
+Replicates: at ``REPLICATE_FREQS`` (dry and wet pair i) the other packings of ``packings=`` and
+``replicates=`` perturbed draws of the main packing (start.replicate, engines/start.py).
 
-Usage: /usr/bin/python3 yade_scripts/make_sweeps.py preset=small [margin=0.02]
-Writes configs/sweeps/<preset>_{dry,wet_i,wet_ii,tau0,ramps}.table; run each with
-    yade-batch -j 2 configs/sweeps/<preset>_dry.table yade_scripts/run.py
-and see what is done with /usr/bin/python3 yade_scripts/sweep_status.py configs/sweeps/<preset>_dry.table
+Usage: /usr/bin/python3 yade_scripts/make_sweeps.py preset=paper [packings=1,2,3] [replicates=2] [margin=0.02]
+Writes configs/sweeps/<preset>_{dry,wet_i,wet_ii,tau0,injection,replicates}.table (the main packing is the
+first of ``packings``). Needs no YADE. Then: yade_scripts/sweep_status.py preset=<preset>.
 """
 import os
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0] if sys.argv[0].endswith(".py") else __file__)))
 sys.path.insert(0, ROOT)
 
+from analysis.thresholds import ramp_thresholds  # noqa: E402
+from catalog import records  # noqa: E402
+from catalog.study import entries  # noqa: E402
 from configs import load_params, parse_overrides  # noqa: E402
-from engines import runner  # noqa: E402
 from engines.runfile import read_run  # noqa: E402
 
 FREQS = (0.5, 1, 5, 10, 30, 50, 100, 200, 500, 1000, 5000, 10000)      # Hz, paper Sec. 2.2
 TAU0_FREQS = (1, 10, 100, 1000, 10000)                                   # paper Sec. 2.2 (Fig. 9: 1-1000)
-PAIRS = {"i": 0.07, "ii": 0.05}                                          # Delta P / sigma0
-HIGH_F_DURATION = 0.1                                                    # paper-seconds from 500 Hz
+REPLICATE_FREQS = (1, 10, 100, 1000)                                     # issue: >= 5 draws each
+PAIRS = {"i": 0.07, "ii": 0.05}                                          # Delta P / sigma0, paper Sec. 2.2
+HIGH_F_T0 = 1.0e5                                                        # t0 of the runs from 500 Hz
+STEPS_PER_PERIOD = 60                                                    # > the refused 50 (configs/params.py)
+PREP = "configs/prep/granfrix.toml"                                      # the default preparation
 
 
-def threshold(preset, proto):
-    """sigma'_fail/sigma0 from the threshold run of a preset."""
-    p = load_params([os.path.join(ROOT, "configs", proto)], {"preset": preset})
-    path = runner.run_path(p, ROOT)
-    if runner.run_status(path) != "complete":
-        sys.exit("no complete threshold run %s: run `yade -n -x yade_scripts/run.py configs/%s preset=%s`"
-                 % (path, proto, preset))
-    attrs = read_run(path)[0]
-    if "failure_sigma_eff_over_sigma0" not in attrs:
-        sys.exit("threshold run %s never failed" % path)
-    return float(attrs["failure_sigma_eff_over_sigma0"])
+def thresholds(preset, results_dir=None):
+    """{(seed, prep file): {"dry": sigma'/sigma0, "wet": ...}} from the preset's threshold table."""
+    table = os.path.join(ROOT, "configs", "sweeps", "%s_thresholds.table" % preset)
+    out, missing = {}, []
+    for e in entries([table], ROOT, results_dir):
+        src = e.source()
+        if src is None:
+            missing.append("%s (%s)" % (e.description, e.status))
+            continue
+        attrs, s, _ = records.read_record(src) if src == e.record else read_run(src)
+        thr = ramp_thresholds(attrs, s)
+        if thr["sliding"] is None:
+            missing.append("%s (never slid continuously)" % e.description)
+            continue
+        prep = [f for f in e.row.get("config", "").split(",") if "/prep/" in f]
+        key = (e.p.layer.seed, prep[0] if prep else "")
+        out.setdefault(key, {})["wet" if e.p.wet else "dry"] = thr["sliding"]
+    return out, missing
 
 
 def duration_keys(preset, f, proto, extra):
-    """forcing.cycles / forcing.duration and, if needed, a smaller DEM step for frequency f."""
+    """forcing.cycles and, if needed, a smaller DEM step for frequency f (validated now)."""
+    p = load_params([], {"preset": preset})
     keys = {"forcing.frequency": f}
     if f <= 10:
         keys["forcing.cycles"] = 4.0
     elif f <= 200:
         keys["forcing.cycles"] = 10.0
     else:
-        keys["forcing.cycles"] = HIGH_F_DURATION * f
-    p = load_params([], {"preset": preset})
+        keys["forcing.cycles"] = round(HIGH_F_T0 * p.t0 * f * p.time_scale, 1)
     steps = 1.0 / (f * p.time_scale) / p.dt
     keys["numerics.dt_over_tcrit"] = p.numerics.dt_over_tcrit
-    if steps < 60:                                           # keep >= 60 steps per period (limit 50)
-        keys["numerics.dt_over_tcrit"] = round(p.numerics.dt_over_tcrit * steps / 60, 4)
-    load_params([os.path.join(ROOT, "configs", proto)], dict(keys, preset=preset, **extra))   # validate now
+    if steps < STEPS_PER_PERIOD:
+        keys["numerics.dt_over_tcrit"] = round(p.numerics.dt_over_tcrit * steps / STEPS_PER_PERIOD, 4)
+    load_params([os.path.join(ROOT, "configs", proto), os.path.join(ROOT, PREP)], dict(keys, preset=preset, **extra))
     return keys
 
 
-def write(path, rows):
+def write(path, rows, header):
     cols = ["description", "config", "preset"] + sorted({k for r in rows for k in r} - {"description", "config", "preset"})
-    lines = ["# generated by yade_scripts/make_sweeps.py; columns are config keys", " ".join(cols)]
+    lines = ["# generated by yade_scripts/make_sweeps.py; columns are config keys", "# " + header, " ".join(cols)]
     for r in rows:
-        lines.append(" ".join(str(r.get(c, "")) if c in r else "-" for c in cols))
-    if any("-" in l.split() for l in lines[2:]):
-        raise SystemExit("ragged table %s" % path)
-    with open(path, "w") as f:
-        f.write("\n".join(lines) + "\n")
+        if set(r) != set(cols):
+            raise SystemExit("ragged table %s: %s" % (path, sorted(set(cols) - set(r))))
+        lines.append(" ".join(str(r[c]) for c in cols))
+    text = "\n".join(lines) + "\n"
+    if os.path.exists(path) and open(path).read() == text:
+        print("unchanged", os.path.relpath(path, ROOT))
+        return
+    with open(path + ".part", "w") as f:
+        f.write(text)
+    os.replace(path + ".part", path)
     print("wrote", os.path.relpath(path, ROOT), "(%d jobs)" % len(rows))
+
+
+def loads(thr, margin, amp):
+    """(dry mean sigma_n/sigma0, wet P0/sigma0) for amplitude amp at a packing's thresholds."""
+    return round(thr["dry"] + margin + amp, 4), round(1.0 - thr["wet"] - margin - amp, 4)
 
 
 def main(argv):
     _, over = parse_overrides(argv)
     preset = over.get("preset", "small")
     margin = float(over.get("margin", 0.02))
-    dry_fail = threshold(preset, "dry_threshold.toml")
-    wet_fail = threshold(preset, "wet_threshold.toml")
+    packs = [int(s) for s in str(over.get("packings", "1,2,3")).split(",")]
+    n_rep = int(over.get("replicates", 2))
+    thr, missing = thresholds(preset)
+    thr = {seed: v for (seed, prep), v in thr.items() if prep == PREP and len(v) == 2}
+    lacking = [s for s in packs if s not in thr]
+    if lacking:
+        sys.exit("no dry and wet continuous-sliding thresholds for packings %s of preset %s (%s): run "
+                 "configs/sweeps/%s_thresholds.table first" % (lacking, preset, "; ".join(missing) or "not in the table", preset))
     out = os.path.join(ROOT, "configs", "sweeps")
-    os.makedirs(out, exist_ok=True)
+    main_seed = packs[0]
 
-    def rows_for(proto, mean, amp, freqs, tag, extra=None):
+    def rows_for(proto, seed, mean, amp, freqs, tag, extra=None, replicate=0):
         extra = dict(extra or {})
-        base = {"forcing.mean_over_sigma0": round(mean, 4), "forcing.amplitude_over_sigma0": amp,
-                "forcing.failure_threshold_over_sigma0": round(dry_fail if "dry" in proto else wet_fail, 4)}
+        base = {"forcing.mean_over_sigma0": mean, "forcing.amplitude_over_sigma0": amp, "layer.seed": seed,
+                "start.replicate": replicate,
+                "forcing.failure_threshold_over_sigma0": round(thr[seed]["wet" if "wet" in proto else "dry"], 4)}
         base.update(extra)
         rows = []
         for f in freqs:
             r = dict(base, **duration_keys(preset, f, proto, base))
-            r.update(description="%s_f%g" % (tag, f), config="configs/" + proto, preset=preset)
+            r.update(description="%s_s%d_r%d_f%g" % (tag, seed, replicate, f), config="configs/%s,%s" % (proto, PREP),
+                     preset=preset)
             rows.append(r)
         return rows
 
     amp = PAIRS["i"]
-    dry_mean = dry_fail + margin + amp                       # trough sigma_n = sigma'_fail + margin
-    write(os.path.join(out, preset + "_dry.table"), rows_for("dry_cyclic.toml", dry_mean, amp, FREQS, "dry"))
+    dry_mean, p0 = loads(thr[main_seed], margin, amp)
+    head = "packing seed %d (%s), margin %g sigma0, thresholds (continuous sliding) dry %.4f wet %.4f" % (
+        main_seed, PREP, margin, thr[main_seed]["dry"], thr[main_seed]["wet"])
+    write(os.path.join(out, preset + "_dry.table"), rows_for("dry_cyclic.toml", main_seed, dry_mean, amp, FREQS, "dry"), head)
     for name, a in PAIRS.items():
-        p0 = 1.0 - wet_fail - margin - a                     # peak P = P_fail - margin
+        _, p0a = loads(thr[main_seed], margin, a)
         write(os.path.join(out, "%s_wet_%s.table" % (preset, name)),
-              rows_for("wet_cyclic.toml", p0, a, FREQS, "wet_" + name))
-    p0 = 1.0 - wet_fail - margin - amp
+              rows_for("wet_cyclic.toml", main_seed, p0a, a, FREQS, "wet_" + name), head)
     write(os.path.join(out, preset + "_tau0.table"),
-          rows_for("wet_cyclic.toml", p0, amp, TAU0_FREQS, "tau0_wet", {"load.tau_over_sigma0": 0.0})
-          + rows_for("dry_cyclic.toml", dry_mean, amp, TAU0_FREQS, "tau0_dry", {"load.tau_over_sigma0": 0.0}))
-    write(os.path.join(out, preset + "_ramps.table"), [
-        dict(description="dry_threshold", config="configs/dry_threshold.toml", preset=preset),
-        dict(description="wet_threshold", config="configs/wet_threshold.toml", preset=preset),
-        dict(description="wet_injection", config="configs/wet_injection.toml", preset=preset)])
-    print("thresholds: dry sigma'_fail = %.4f sigma0, wet %.4f sigma0; margin %.3f sigma0" % (dry_fail, wet_fail, margin))
+          rows_for("wet_cyclic.toml", main_seed, p0, amp, TAU0_FREQS, "tau0_wet", {"load.tau_over_sigma0": 0.0})
+          + rows_for("dry_cyclic.toml", main_seed, dry_mean, amp, TAU0_FREQS, "tau0_dry", {"load.tau_over_sigma0": 0.0}), head)
+    inj = [dict(description="injection_s%d" % s, config="configs/wet_injection.toml,%s" % PREP, preset=preset,
+                **{"layer.seed": s}) for s in packs]
+    write(os.path.join(out, preset + "_injection.table"), inj, "constant-rate injection, one per packing used")
+    reps = []
+    for seed in packs[1:]:
+        dm, pp = loads(thr[seed], margin, amp)
+        reps += rows_for("dry_cyclic.toml", seed, dm, amp, REPLICATE_FREQS, "dry")
+        reps += rows_for("wet_cyclic.toml", seed, pp, amp, REPLICATE_FREQS, "wet_i")
+    for k in range(1, n_rep + 1):
+        reps += rows_for("dry_cyclic.toml", main_seed, dry_mean, amp, REPLICATE_FREQS, "dry", replicate=k)
+        reps += rows_for("wet_cyclic.toml", main_seed, p0, amp, REPLICATE_FREQS, "wet_i", replicate=k)
+    write(os.path.join(out, preset + "_replicates.table"), reps,
+          "other packings %s (own thresholds) and replicates 1-%d of packing %d" % (packs[1:], n_rep, main_seed))
+    for seed in packs:
+        print("packing %d: thresholds dry %.4f wet %.4f -> dry mean %.4f, wet P0 %.4f (pair i)"
+              % ((seed, thr[seed]["dry"], thr[seed]["wet"]) + loads(thr[seed], margin, amp)))
 
 
 if __name__ == "__main__":

@@ -1,4 +1,4 @@
-"""Run one protocol scene (dry Protocol 1, wet Protocol 2, thresholds, injection) from its saved packing.
+"""Run one protocol scene (dry Protocol 1, wet Protocol 2, thresholds, injection) from its initial state.
 
 Physics: a periodic 2D gouge layer between rough walls (engines/scene.py) under the loads of the
 protocol file (configs/*.toml, engines/forcing.py); wet protocols add the pore-fluid engine.
@@ -6,12 +6,14 @@ Non-dimensional output uses t0 = d sqrt(pi rho_s/6E) and V* = d/t0 (paper Table 
 
 Usage (from the repository root):
     yade -n -x yade_scripts/run.py configs/dry_cyclic.toml preset=small forcing.frequency=10
-    yade-batch sweeps/small_dry.table yade_scripts/run.py     # columns are config keys
+    yade-batch --log 'runs/logs/small_dry.%.log' configs/sweeps/small_dry.table yade_scripts/run.py
     yade yade_scripts/run.py configs/dry_cyclic.toml preset=small interactive=1   # inspect, then O.run()
-The packing is prepared on first use and cached in packings/. One HDF5 file per run goes to runs/.
-Runs checkpoint every output.checkpoint_s of wall clock; the same command after a kill resumes from the
-last checkpoint; a complete run file is skipped (output.overwrite=true runs it again).
-Cost: ~0.1 ms per DEM step at preset small (~250 grains), ~1.3 ms at paper (~2400 grains).
+The packing is prepared on first use and cached in packings/, and so is a cyclic protocol's start from
+rest (engines/start.py). One HDF5 file per run goes to runs/ (name: catalog/naming.py); the run holds
+its lock, so a second process on it is refused. Runs checkpoint every output.checkpoint_s of wall
+clock; the same command after a kill resumes from the last checkpoint (or starts again without one); a
+run that is complete, or whose record is in results/, is skipped (output.overwrite=true runs it again).
+Cost: ~0.1 ms per DEM step at preset small (~250 grains), ~1.1 ms at paper (~2300 grains).
 """
 import os
 import sys
@@ -19,19 +21,42 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0])))
 sys.path.insert(0, ROOT)
 
+from catalog import records                # noqa: E402
+from catalog.naming import run_name         # noqa: E402
 from configs.cli import resolve            # noqa: E402
-from engines import runner                 # noqa: E402
-from engines.yade_env import utils         # noqa: E402
+from configs.params import ConfigError     # noqa: E402
 
-p, flags = resolve(sys.argv[1:], ROOT)
-if flags.get("interactive"):
-    session = runner.build_run(p, ROOT)
-    print("scene ready: O.step() / O.run(); session objects in _gouge (p, ids, recorder, fluid)")
-else:
+
+def main():
     try:
+        p, flags = resolve(sys.argv[1:], ROOT)
+    except ConfigError as e:
+        return "config error: %s" % e
+    from engines import runner
+    from engines.start import StartError
+    rec = records.record_path(os.path.join(ROOT, "results"), p.preset, run_name(p))
+    if os.path.exists(rec) and not p.output.overwrite:
+        print("run %s is recorded in %s: skipped" % (run_name(p), os.path.relpath(rec, ROOT)))
+        return 0
+    try:
+        if flags.get("interactive"):
+            runner.build_run(p, ROOT)
+            print("scene ready: O.step() / O.run(); session objects in _gouge (p, ids, recorder, fluid)")
+            return None
         runner.run(p, ROOT)
     except runner.RunComplete as e:          # a rerun sweep skips what is done
         print(e)
+    except (runner.RunLocked, StartError, OSError) as e:
+        return "%s: %s" % (type(e).__name__, e)
+    return 0
+
+
+status = main()
+if status is not None:
+    from engines.yade_env import utils
+    if isinstance(status, str):
+        print(status, file=sys.stderr)
+        sys.exit(2)
     if utils.runningInBatch():
         utils.waitIfBatch()
     else:

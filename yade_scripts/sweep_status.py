@@ -1,66 +1,50 @@
-"""Which jobs of a yade-batch table are done, failed, resumable or missing; what to rerun.
+"""Where a study stands: each job of its tables recorded, complete, running, dead, failed or missing; what
+to run next. Reads results/ (the committed records) as well as runs/, so it works on any machine.
 
-Usage: /usr/bin/python3 yade_scripts/sweep_status.py configs/sweeps/small_dry.table [...]
-Prints one line per job (table line, description, status, run file) and, per table, the yade-batch
-command that reruns only the jobs not complete (`--lines`); complete run files are skipped by run.py
-anyway, unfinished ones resume from their last checkpoint.
+Usage: /usr/bin/python3 yade_scripts/sweep_status.py configs/sweeps/paper_dry.table [...]
+       /usr/bin/python3 yade_scripts/sweep_status.py preset=paper        # every table of the study
+Prints one line per job (table line, description, status, run name) and per table the yade-batch
+command for the jobs left (dead, failed, missing: a dead run resumes from its checkpoint or starts
+again; live ones are never listed), and the collect command for complete runs without a record.
+No YADE is started.
 """
 import os
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0] if sys.argv[0].endswith(".py") else __file__)))
 sys.path.insert(0, ROOT)
 
-from configs import ConfigError  # noqa: E402
-from configs.cli import resolve  # noqa: E402
-from engines import checkpoint, runner  # noqa: E402
+from catalog.study import TODO, entries, study_tables  # noqa: E402
 
 
-def job_lines(table):
-    """Line numbers (1-based) of the jobs of a yade-batch table."""
-    lines, header = [], False
-    with open(table) as f:
-        for i, text in enumerate(f, start=1):
-            body = text.split("#", 1)[0].strip()
-            if body:
-                if header:
-                    lines.append(i)
-                header = True
-    return lines
-
-
-def status(table):
-    """[(line, description, status, path)] for every job of the table."""
-    from configs.cli import read_table_row
-    out = []
-    for line in job_lines(table):
-        desc = read_table_row(table, line).get("description", "l%d" % line)
-        try:
-            p, _ = resolve([], ROOT, environ={"YADE_BATCH": "%s:%d" % (table, line)})
-        except ConfigError as e:
-            out.append((line, desc, "invalid: %s" % e, ""))
-            continue
-        path = runner.run_path(p, ROOT)
-        st = runner.run_status(path)
-        if st in ("running", "failed") and checkpoint.latest(path):
-            st += " (resumable)"
-        out.append((line, desc, st, os.path.relpath(path, ROOT)))
-    return out
-
-
-def main(tables):
+def main(argv):
+    tables = [os.path.abspath(a) for a in argv if a.endswith(".table")]
+    for a in argv:
+        if a.startswith("preset="):
+            tables += study_tables(ROOT, a.split("=", 1)[1])
+    if not tables:
+        sys.exit(__doc__)
+    total = {}
     for table in tables:
-        rows = status(table)
-        for line, desc, st, path in rows:
-            print("%4d %-22s %-22s %s" % (line, desc, st, path))
-        todo = [str(r[0]) for r in rows if r[2] != "complete"]
-        done = len(rows) - len(todo)
-        print("%s: %d/%d complete" % (table, done, len(rows)))
+        rows = entries([table], ROOT)
+        for e in rows:
+            print("%4d %-24s %-15s %s" % (e.line, e.description, e.status, e.name))
+            if e.error:
+                print("      " + e.error)
+            total[e.status] = total.get(e.status, 0) + 1
+        todo = [str(e.line) for e in rows if e.status in TODO]
+        done = sum(e.status == "recorded" for e in rows)
+        rel = os.path.relpath(table, ROOT)
+        print("%s: %d/%d recorded, %d complete to collect, %d running, %d to run"
+              % (rel, done, len(rows), sum(e.status == "complete" for e in rows),
+                 sum(e.status == "running" for e in rows), len(todo)))
         if todo:
-            print("  rerun: yade-batch -j 2 --lines %s %s yade_scripts/run.py" % (",".join(todo), table))
+            print("  run: yade-batch -j 2 --lines %s --log 'runs/logs/%s.%%.log' %s yade_scripts/run.py"
+                  % (",".join(todo), os.path.splitext(os.path.basename(table))[0], rel))
+        if any(e.status == "complete" for e in rows):
+            print("  collect: /usr/bin/python3 yade_scripts/collect_results.py %s" % rel)
+    print("all: " + ", ".join("%s %d" % kv for kv in sorted(total.items())))
 
 
 if __name__ == "__main__":
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
     main(sys.argv[1:])

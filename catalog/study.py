@@ -1,0 +1,104 @@
+"""A study: the runs its yade-batch tables name, where each one stands, and what is left to run.
+
+A study is a set of tables (``configs/sweeps/<preset>_*.table``; columns are config keys, plus ``config``
+and ``preset``). Each table line resolves, without YADE, to its Params and so to its run name
+(catalog.naming): that name is the run's identity on every machine. A run is
+
+- ``recorded``: its figure-ready record is in results/<preset>/ and verifies (never run again);
+- ``complete``: its run file is complete, the record not written yet (``collect_results.py``);
+- ``running``: a live process holds its lock; ``dead``: unfinished and nobody holds it (the next
+  sweep resumes it from its checkpoint or starts it again); ``failed``, ``unreadable``, ``missing``;
+- ``damaged record``: a record that fails its checksum (restore it from git, or rerun).
+
+Figures and tables draw a study's runs through :func:`entries`, never by searching runs/ for the newest
+file, so the demo and ad-hoc runs never enter a study's figure.
+"""
+import glob
+import os
+import shlex
+
+from catalog import records
+from catalog.naming import run_name, run_path
+from catalog.status import run_status
+
+__all__ = ["Entry", "table_lines", "read_row", "entries", "TODO", "study_tables"]
+
+TODO = ("dead", "failed", "missing", "unreadable", "damaged record")   # what a sweep should (re)run
+
+
+def table_lines(path):
+    """[(line number, {column: value string})] of the jobs of a yade-batch table (one parser for all)."""
+    header, out = None, []
+    with open(path) as f:
+        for i, text in enumerate(f.read().splitlines(), start=1):
+            body = text.split("#", 1)[0].strip()
+            if not body:
+                continue
+            cols = shlex.split(body)
+            if header is None:
+                header = cols
+                continue
+            if len(cols) != len(header):
+                raise ValueError("%s:%d has %d values for %d columns" % (path, i, len(cols), len(header)))
+            out.append((i, dict(zip(header, cols))))
+    return out
+
+
+def read_row(path, line):
+    """{column: value string} of one (1-based) line of a table."""
+    for i, row in table_lines(path):
+        if i == line:
+            return row
+    raise ValueError("%s has no job on line %d" % (path, line))
+
+
+def study_tables(root, preset):
+    """The tables of a preset's study: configs/sweeps/<preset>_*.table, sorted."""
+    return sorted(glob.glob(os.path.join(root, "configs", "sweeps", "%s_*.table" % preset)))
+
+
+class Entry:
+    """One job of a study table: its Params, run name, run file, record and status."""
+
+    def __init__(self, table, line, row, p, root, results_dir):
+        self.table, self.line, self.row, self.p = table, line, row, p
+        self.description = row.get("description", "l%d" % line)
+        self.name = run_name(p)
+        self.run_file = run_path(p, root)
+        self.record = records.record_path(results_dir, p.preset, self.name)
+        self.error = None
+        self.status = self._status()
+
+    def _status(self):
+        if os.path.exists(self.record):
+            try:
+                records.verify_record(self.record, self.name)
+                return "recorded"
+            except records.RecordError as e:
+                self.error = str(e)
+                return "damaged record"
+        return run_status(self.run_file)
+
+    def source(self):
+        """Path the figures read: the record if there is one, else the complete run file, else None."""
+        if self.status == "recorded":
+            return self.record
+        if self.status == "complete":
+            return self.run_file
+        return None
+
+
+def entries(tables, root, results_dir=None):
+    """[Entry] of every job of the tables (invalid rows raise ConfigError naming table and line)."""
+    from configs.cli import resolve
+    from configs.params import ConfigError
+    results_dir = results_dir or os.path.join(root, "results")
+    out = []
+    for table in tables:
+        for line, row in table_lines(table):
+            try:
+                p, _ = resolve([], root, environ={"YADE_BATCH": "%s:%d" % (table, line)})
+            except ConfigError as e:
+                raise ConfigError("%s:%d: %s" % (table, line, e)) from None
+            out.append(Entry(table, line, row, p, root, results_dir))
+    return out

@@ -1,0 +1,63 @@
+"""The forcing vocabulary and waveforms (engines/forcing.py): pure numpy, no YADE."""
+import numpy as np
+import pytest
+
+from configs.params import ConfigError
+from engines import forcing
+from tests.conftest import tiny_params
+
+
+def test_every_kind_is_declared_once_with_its_flags():
+    for kind, k in forcing.KINDS.items():
+        assert k.carrier in ("wall", "base") and k.waveform in ("none", "sine", "cosine", "square", "ramp", "hold")
+        assert forcing.is_wet(kind) == (k.carrier == "base")
+    assert forcing.is_periodic("square_sigma") and not forcing.is_periodic("ramp_sigma")
+    with pytest.raises(ConfigError, match="forcing.kind"):
+        tiny_params(forcing__kind="sawtooth_sigma")
+
+
+def test_from_rest_both_protocols_enter_at_the_mean_rising_and_agree_in_effective_stress():
+    dry = tiny_params(["dry_cyclic.toml"], forcing__mean_over_sigma0=0.75)
+    wet = tiny_params(["wet_cyclic.toml"], forcing__mean_over_sigma0=0.25)
+    assert dry.ramp_time == 0 and wet.ramp_time == 0           # the ramp belongs to the shared start
+    t = np.linspace(0, 2 * dry.period, 401)
+    sd, sw = forcing.effective_stress(dry, t), forcing.effective_stress(wet, t)
+    s0 = dry.load.sigma0
+    assert sd[0] == pytest.approx(0.75 * s0) and sw[0] == pytest.approx(0.75 * s0)     # no jump from the hold
+    assert sd[1] > sd[0] and sw[1] > sw[0]                                             # safe side first
+    assert np.allclose(sd, sw, atol=1e-9 * s0)                                         # Terzaghi-aligned
+    assert forcing.base_pressure(wet, 0.0) == pytest.approx(0.25 * s0)
+    assert np.max(forcing.base_pressure(wet, t)) == pytest.approx(0.32 * s0, rel=1e-4)
+
+
+def test_ramp_start_keeps_the_first_sweeps_forcing():
+    wet = tiny_params(["wet_cyclic.toml"], start__kind="ramp")
+    assert wet.ramp_time == pytest.approx(wet.forcing.ramp_t0 * wet.t0)
+    # the cosine enters at its peak pressure after the ramp (the hold-at-critical-load the rest start avoids)
+    assert forcing.base_pressure(wet, wet.ramp_time) == pytest.approx(0.32 * wet.load.sigma0)
+    assert forcing.base_pressure(wet, 0.0) == pytest.approx(0.0)
+
+
+def test_square_wave_table_reproduces_the_jumps():
+    p = tiny_params(forcing__kind="square_sigma", forcing__mean_over_sigma0=0.8, forcing__amplitude_over_sigma0=0.05,
+                    forcing__cycles=3.0)
+    t, s = forcing.force_table(p)
+    probe = np.linspace(0, p.duration, 3001)
+    probe = probe[np.min(np.abs(((probe / (0.5 * p.period)) % 1.0)[:, None] - np.array([0.0, 1.0])[None, :]), axis=1) > 1e-6]
+    exact = forcing.top_normal_stress(p, probe)
+    assert np.allclose(np.interp(probe, t, s), exact, rtol=1e-9)       # linear interpolation is exact off the jumps
+    assert set(np.round(exact / p.load.sigma0, 6)) == {0.75, 0.85}
+
+
+def test_hold_and_ramp_levels():
+    p = tiny_params(["dry_threshold.toml"])
+    t = np.array([0.0, 1e9])
+    assert forcing.effective_stress(p, t)[-1] == pytest.approx(p.forcing.ramp_stop_over_sigma0 * p.load.sigma0)
+    # the threshold run goes on at the stop level long enough to tell continuous sliding
+    stop_time = (1 - p.forcing.ramp_stop_over_sigma0) * p.load.sigma0 / p.rate_sim
+    assert p.duration == pytest.approx(stop_time + (p.failure.sustain_t0 + p.failure.window_t0) * p.t0)
+
+
+def test_negative_base_pressure_is_refused():
+    with pytest.raises(ConfigError, match="negative"):
+        tiny_params(["wet_cyclic.toml"], forcing__mean_over_sigma0=0.05, forcing__amplitude_over_sigma0=0.07)

@@ -1,0 +1,48 @@
+"""Write the figure-ready record (results/<preset>/<run name>.h5) of every complete run of a study's tables.
+
+Usage: /usr/bin/python3 yade_scripts/collect_results.py configs/sweeps/paper_dry.table [...]
+       /usr/bin/python3 yade_scripts/collect_results.py preset=paper
+Each record (catalog/records.py) holds the run's attributes and provenance, its summary
+(analysis.study.summarize on the full-resolution run) and its decimated series and profiles, with a
+checksum. Commit results/ after it: what is recorded is never run again. No YADE is started.
+"""
+import os
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0] if sys.argv[0].endswith(".py") else __file__)))
+sys.path.insert(0, ROOT)
+
+from analysis.study import summarize  # noqa: E402
+from catalog import records  # noqa: E402
+from catalog.study import entries, study_tables  # noqa: E402
+from engines.runfile import read_run  # noqa: E402
+
+
+def collect(entry):
+    """Write the record of one complete run; returns its size [bytes]."""
+    attrs, s, prof = read_run(entry.run_file)
+    summary = summarize(attrs, s, prof)
+    attrs["study_table"] = os.path.relpath(entry.table, ROOT)
+    attrs["study_line"] = entry.line
+    attrs["description"] = entry.description
+    return records.write_record(entry.record, attrs, s, prof, summary)
+
+
+def main(argv):
+    tables = [os.path.abspath(a) for a in argv if a.endswith(".table")]
+    for a in argv:
+        if a.startswith("preset="):
+            tables += study_tables(ROOT, a.split("=", 1)[1])
+    if not tables:
+        sys.exit(__doc__)
+    n = 0
+    for e in entries(tables, ROOT):
+        if e.status == "complete":
+            size = collect(e)
+            print("recorded %s (%.0f kB)" % (os.path.relpath(e.record, ROOT), size / 1e3))
+            n += 1
+    print("%d new records" % n)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
