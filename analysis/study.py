@@ -44,7 +44,9 @@ def summarize(attrs, s, prof):
         out.update(mode="ramp", **ramp_thresholds(attrs, s))
         t_fail = failure.failure_onset(s["t"], rate, vstar, v_th, ramp)
         out.update(t_fail=t_fail, t_fail_t0=(t_fail - ramp) / t0 if t_fail is not None else None,
-                   vmax=failure.max_velocity(s["t"], s["vx_top"], vstar, ramp))
+                   vmax=failure.max_velocity(s["t"], s["vx_top"], vstar, ramp),
+                   phi_f=dilation.failure_porosity(s["t"], s["phi"], t_fail), drift=float("nan"),
+                   dh_max=float(np.max(dilation.thickness_change(s["h"]))))
         return out
     if cyclic:
         mode, t_fail = failure.classify_mode(s["t"], rate, vstar, v_th, period, ramp)

@@ -1,14 +1,18 @@
-"""Shared helpers of the figure scripts: find run files by what they are, normalise, save PNG + PDF.
+"""Shared helpers of the figure scripts: the study's runs, loading, normalising, saving PNG + PDF.
 
-A run is identified from its own attributes (the resolved config), not its file name:
-protocol kind, preset, paper-equivalent frequency, amplitude and whether tau = 0. Only complete runs count.
+Figures draw only the runs of the study they show (catalog/study.py): the jobs of its tables
+``configs/sweeps/<preset>_*.table`` (or the tables of $GOUGE_TABLES, colon-separated), each read from
+its results record (results/<preset>/, committed) or else its complete run file; the replicate table
+enters only the probability statements. Never "the newest file in runs/": the demo and ad-hoc runs
+never enter a study's figure. Each figure prints the files it drew and writes them beside itself
+(``<figure>.runs.txt``). Figures go to figures/out (or $GOUGE_FIG_OUT).
+
+Units on the axes: t0 = d sqrt(pi rho_s / 6E) (Table 1), V* = d/t0; stresses over sigma0 where the
+paper uses sigma0, over E where its axes do (Figs. 1, 2, 7, 8).
 """
-import glob
-import json
 import os
 import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
@@ -17,74 +21,93 @@ import matplotlib.pyplot as plt  # noqa: E402,F401
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 
+from analysis.study import summarize as _summarize  # noqa: E402
+from catalog import records  # noqa: E402
+from catalog.study import entries, study_tables  # noqa: E402
 from engines.runfile import read_run  # noqa: E402
 
-OUT = os.path.join(ROOT, "figures", "out")
-WET_PAIRS = {"i": 0.07, "ii": 0.05}          # Delta P / sigma0 of the paper's two pairs
+WET_PAIRS = {"i": 0.07, "ii": 0.05}          # Delta P / sigma0 of the paper's two pairs (Sec. 2.2)
+INJECTION_RATE = 10.0                        # configs/wet_injection.toml (thresholds ramp at 2)
+EXCLUDED = ("_replicates.table",)            # tables that enter only the probability statements
+USED = []                                    # files drawn since the last save()
 
 
 class Missing(Exception):
     """A figure lacks runs; the message lists them."""
 
 
-def index(runs_dir=None):
-    """[(path, config)] of every complete run file in runs_dir (default runs/ or $GOUGE_RUNS; the study
-    folders runs/accuracy and runs/stability are not looked into)."""
-    runs_dir = runs_dir or os.environ.get("GOUGE_RUNS", os.path.join(ROOT, "runs"))
+def out_dir():
+    return os.environ.get("GOUGE_FIG_OUT", os.path.join(ROOT, "figures", "out"))
+
+
+def tables(preset, replicates=False):
+    """The study's tables for preset ($GOUGE_TABLES overrides)."""
+    env = os.environ.get("GOUGE_TABLES")
+    found = env.split(":") if env else study_tables(ROOT, preset)
+    return [t for t in found if replicates or not t.endswith(EXCLUDED)]
+
+
+def index(preset, replicates=False):
+    """[(path, config)] of every job of the study with a record or a complete run file; unreadable
+    records raise Missing naming the path."""
     out = []
-    for path in sorted(glob.glob(os.path.join(runs_dir, "*.h5"))):
-        try:
-            with h5py.File(path, "r") as f:
-                if f.attrs.get("status") != "complete":
-                    continue
-                cfg = json.loads(f.attrs["config"])
-                cfg["preset"] = str(f.attrs["preset"])
-                out.append((path, cfg))
-        except (OSError, KeyError):
-            continue
+    for e in entries(tables(preset, replicates), ROOT, os.environ.get("GOUGE_RESULTS")):
+        if e.status == "damaged record":
+            raise Missing("unreadable: " + e.error)
+        src = e.source()
+        if src is not None:
+            cfg = dict(e.p.flat, preset=e.p.preset)
+            out.append((src, cfg))
     return out
 
 
-INJECTION_RATE = 10.0                        # configs/wet_injection.toml (thresholds ramp at 2)
+def _match(c, kind, preset, frequency, amplitude, tau0, rate):
+    if c["forcing.kind"] != kind or c["preset"] != preset or (c["load.tau_over_sigma0"] == 0) != tau0:
+        return False
+    if rate is not None and abs(c["forcing.rate_over_sigma0"] - rate) > 1e-9:
+        return False
+    if frequency is not None and not kind.startswith(("ramp", "hold")) and \
+            abs(c["forcing.frequency"] - frequency) > 1e-9 * frequency:
+        return False
+    return amplitude is None or abs(c["forcing.amplitude_over_sigma0"] - amplitude) <= 1e-9
 
 
 def find(kind, preset, frequency=None, amplitude=None, tau0=False, runs=None, rate=None):
-    """Path of the newest complete run matching, or None (frequency is ignored for ramps)."""
-    hits = []
-    for path, c in runs if runs is not None else index():
-        if c["forcing.kind"] != kind or c["preset"] != preset:
-            continue
-        if rate is not None and abs(c["forcing.rate_over_sigma0"] - rate) > 1e-9:
-            continue
-        if kind.startswith("ramp"):
-            frequency = None
-        if frequency is not None and abs(c["forcing.frequency"] - frequency) > 1e-9 * frequency:
-            continue
-        if amplitude is not None and abs(c["forcing.amplitude_over_sigma0"] - amplitude) > 1e-9:
-            continue
-        if (c["load.tau_over_sigma0"] == 0) != tau0:
-            continue
-        hits.append(path)
-    return max(hits, key=os.path.getmtime) if hits else None
+    """Path of the study's run matching (the main packing's, replicate 0), or None."""
+    hits = [(c["layer.seed"], c.get("start.replicate", 0), path) for path, c in (runs if runs is not None else index(preset))
+            if _match(c, kind, preset, frequency, amplitude, tau0, rate)]
+    return min(hits)[2] if hits else None
 
 
-def newest_per_frequency(runs, kind, preset, amplitude=None, tau0=False):
-    """{frequency: path} of the newest complete cyclic run per frequency (a rerun sweep supersedes)."""
+def per_frequency(runs, kind, preset, amplitude=None, tau0=False):
+    """{frequency: path} of the study's cyclic run per frequency (main packing, replicate 0)."""
     best = {}
     for path, c in runs:
-        if c["forcing.kind"] != kind or c["preset"] != preset or (c["load.tau_over_sigma0"] == 0) != tau0:
-            continue
-        if amplitude is not None and abs(c["forcing.amplitude_over_sigma0"] - amplitude) > 1e-9:
-            continue
-        f = c["forcing.frequency"]
-        if f not in best or os.path.getmtime(path) > os.path.getmtime(best[f]):
-            best[f] = path
-    return dict(sorted(best.items()))
+        if _match(c, kind, preset, None, amplitude, tau0, None):
+            key = (c["layer.seed"], c.get("start.replicate", 0))
+            f = c["forcing.frequency"]
+            if f not in best or key < best[f][0]:
+                best[f] = (key, path)
+    return {f: v[1] for f, v in sorted(best.items())}
+
+
+newest_per_frequency = per_frequency        # the name the first figure scripts used
 
 
 def load(path):
-    """(attrs, series, profiles) of a run file."""
-    return read_run(path)
+    """(attrs, series, profiles) of a record (checksum verified) or a run file; remembered for save()."""
+    USED.append(path)
+    try:
+        if os.path.abspath(path).startswith(os.path.join(os.environ.get("GOUGE_RESULTS", os.path.join(ROOT, "results")), "")):
+            return records.read_record(path)
+        return read_run(path)
+    except (OSError, records.RecordError) as e:
+        raise Missing("unreadable: %s (%s)" % (path, e)) from None
+
+
+def summarize(attrs, s, prof):
+    """The run's summary: the one stored in its record (made on the full-resolution run), else computed."""
+    return attrs["summary"] if "summary" in attrs else _summarize(attrs, s, prof)
 
 
 def require(found):
@@ -97,12 +120,18 @@ def require(found):
 
 def dry_wet(preset, freqs, runs=None):
     """{"dry f Hz": path, "wet f Hz": path (pair i)} for each frequency; raises Missing if any is absent."""
-    runs = runs if runs is not None else index()
+    runs = runs if runs is not None else index(preset)
     found = {}
     for f in freqs:
         found["dry %g Hz" % f] = find("cyclic_sigma", preset, f, runs=runs)
         found["wet %g Hz" % f] = find("cyclic_pressure", preset, f, WET_PAIRS["i"], runs=runs)
     return require(found)
+
+
+def units_note(fig, attrs):
+    """Footer defining t0 and V* with this run's values."""
+    fig.text(0.005, 0.005, r"$t_0 = d\sqrt{\pi\rho_s/6E}$ = %.3g s, $V^* = d/t_0$ = %.3g m/s, $\sigma_0$ = %.3g Pa"
+             % (attrs["t0"], attrs["vstar"], attrs["config"]["load.sigma0"]), fontsize=6, color="0.4")
 
 
 def script(main, name):
@@ -114,10 +143,18 @@ def script(main, name):
 
 
 def save(fig, name):
-    os.makedirs(OUT, exist_ok=True)
+    """Write PNG + PDF and the list of files drawn; print both."""
+    out = out_dir()
+    os.makedirs(out, exist_ok=True)
     for ext in ("png", "pdf"):
-        fig.savefig(os.path.join(OUT, "%s.%s" % (name, ext)), dpi=120)
-    print("figure:", os.path.join(OUT, name + ".png"))
+        fig.savefig(os.path.join(out, "%s.%s" % (name, ext)), dpi=120)
+    used = sorted(set(USED))
+    with open(os.path.join(out, name + ".runs.txt"), "w") as f:
+        f.write("\n".join(os.path.relpath(u, ROOT) for u in used) + "\n")
+    del USED[:]
+    plt.close(fig)
+    print("figure: %s (from %d runs: %s)" % (os.path.join(out, name + ".png"), len(used),
+                                             ", ".join(os.path.basename(u) for u in used)))
 
 
 def preset_from_argv(argv):

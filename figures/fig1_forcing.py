@@ -16,14 +16,16 @@ def main(preset):
     E, s0 = a["config"]["grains.E"], a["config"]["load.sigma0"]
     ax[0].plot(s["t"] / a["t0"], s["sigma_n"] / E, "g")
     thr = a["config"]["forcing.failure_threshold_over_sigma0"]
-    ax[0].axhline(thr * s0 / E, color="k", ls="--", label="dry threshold")
+    if thr > 0:                                  # 0 = not measured for this run: no line
+        ax[0].axhline(thr * s0 / E, color="k", ls="--", label="dry threshold")
     ax[0].set(xlabel=r"$t/t_0$", ylabel=r"$\sigma_n/E$", title="(C) dry forcing")
     ax[0].legend()
     for key, c in (("wet (i) 1 Hz", "b"), ("wet (ii) 1 Hz", "r")):
         a, s, _ = load(runs[key])
         ax[1].plot(s["t"] / a["t0"], s["P_base"] / E, c, label=key)
     thr = a["config"]["forcing.failure_threshold_over_sigma0"]
-    ax[1].axhline((1 - thr) * s0 / E, color="k", ls="--", label="wet threshold")
+    if thr > 0:
+        ax[1].axhline((1 - thr) * s0 / E, color="k", ls="--", label="wet threshold")
     ax[1].set(xlabel=r"$t/t_0$", ylabel=r"$P/E$", title="(D) wet forcing")
     ax[1].legend(fontsize=8)
     fig.tight_layout()

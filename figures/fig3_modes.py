@@ -5,7 +5,7 @@ Usage: /usr/bin/python3 figures/fig3_modes.py [preset=small]
 """
 
 from common import dry_wet, load, plt, save, script
-from analysis.study import summarize
+from common import summarize
 
 FREQS = (1.0, 10.0, 100.0, 1000.0)
 

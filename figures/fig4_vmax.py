@@ -5,7 +5,7 @@ Usage: /usr/bin/python3 figures/fig4_vmax.py [preset=small]
 """
 
 from common import WET_PAIRS, index, load, Missing, newest_per_frequency, plt, save, script
-from analysis.study import summarize
+from common import summarize
 
 
 def curve(runs, kind, preset, amplitude=None):
@@ -13,7 +13,7 @@ def curve(runs, kind, preset, amplitude=None):
 
 
 def main(preset):
-    runs = index()
+    runs = index(preset)
     curves = {"wet (i)": ("b", curve(runs, "cyclic_pressure", preset, WET_PAIRS["i"])),
               "wet (ii)": ("r", curve(runs, "cyclic_pressure", preset, WET_PAIRS["ii"])),
               "dry": ("g", curve(runs, "cyclic_sigma", preset))}

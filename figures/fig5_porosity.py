@@ -7,7 +7,7 @@ Usage: /usr/bin/python3 figures/fig5_porosity.py [preset=small]
 import numpy as np
 
 from common import INJECTION_RATE, WET_PAIRS, find, load, plt, require, save, script
-from analysis.study import summarize
+from common import summarize
 
 
 def main(preset):

@@ -6,7 +6,7 @@ Usage: /usr/bin/python3 figures/fig6_phase_space.py [preset=small]
 
 from common import INJECTION_RATE, WET_PAIRS, find, load, plt, require, save, script
 from analysis.dilation import phase_space
-from analysis.study import summarize
+from common import summarize
 
 
 def main(preset):

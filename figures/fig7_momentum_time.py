@@ -7,7 +7,7 @@ Usage: /usr/bin/python3 figures/fig7_momentum_time.py [preset=small]
 
 from common import dry_wet, load, Missing, plt, save, script
 from analysis.momentum import momentum_terms
-from analysis.study import summarize
+from common import summarize
 
 FREQS = (1.0, 100.0, 10000.0)
 COLOURS = dict(stress="g", kinetic="r", inertia="k", seepage="b")

@@ -5,12 +5,12 @@ Usage: /usr/bin/python3 figures/fig8_momentum_freq.py [preset=small]
 """
 
 from common import WET_PAIRS, index, load, Missing, newest_per_frequency, plt, save, script
-from analysis.study import summarize
+from common import summarize
 from fig7_momentum_time import COLOURS
 
 
 def main(preset):
-    runs = index()
+    runs = index(preset)
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
     any_found = False
     for ax, (kind, amp, lab) in zip(axes, (("cyclic_sigma", None, "(A) dry"),

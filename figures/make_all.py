@@ -1,13 +1,15 @@
-"""Render every paper figure from whatever run files exist; say which runs each figure still lacks.
+"""Render every paper figure from the study's records and runs; say which runs each figure still lacks.
 
 Usage: /usr/bin/python3 figures/make_all.py [preset=small]      (make figures PRESET=small)
+Exit status 1 when a figure could not be drawn (its stale PNG/PDF from an earlier call is removed).
 """
+import glob
 import importlib
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import Missing, preset_from_argv  # noqa: E402
+from common import Missing, out_dir, preset_from_argv  # noqa: E402
 
 FIGURES = ("fig1_forcing", "fig2_delay", "fig3_modes", "fig4_vmax", "fig5_porosity", "fig6_phase_space",
            "fig7_momentum_time", "fig8_momentum_freq", "fig9_shear")
@@ -20,9 +22,11 @@ def main(preset):
             importlib.import_module(name).main(preset)
         except Missing as e:
             missing += 1
+            for stale in glob.glob(os.path.join(out_dir(), "%s_%s.*" % (name, preset))):
+                os.remove(stale)
             print("%s: not drawn, %s" % (name, e))
     return missing
 
 
 if __name__ == "__main__":
-    main(preset_from_argv(sys.argv[1:]))
+    sys.exit(1 if main(preset_from_argv(sys.argv[1:])) else 0)

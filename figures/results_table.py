@@ -9,7 +9,7 @@ import numpy as np
 
 from common import WET_PAIRS, find, index, load, newest_per_frequency, preset_from_argv
 from analysis.dilation import chen_spiers_mu, fit_chen_spiers
-from analysis.study import summarize
+from common import summarize
 from analysis.timescales import fit_lambda, zeta_p, zeta_v
 
 SETS = (("dry (Protocol 1)", "cyclic_sigma", None, False), ("wet pair (i)", "cyclic_pressure", WET_PAIRS["i"], False),
@@ -22,7 +22,7 @@ def fmt(x, f="%.3g"):
 
 
 def main(preset):
-    runs = index()
+    runs = index(preset)
     for title, kind, amp, tau0 in SETS:
         sel = newest_per_frequency(runs, kind, preset, amp, tau0)
         if not sel:
@@ -94,4 +94,4 @@ def chen_spiers(runs, preset):
 
 if __name__ == "__main__":
     main(preset_from_argv(sys.argv[1:]))
-    chen_spiers(index(), preset_from_argv(sys.argv[1:]))
+    chen_spiers(index(preset_from_argv(sys.argv[1:])), preset_from_argv(sys.argv[1:]))

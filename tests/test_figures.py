@@ -1,41 +1,72 @@
-"""Every figure script renders from tiny runs made here (short, so only the plumbing is checked)."""
+"""Every figure script renders from a tiny study made here (short runs, so only the plumbing is checked),
+draws only the study's runs, and make_all fails when a figure cannot be drawn."""
 import os
 import sys
 
 import pytest
 
-from tests.conftest import ROOT, run_tiny, tiny_params
+from tests.conftest import ROOT, tiny_params
 
 FIG_DIR = os.path.join(ROOT, "figures")
-QUICK = dict(forcing__ramp_t0=100.0, forcing__cycles=1.0, output__stress_profiles=True)
+COLS = "description config preset forcing.frequency forcing.cycles load.tau_over_sigma0 output.dir output.packing_dir numerics.dt_over_tcrit output.stress_profiles"
 
 
-def cyc(work, proto, f, name, **over):
+def _row(desc, proto, f, runs, packs, tau=0.2, cycles=1.0):
     p = tiny_params()
-    steps_per_period = 1.0 / (f * p.time_scale) / p.dt
-    if steps_per_period < 60:                      # as yade_scripts/make_sweeps.py does for the sweeps
-        over["numerics__dt_over_tcrit"] = round(p.numerics.dt_over_tcrit * steps_per_period / 60, 5)
-    run_tiny(work, [proto], name, forcing__frequency=f, **dict(QUICK, **over))
+    steps = 1.0 / (f * p.time_scale) / p.dt
+    dt = round(p.numerics.dt_over_tcrit * min(1.0, steps / 60), 5)      # as yade_scripts/make_sweeps.py
+    return "%s configs/%s tiny %g %g %g %s %s %g true" % (desc, proto, f, cycles, tau, runs, packs, dt)
 
 
 @pytest.fixture(scope="module")
-def figure_runs(work_dir, tiny_packing):
-    work = os.path.join(work_dir, "figruns")
-    over = dict(output__dir=os.path.join(work, "runs"))
+def figure_study(work_dir, tiny_packing, tmp_path_factory):
+    """Tables of a tiny study, every row run in this process; returns the table paths."""
+    from catalog.study import entries
+    from engines import runner
+    work = str(tmp_path_factory.mktemp("figstudy"))
+    runs, packs = os.path.join(work, "runs"), os.path.join(work_dir, "packings")
+    rows = {"dry": [], "wet_i": [], "wet_ii": [], "tau0": [], "injection": []}
     for f in (1.0, 10.0, 100.0, 1000.0, 10000.0):
-        cyc(work, "dry_cyclic.toml", f, "dry_%g" % f, **over)
-        cyc(work, "wet_cyclic.toml", f, "wet_%g" % f, **over)
+        rows["dry"].append(_row("dry_%g" % f, "dry_cyclic.toml", f, runs, packs))
+        rows["wet_i"].append(_row("wet_%g" % f, "wet_cyclic.toml", f, runs, packs))
     for f in (1.0, 10.0, 100.0, 1000.0):
-        cyc(work, "wet_cyclic.toml", f, "tau0_%g" % f, load__tau_over_sigma0=0.0, **over)
-    cyc(work, "wet_cyclic_pair2.toml", 1.0, "wet2_1", **over)
-    run_tiny(work, ["wet_injection.toml"], "inj", output__stress_profiles=True, **over)
-    return os.path.join(work, "runs")
+        rows["tau0"].append(_row("tau0_%g" % f, "wet_cyclic.toml", f, runs, packs, tau=0.0))
+    rows["wet_ii"].append(_row("wet2_1", "wet_cyclic_pair2.toml", 1.0, runs, packs))
+    rows["injection"].append(_row("inj", "wet_injection.toml", 1.0, runs, packs))
+    tables = []
+    for name, lines in rows.items():
+        path = os.path.join(work, "tiny_%s.table" % name)
+        with open(path, "w") as fh:
+            fh.write(COLS + "\n" + "\n".join(lines) + "\n")
+        tables.append(path)
+    for e in entries(tables, ROOT):
+        runner.run(e.p, ROOT, log=lambda *a: None)
+    return tables, work
 
 
-def test_all_figures_render(figure_runs, monkeypatch):
-    monkeypatch.setenv("GOUGE_RUNS", figure_runs)
+def test_all_figures_render_from_the_study_only(figure_study, monkeypatch, tmp_path):
+    tables, work = figure_study
+    monkeypatch.setenv("GOUGE_TABLES", ":".join(tables))
+    monkeypatch.setenv("GOUGE_FIG_OUT", str(tmp_path))
+    monkeypatch.setenv("GOUGE_RESULTS", os.path.join(work, "results"))
     monkeypatch.syspath_prepend(FIG_DIR)
     import make_all
     assert make_all.main("tiny") == 0
     for name in make_all.FIGURES:
-        assert os.path.getsize(os.path.join(FIG_DIR, "out", "%s_tiny.png" % name)) > 10000
+        assert os.path.getsize(str(tmp_path / ("%s_tiny.png" % name))) > 10000
+        used = open(str(tmp_path / ("%s_tiny.runs.txt" % name))).read().split()
+        assert used and all(os.path.join(work, "runs") in os.path.join(ROOT, u) or u.startswith(work) or
+                            os.path.abspath(os.path.join(ROOT, u)).startswith(work) for u in used)
+
+
+def test_make_all_fails_when_a_figure_cannot_be_drawn(figure_study, monkeypatch, tmp_path):
+    tables, work = figure_study
+    monkeypatch.setenv("GOUGE_TABLES", ":".join(t for t in tables if "tau0" not in t))   # Fig. 9 lacks its runs
+    monkeypatch.setenv("GOUGE_FIG_OUT", str(tmp_path))
+    monkeypatch.setenv("GOUGE_RESULTS", os.path.join(work, "results"))
+    (tmp_path / "fig9_shear_tiny.png").write_bytes(b"stale")
+    import subprocess
+    out = subprocess.run([sys.executable, os.path.join(FIG_DIR, "make_all.py"), "preset=tiny"], capture_output=True,
+                         text=True, env=dict(os.environ))
+    assert out.returncode == 1 and "fig9_shear: not drawn" in out.stdout
+    assert not (tmp_path / "fig9_shear_tiny.png").exists()
