@@ -38,4 +38,12 @@ def resolve(argv, root, environ=os.environ):
         over.update({k: parse_value(v) for k, v in row.items()})
     files = [f if os.path.isabs(f) else os.path.join(root, f) for f in files]
     flags = {k: over.pop(k) for k in DRIVER_FLAGS if k in over}
-    return load_params(files, over), flags
+    for k, v in flags.items():
+        if v not in (0, 1, True, False):
+            raise ConfigError("%s = %r: expected 0/1 or true/false" % (k, v))
+    p = load_params(files, over)
+    if flags.get("interactive"):         # an interactive session never writes a study's run file
+        p.flat["output.dir"] = os.path.join(p.output.dir, "interactive")
+        p.flat["output.overwrite"] = True
+        p.output.dir, p.output.overwrite = p.flat["output.dir"], True
+    return p, flags

@@ -20,7 +20,8 @@ PRESETS = os.path.join(CONFIG_DIR, "presets.toml")
 BASE = os.path.join(CONFIG_DIR, "base.toml")
 
 from engines.forcing import KINDS as FORCING_KINDS, is_hold, is_periodic, is_ramp, is_wet  # noqa: E402 (pure numpy)
-START_KINDS = ("rest", "ramp")                  # engines/start.py; docs/choices.md "start from rest"
+START_KINDS = ("rest", "ramp")
+DEFAULT_PRESET = "small"        # a forgotten preset= must not start a paper-scale (hours) job                  # engines/start.py; docs/choices.md "start from rest"
 SCHEMES = ("backward_euler", "crank_nicolson", "explicit")
 PREP_KINDS = ("compaction", "granfrix")         # engines/packing.py PREPARATIONS
 WALL_KINDS = ("uniform", "alternating")         # engines/geometry.py WALL_ROWS
@@ -120,7 +121,8 @@ RANGES = {
     "fluid.eta": (_pos, "> 0 Pa s"),
     "fluid.rho_f": (_pos, "> 0"),
     "fluid.k_mean": (_pos, "> 0 m2"),
-    "fluid.grid_spacing_over_d": (lambda v: v >= 0.5, ">= 0.5"),
+    "fluid.grid_spacing_over_d": (lambda v: v >= 1.0, ">= 1 (below ~1 d the bilinear spreading loses solid area: "
+                                  "grid phi0 0.433 against 0.189 at 0.5 d)"),
     "fluid.coupling_interval": (lambda v: v >= 1, ">= 1"),
     "fluid.scheme": (lambda v: v in SCHEMES, "one of %s" % (SCHEMES,)),
     "fluid.phi_clip_max": (lambda v: 0 < v < 1, "in (0, 1)"),
@@ -463,7 +465,7 @@ def load_params(files=(), overrides=None, preset=None):
 
     ``overrides`` may carry ``preset`` (name in presets.toml); files are protocol TOMLs."""
     overrides = dict(overrides or {})
-    preset = overrides.pop("preset", preset) or "paper"
+    preset = overrides.pop("preset", preset) or DEFAULT_PRESET
     base = _read_toml(BASE)
     presets = {}
     with open(PRESETS, "rb") as f:

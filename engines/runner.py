@@ -89,9 +89,10 @@ def _build(p, root, log, path, lock):
         folder, state = resume
         O.load(os.path.join(folder, "scene.yade.gz"))
         log("resuming %s from checkpoint %d at t = %.4g s" % (os.path.basename(path), state["k"], state["time"]))
-    elif p.from_rest:
-        start_meta, start_fluid = start.ensure_start(p, root, log)
-        start.perturb(p, ids)
+    else:
+        if p.from_rest:
+            start_meta, start_fluid = start.ensure_start(p, root, log)
+        start.perturb(p, ids)                  # replicates only (start.replicate > 0)
     t_start = state["t_start"] if state else O.time
     session = types.SimpleNamespace(p=p, ids=ids, meta=meta, fluid=None, recorder=None, t_start=t_start, lock=lock)
     builtins._gouge = session

@@ -1,30 +1,80 @@
-"""A sweep table knows which of its jobs are done; reruns and SLURM arrays take only the rest."""
+"""A study knows which of its jobs are done; reruns and SLURM arrays take only the rest; two processes
+never write one run file; a run killed without a checkpoint starts again by itself."""
 import os
+import signal
 import subprocess
 import sys
+import time
 
+import numpy as np
+
+from catalog.study import entries
+from engines.runfile import read_run
 from tests.conftest import ROOT
 
-sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
-import sweep_status  # noqa: E402
+ENV = dict(os.environ, OMP_NUM_THREADS="1")
+
+
+def _table(work_dir, name, rows):
+    runs = os.path.join(work_dir, name + "_runs")
+    table = os.path.join(work_dir, name + ".table")
+    common = "tiny %s %s" % (runs, os.path.join(work_dir, "packings"))
+    with open(table, "w") as f:
+        f.write("description config preset output.dir output.packing_dir forcing.cycles forcing.frequency\n")
+        for desc, cycles, freq in rows:
+            f.write("%s configs/dry_cyclic.toml %s %g %g\n" % (desc, common, cycles, freq))
+    return table
+
+
+def _run(table, line, wait=True):
+    env = dict(ENV, YADE_BATCH="%s:%d" % (table, line))
+    cmd = ["yade", "-n", "-x", "yade_scripts/run.py"]
+    if not wait:
+        return subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    return subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True)
 
 
 def test_status_and_slurm_array_list_only_unfinished_jobs(work_dir, tiny_packing):
-    runs = os.path.join(work_dir, "sweep_runs")
-    table = os.path.join(work_dir, "sweep.table")
-    common = "tiny 0.25 %s %s" % (runs, os.path.join(work_dir, "packings"))
-    with open(table, "w") as f:
-        f.write("description config preset forcing.cycles output.dir output.packing_dir forcing.frequency\n"
-                "a configs/dry_cyclic.toml %s 1\n"
-                "b configs/dry_cyclic.toml %s 2\n" % (common, common))
-    env = dict(os.environ, YADE_BATCH=table + ":2", OMP_NUM_THREADS="1")
-    subprocess.run(["yade", "-n", "-x", "yade_scripts/run.py"], cwd=ROOT, env=env, check=True, capture_output=True)
-    st = {desc: s for _, desc, s, _ in sweep_status.status(table)}
+    table = _table(work_dir, "sweep", [("a", 0.25, 1), ("b", 0.25, 2)])
+    assert _run(table, 2).returncode == 0
+    st = {e.description: e.status for e in entries([table], ROOT)}
     assert st == {"a": "complete", "b": "missing"}
     out = subprocess.run([sys.executable, "yade_scripts/slurm_array.py", table], cwd=ROOT, check=True,
                          capture_output=True, text=True).stdout
-    assert "#SBATCH --array=3\n" in out and "YADE_BATCH=%s:$SLURM_ARRAY_TASK_ID" % table in out
-    # rerunning the done job is a no-op that succeeds (yade-batch reruns of a sweep skip it)
-    again = subprocess.run(["yade", "-n", "-x", "yade_scripts/run.py"], cwd=ROOT, env=env, capture_output=True,
-                           text=True)
+    assert out.startswith("#!/bin/bash") and "#SBATCH --array=3\n" in out      # a script, no YADE banner
+    assert "YADE_BATCH=%s:$SLURM_ARRAY_TASK_ID" % table in out
+    bad = subprocess.run([sys.executable, "yade_scripts/slurm_array.py", table, "--time"], cwd=ROOT,
+                         capture_output=True, text=True)
+    assert bad.returncode != 0 and "--time needs" in bad.stderr and "Traceback" not in bad.stderr
+    again = _run(table, 2)                     # rerunning a done job is a no-op that succeeds
     assert again.returncode == 0 and "is complete" in again.stdout
+
+
+def test_a_second_process_on_a_live_run_is_refused_and_the_run_stays_whole(work_dir, tiny_packing):
+    table = _table(work_dir, "lock", [("same", 6, 1)])
+    first = _run(table, 2, wait=False)
+    path = [e.run_file for e in entries([table], ROOT)][0]
+    t0 = time.time()
+    while not os.path.exists(path + ".lock") and time.time() - t0 < 120:
+        time.sleep(0.05)
+    second = _run(table, 2)
+    assert second.returncode != 0 and "in use by" in second.stderr and "pid" in second.stderr
+    assert first.wait(timeout=300) == 0
+    attrs, s, _ = read_run(path)
+    assert attrs["status"] == "complete" and np.all(np.diff(s["t"]) > 0)
+
+
+def test_a_run_killed_without_checkpoint_starts_again_by_itself(work_dir, tiny_packing):
+    table = _table(work_dir, "kill", [("k", 6, 1)])
+    proc = _run(table, 2, wait=False)
+    path = [e.run_file for e in entries([table], ROOT)][0]
+    t0 = time.time()
+    while not os.path.exists(path) and time.time() - t0 < 120:
+        time.sleep(0.05)
+    time.sleep(0.5)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    assert [e.status for e in entries([table], ROOT)] == ["dead"]
+    out = _run(table, 2)
+    assert out.returncode == 0 and "starting it again" in out.stdout
+    assert read_run(path)[0]["status"] == "complete"

@@ -12,9 +12,13 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0])))
 sys.path.insert(0, ROOT)
 
 from configs.cli import resolve            # noqa: E402
-from engines import packing                # noqa: E402
+from configs.params import ConfigError     # noqa: E402
 
-p, _ = resolve(sys.argv[1:], ROOT)
+try:
+    p, _ = resolve(sys.argv[1:], ROOT)
+except ConfigError as e:
+    sys.exit("config error: %s" % e)
+from engines import packing                # noqa: E402
 ids, meta, path = packing.ensure_packing(p, ROOT)
 print(json.dumps({k: meta[k] for k in ("phi0", "h0", "n_gouge", "n_contacts", "unbalanced",
                                          "reaction_sigma_over_sigma0", "reaction_tau_over_sigma0",
