@@ -18,6 +18,7 @@ deps:          ## install what is missing from Debian (needs root or sudo)
 	fi
 
 build: deps $(NATIVE)
+	@mkdir -p runs/logs   # yade-batch --log needs it (it hangs when the folder is missing)
 
 $(NATIVE): engines/native/porefluid.cpp
 	g++ -O3 -Wall -shared -std=c++17 -fPIC $$($(PY) -m pybind11 --includes) $< -o $@.tmp && mv $@.tmp $@   # atomic: running jobs keep theirs

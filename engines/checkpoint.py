@@ -5,7 +5,11 @@ shear springs, time, iteration) and ``state.json`` + ``fluid.npz`` with what YAD
 recorder's position (rows already in the run file, sample count, failure time, cost so far) and the pore
 fluid's state (pressure field, previous porosity, the drag forces it last applied: O.load loses
 ``setPermF`` forces). The pointer ``<run>.h5.ckpt.json`` is replaced atomically only once the folder is
-complete, so a killed checkpoint is never taken for a whole one; the previous folder is removed after.
+complete, so a killed checkpoint is never taken for a whole one. The two newest are kept, each with the
+sha256 of its files in its state.json: resuming verifies the newest and falls back to the one before it
+if it is damaged. Before writing, the free space of the run's folder is checked (twice the last
+checkpoint, at least ``MIN_FREE`` bytes): on a full disk the run stops with a one-line error naming the
+folder, and everything written before is kept.
 
 The recorder only requests a checkpoint; it is written by a PyRunner placed first in the engine list,
 at the next step boundary (positions, time and iteration counter agree there; inside a step Newton has
@@ -24,7 +28,39 @@ import numpy as np
 
 from engines.yade_env import O, wrapper as w
 
-__all__ = ["Checkpointer", "latest", "remove_all"]
+__all__ = ["Checkpointer", "DiskFull", "latest", "remove_all", "MIN_FREE"]
+
+MIN_FREE = 50e6          # bytes of free space a checkpoint needs at least
+
+
+class DiskFull(OSError):
+    """Not enough free space to write a checkpoint (names the folder)."""
+
+
+def _sha256(path):
+    import hashlib
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def _verified(folder, k=None):
+    """state dict of a checkpoint folder whose files match their checksums (and number k), else None."""
+    try:
+        with open(os.path.join(folder, "state.json")) as f:
+            state = json.load(f)
+        if k is not None and state.get("k") != k:
+            return None
+        for name, digest in state.get("files", {}).items():
+            if _sha256(os.path.join(folder, name)) != digest:
+                return None
+        if not os.path.exists(os.path.join(folder, "scene.yade.gz")):
+            return None
+    except (OSError, ValueError):
+        return None
+    return state
 
 
 def _pointer(run_path):
@@ -32,18 +68,18 @@ def _pointer(run_path):
 
 
 def latest(run_path):
-    """(folder, state dict) of the newest complete checkpoint of a run, or None."""
+    """(folder, state dict) of the newest checkpoint of a run that verifies (else the one before), or None."""
     try:
         with open(_pointer(run_path)) as f:
-            ref = json.load(f)
-        folder = os.path.join(os.path.dirname(run_path), ref["folder"])
-        with open(os.path.join(folder, "state.json")) as f:
-            state = json.load(f)
+            k = int(json.load(f)["k"])
     except (OSError, ValueError, KeyError):
         return None
-    if state.get("k") != ref.get("k") or not os.path.exists(os.path.join(folder, "scene.yade.gz")):
-        return None
-    return folder, state
+    for kk in (k, k - 1):
+        folder = os.path.join(os.path.dirname(run_path), "%s.ckpt-%d" % (os.path.basename(run_path), kk))
+        state = _verified(folder, kk)
+        if state is not None:
+            return folder, state
+    return None
 
 
 def remove_all(run_path):
@@ -71,12 +107,24 @@ class Checkpointer:
             self.engine.dead = False
 
     def write(self, session):
+        """The engine's command: checkpoint now; on a full disk stop the run with the error kept in
+        session.error (the driver reports it; what was written stays)."""
         self.engine.dead = True
-        self.save(session)
+        try:
+            self.save(session)
+        except OSError as e:
+            session.error = str(e)
+            O.pause()
 
     def save(self, session):
         rf = session.runfile
         rf.flush()
+        d = os.path.dirname(os.path.abspath(self.run_path))
+        need = max(MIN_FREE, 2 * getattr(self, "_size", 0))
+        free = shutil.disk_usage(d).free
+        if free < need:
+            raise DiskFull("disk full: %.3g MB free in %s, a checkpoint needs %.3g MB; free space there and run the "
+                           "same command again (it resumes from the last checkpoint)" % (free / 1e6, d, need / 1e6))
         self.k += 1
         folder = "%s.ckpt-%d" % (os.path.basename(self.run_path), self.k)
         full = os.path.join(os.path.dirname(self.run_path), folder)
@@ -91,13 +139,16 @@ class Checkpointer:
             arrays, scalars = session.fluid.state()
             np.savez(os.path.join(full, "fluid.npz"), **arrays)
             state["fluid"] = scalars
+        files = [n for n in ("scene.yade.gz", "fluid.npz") if os.path.exists(os.path.join(full, n))]
+        state["files"] = {n: _sha256(os.path.join(full, n)) for n in files}
+        self._size = sum(os.path.getsize(os.path.join(full, n)) for n in files)
         with open(os.path.join(full, "state.json"), "w") as f:
             json.dump(state, f)
         tmp = _pointer(self.run_path) + ".part"
         with open(tmp, "w") as f:
             json.dump(dict(k=self.k, folder=folder), f)
         os.replace(tmp, _pointer(self.run_path))
-        old = os.path.join(os.path.dirname(self.run_path), "%s.ckpt-%d" % (os.path.basename(self.run_path), self.k - 1))
+        old = os.path.join(os.path.dirname(self.run_path), "%s.ckpt-%d" % (os.path.basename(self.run_path), self.k - 2))
         if os.path.isdir(old):
             shutil.rmtree(old)
         self._last = time.time()

@@ -51,6 +51,7 @@ class Recorder:
         self.end = p.ramp_time + p.duration
         self.n = 0
         self.done = False
+        self.error = None
         self._wall0 = time.time()
         self._iter0 = O.iter
         self._last_log = time.time()
@@ -68,6 +69,16 @@ class Recorder:
         self.shear = eng.get("shear_load")
 
     def sample(self):
+        """The PyRunner's command: one sample; a failing write (full disk) stops the run with the error
+        kept in self.error (the driver reports it; what was flushed stays)."""
+        try:
+            self._sample()
+        except OSError as e:
+            self.error = str(e)
+            self.done = True
+            O.pause()
+
+    def _sample(self):
         p, ids = self.p, self.ids
         t = O.time - self.t_start
         top = O.bodies[ids.top_clump].state

@@ -13,14 +13,20 @@ leaves a readable file whose datasets hold every flushed row. ``status`` is "run
 """
 import json
 import os
+import shutil
 import subprocess
 
 import h5py
 import numpy as np
 
-__all__ = ["RunFile", "git_commit", "read_run"]
+__all__ = ["RunFile", "RunFileError", "git_commit", "read_run"]
 
 JSON_ATTRS = ("config", "engines", "sources")   # attributes stored as JSON text
+MIN_FREE = 10e6                                  # bytes a flush needs free (a flush writes far less)
+
+
+class RunFileError(OSError):
+    """A run file is unreadable or damaged (the message names the path)."""
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
@@ -66,6 +72,10 @@ class RunFile:
     def flush(self):
         if not any(self._buf[g] for g in self._buf):
             return
+        free = shutil.disk_usage(os.path.dirname(os.path.abspath(self.path))).free
+        if free < MIN_FREE:             # h5py on a full disk can leave a file it then crashes on
+            raise OSError("disk full: %.3g MB free for run file %s; free space and run the same command again "
+                          "(it resumes from its last checkpoint)" % (free / 1e6, self.path))
         with h5py.File(self.path, "a") as f:
             for group, buf in self._buf.items():
                 g = f[group]
@@ -73,7 +83,7 @@ class RunFile:
                     data = np.stack(rows)
                     if name not in g:
                         g.create_dataset(name, data=data, maxshape=(None,) + data.shape[1:],
-                                         chunks=(max(64, len(rows)),) + data.shape[1:])
+                                         chunks=(max(64, len(rows)),) + data.shape[1:], fletcher32=True)
                     else:
                         ds = g[name]
                         n = ds.shape[0]
@@ -115,11 +125,15 @@ class RunFile:
 
 
 def read_run(path):
-    """Read a run file into plain dicts: (attrs, series, profiles); config attrs decoded from JSON."""
-    with h5py.File(path, "r") as f:
-        attrs = {k: f.attrs[k] for k in f.attrs}
-        series = {k: f["series"][k][()] for k in f["series"]}
-        profiles = {k: f["profiles"][k][()] for k in f["profiles"]}
+    """Read a run file into plain dicts: (attrs, series, profiles); config attrs decoded from JSON.
+    Raises RunFileError naming the path when the file is truncated or a dataset fails its checksum."""
+    try:
+        with h5py.File(path, "r") as f:
+            attrs = {k: f.attrs[k] for k in f.attrs}
+            series = {k: f["series"][k][()] for k in f["series"]}
+            profiles = {k: f["profiles"][k][()] for k in f["profiles"]}
+    except (OSError, KeyError) as e:
+        raise RunFileError("run file %s is unreadable or damaged (%s): delete it and run it again" % (path, e)) from None
     for k in JSON_ATTRS:
         if k in attrs:
             attrs[k] = json.loads(attrs[k])

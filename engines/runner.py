@@ -151,6 +151,10 @@ def run_session(p, root=REPO, log=print, path=None):
         s.recorder.finish("failed")
         s.lock.release()
         raise
+    error = getattr(s, "error", None) or s.recorder.error
+    if error:
+        s.lock.release()
+        raise OSError(error)
     if not s.recorder.done:
         s.recorder.finish("failed")
     elif run_status(s.runfile.path) == "complete":
