@@ -35,6 +35,8 @@ from engines.runfile import read_run  # noqa: E402
 FREQS = (0.5, 1, 5, 10, 30, 50, 100, 200, 500, 1000, 5000, 10000)      # Hz, paper Sec. 2.2
 TAU0_FREQS = (1, 10, 100, 1000, 10000)                                   # paper Sec. 2.2 (Fig. 9: 1-1000)
 REPLICATE_FREQS = (1, 10, 100, 1000)                                     # issue: >= 5 draws each
+START_FREQS = (30, 100, 200)                                             # first-cycle creep, ramp vs rest
+START_MODE_FREQS = (1, 1000)                                             # modes of both starts over replicates
 PAIRS = {"i": 0.07, "ii": 0.05}                                          # Delta P / sigma0, paper Sec. 2.2
 HIGH_F_T0 = 1.0e5                                                        # t0 of the runs from 500 Hz
 STEPS_PER_PERIOD = 60                                                    # > the refused 50 (configs/params.py)
@@ -155,6 +157,22 @@ def main(argv):
         reps += rows_for("wet_cyclic.toml", main_seed, p0, amp, REPLICATE_FREQS, "wet_i", replicate=k)
     write(os.path.join(out, preset + "_replicates.table"), reps,
           "other packings %s (own thresholds) and replicates 1-%d of packing %d" % (packs[1:], n_rep, main_seed))
+    # the start procedures compared (docs/choices.md, "start from rest"): the first sweeps' ramp into the
+    # cycle against the rows above (start from rest); the first-cycle creep at 30-200 Hz, and the modes at a
+    # low and a high frequency over 5 draws of each start (small preset only: cheap)
+    ramp = {"start.kind": "ramp"}
+    cmp_rows = rows_for("dry_cyclic.toml", main_seed, dry_mean, amp, START_FREQS, "ramp_dry", ramp) + \
+        rows_for("wet_cyclic.toml", main_seed, p0, amp, START_FREQS, "ramp_wet_i", ramp)
+    if preset != "paper":
+        for k in range(0, 5):
+            for extra, tag in ((ramp, "ramp_dry"), ({}, "dry")):
+                cmp_rows += rows_for("dry_cyclic.toml", main_seed, dry_mean, amp, START_MODE_FREQS, tag,
+                                     dict(extra, **{"start.perturbation_over_vstar": 1e-6}), replicate=k)
+    for r in cmp_rows:
+        r.setdefault("start.kind", "rest")
+        r.setdefault("start.perturbation_over_vstar", 1e-6)
+    write(os.path.join(out, preset + "_startcompare.table"), cmp_rows,
+          "start.kind ramp (the first sweeps) against rest, packing %d" % main_seed)
     for seed in packs:
         print("packing %d: thresholds dry %.4f wet %.4f -> dry mean %.4f, wet P0 %.4f (pair i)"
               % ((seed, thr[seed]["dry"], thr[seed]["wet"]) + loads(thr[seed], margin, amp)))
