@@ -7,7 +7,7 @@ DEBS    := yade python3-yade python3-numpy python3-scipy python3-matplotlib pyth
            python3-future python3-pybind11 pybind11-dev python3-dev g++ make
 PRESET  ?= small
 
-.PHONY: deps build demo test figures bench accuracy stability clean
+.PHONY: deps build demo test test-slurm figures bench accuracy stability clean
 
 deps:          ## install what is missing from Debian (needs root or sudo)
 	@missing=$$(for p in $(DEBS); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
@@ -49,3 +49,6 @@ accuracy: build   ## error against run time (docs/accuracy.md)
 
 stability: build  ## stiff and extreme cases (docs/stability.md)
 	$(YADE) -n -x yade_scripts/stability_matrix.py
+
+test-slurm: build   ## a real one-node SLURM on this machine: array, requeue, resume (docs/running.md)
+	tests/slurm/run.sh

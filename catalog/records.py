@@ -18,8 +18,10 @@ import numpy as np
 __all__ = ["RecordError", "MAX_SERIES", "MAX_PROFILES", "record_path", "write_record", "read_record",
            "verify_record", "list_records"]
 
-MAX_SERIES = 4000        # rows: 4000 x ~25 series x 4 bytes ~ 0.4 MB raw, ~0.15 MB gzipped
-MAX_PROFILES = 300       # rows of (slab) profiles: >= 20 per period over the pre-failure cycles Figs. 7-8 draw
+MAX_SERIES = 2000        # rows: 2000 x ~20 series x 4 bytes ~ 0.16 MB raw, ~0.1 MB gzipped
+MAX_PROFILES = 200       # rows of (slab) profiles
+DROPPED = ("t_forcing", "P_base_applied")   # t - ramp_time; the base pressure the fluid last applied (= P_base)
+GRIDS = ("P_grid", "phi_grid")              # kept as row means over x (what analysis.momentum reads)
 JSON_ATTRS = ("config", "engines", "sources", "summary")
 FLOAT32_OK = ("series",)  # series are stored in float32 except these, which need double precision
 DOUBLE = ("t", "t_forcing", "x_top", "y_top", "h")
@@ -60,12 +62,17 @@ def write_record(path, attrs, series, profiles, summary):
     rows = _keep(n, MAX_SERIES, peak)
     data = {"series": {}, "profiles": {}}
     for k, v in series.items():
+        if k in DROPPED:
+            continue
         v = np.asarray(v[:n])[rows]
         data["series"][k] = v if k in DOUBLE else v.astype(np.float32)
     m = min((len(v) for v in profiles.values()), default=0)
     prows = _keep(m, MAX_PROFILES)
     for k, v in profiles.items():
-        data["profiles"][k] = np.asarray(v[:m])[prows].astype(np.float32 if k != "t" else np.float64)
+        v = np.asarray(v[:m])[prows]
+        if k in GRIDS:
+            v = v.mean(axis=-1, keepdims=True)
+        data["profiles"][k] = v.astype(np.float32 if k != "t" else np.float64)
     summary = json.loads(json.dumps(summary, default=_jsonable))
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     tmp = path + ".part"
