@@ -9,7 +9,7 @@ import numpy as np
 
 from analysis import failure
 
-__all__ = ["ramp_thresholds", "arrested_slips", "spread"]
+__all__ = ["ramp_thresholds", "thresholds_of", "arrested_slips", "spread"]
 
 
 def ramp_thresholds(attrs, s):
@@ -34,6 +34,15 @@ def ramp_thresholds(attrs, s):
         out["mu_" + name] = tau / sig
         out["phi_" + name] = float(np.interp(onset, s["t"], s["phi"]))
     return out
+
+
+def thresholds_of(attrs, s):
+    """ramp_thresholds of a run file, or the ones a results record stores in its summary (computed on the
+    full-resolution run: a decimated series can move a near-threshold onset)."""
+    summary = attrs.get("summary")
+    if isinstance(summary, dict) and "sliding" in summary:
+        return summary
+    return ramp_thresholds(attrs, s)
 
 
 def arrested_slips(t, x, vstar, v_th, window, t_after, until):

@@ -11,7 +11,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from common import ROOT, load, preset_from_argv  # noqa: E402
-from analysis.thresholds import ramp_thresholds, spread  # noqa: E402
+from analysis.thresholds import thresholds_of, spread  # noqa: E402
 from catalog.study import entries  # noqa: E402
 
 
@@ -31,7 +31,7 @@ def collect(preset):
         c = a["config"]
         key = (c["prep.kind"], c["layer.walls"], c.get("grains.restitution_match", "coefficient"),
                "dry" if c["forcing.kind"] == "ramp_sigma" else "wet")
-        r = ramp_thresholds(a, s)
+        r = thresholds_of(a, s)
         r["seed"] = c["layer.seed"]
         groups.setdefault(key, []).append(r)
     return groups, missing

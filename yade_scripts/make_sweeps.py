@@ -26,7 +26,7 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0] if sys.argv[0].endswith(".py") else __file__)))
 sys.path.insert(0, ROOT)
 
-from analysis.thresholds import ramp_thresholds  # noqa: E402
+from analysis.thresholds import thresholds_of  # noqa: E402
 from catalog import records  # noqa: E402
 from catalog.study import entries  # noqa: E402
 from configs import load_params, parse_overrides  # noqa: E402
@@ -53,7 +53,7 @@ def thresholds(preset, results_dir=None):
             missing.append("%s (%s)" % (e.description, e.status))
             continue
         attrs, s, _ = records.read_record(src) if src == e.record else read_run(src)
-        thr = ramp_thresholds(attrs, s)
+        thr = thresholds_of(attrs, s)
         if thr["sliding"] is None:
             missing.append("%s (never slid continuously)" % e.description)
             continue

@@ -18,6 +18,7 @@ cleanup() {
   set +e
   [ -f "$WORK/slurmd.pid" ] && kill "$(cat "$WORK/slurmd.pid")" 2>/dev/null
   [ -f "$WORK/slurmctld.pid" ] && kill "$(cat "$WORK/slurmctld.pid")" 2>/dev/null
+  pkill -9 -f slurmstepd 2>/dev/null
   [ -f "$WORK/munged.pid" ] && kill "$(cat "$WORK/munged.pid")" 2>/dev/null
   sleep 1
 }
