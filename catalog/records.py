@@ -1,7 +1,8 @@
-"""Figure-ready records of finished runs: ``results/<preset>/<run name>.h5``, committed, read like run files.
+"""Figure-ready records of finished runs: ``results/<preset>/<run name>.npz``, committed, read like run files.
 
-A record is a small HDF5 file with the layout of a run file (engines/runfile.py), so every reader of run
-files reads it too: the run's attributes (resolved config, provenance: git commit, YADE version, seed,
+A record is a compressed numpy archive (a fraction of the size HDF5's per-dataset metadata costs for
+~30 small arrays) that :func:`read_record` returns as a run file's (attrs, series, profiles), so every
+reader of run files reads it too: the run's attributes (resolved config, provenance: git commit, YADE version, seed,
 wall time, packing, start state), ``summary`` (JSON of analysis.study.summarize on the full-resolution
 run), the series decimated to at most ``MAX_SERIES`` rows and the profiles to at most ``MAX_PROFILES``
 (every k-th row, the last kept; the row of the peak |vx_top| kept too), and ``sha256``, a checksum over
@@ -12,17 +13,15 @@ import hashlib
 import json
 import os
 
-import h5py
 import numpy as np
 
 __all__ = ["RecordError", "MAX_SERIES", "MAX_PROFILES", "record_path", "write_record", "read_record",
            "verify_record", "list_records"]
 
-MAX_SERIES = 2000        # rows: 2000 x ~20 series x 4 bytes ~ 0.16 MB raw, ~0.1 MB gzipped
-MAX_PROFILES = 200       # rows of (slab) profiles
+MAX_SERIES = 1200        # rows: 1200 x ~20 series x 4-8 bytes: ~0.1 MB a record (results/ <= 40 MB)
+MAX_PROFILES = 150       # rows of (slab) profiles
 DROPPED = ("t_forcing", "P_base_applied")   # t - ramp_time; the base pressure the fluid last applied (= P_base)
 GRIDS = ("P_grid", "phi_grid")              # kept as row means over x (what analysis.momentum reads)
-JSON_ATTRS = ("config", "engines", "sources", "summary")
 FLOAT32_OK = ("series",)  # series are stored in float32 except these, which need double precision
 DOUBLE = ("t", "t_forcing", "x_top", "y_top", "h")
 
@@ -32,7 +31,7 @@ class RecordError(ValueError):
 
 
 def record_path(results_dir, preset, name):
-    return os.path.join(results_dir, preset, name + ".h5")
+    return os.path.join(results_dir, preset, name + ".npz")
 
 
 def _keep(n, cap, also=()):
@@ -75,27 +74,18 @@ def write_record(path, attrs, series, profiles, summary):
         data["profiles"][k] = v.astype(np.float32 if k != "t" else np.float64)
     summary = json.loads(json.dumps(summary, default=_jsonable))
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    tmp = path + ".part"
-    with h5py.File(tmp, "w") as f:
-        for k, v in attrs.items():
-            if k in JSON_ATTRS or isinstance(v, (dict, list)):
-                f.attrs[k] = json.dumps(v, default=_jsonable)
-            else:
-                f.attrs[k] = v
-        f.attrs["summary"] = json.dumps(summary)
-        f.attrs["sha256"] = _digest(data, summary)
-        f.attrs["record_of"] = os.path.basename(path)[:-3]
-        for g in ("series", "profiles"):
-            grp = f.create_group(g)
-            for k, v in data[g].items():
-                grp.create_dataset(k, data=v, compression="gzip", compression_opts=6, shuffle=True,
-                                   fletcher32=True)
+    meta = {k: v for k, v in attrs.items()}
+    meta.update(summary=summary, sha256=_digest(data, summary), record_of=os.path.basename(path)[:-4])
+    arrays = {"%s/%s" % (g, k): v for g in ("series", "profiles") for k, v in data[g].items()}
+    arrays["attrs"] = np.array(json.dumps(meta, default=_jsonable))
+    tmp = path + ".part.npz"
+    np.savez_compressed(tmp, **arrays)
     os.replace(tmp, path)
     return os.path.getsize(path)
 
 
 def _jsonable(v):
-    if isinstance(v, (np.floating, np.integer)):
+    if isinstance(v, (np.floating, np.integer, np.bool_)):
         return v.item()
     if isinstance(v, np.ndarray):
         return v.tolist()
@@ -108,15 +98,19 @@ def read_record(path):
     """(attrs, series, profiles) of a record, like engines.runfile.read_run; attrs["summary"] decoded.
     Raises RecordError naming the path when it is unreadable or its checksum does not match."""
     try:
-        with h5py.File(path, "r") as f:
-            attrs = {k: f.attrs[k] for k in f.attrs}
-            data = {g: {k: f[g][k][()] for k in f[g]} for g in ("series", "profiles")}
-    except (OSError, KeyError) as e:
+        with np.load(path, allow_pickle=False) as z:
+            attrs = json.loads(str(z["attrs"]))
+            data = {"series": {}, "profiles": {}}
+            for key in z.files:
+                if "/" in key:
+                    g, k = key.split("/", 1)
+                    data[g][k] = z[key]
+    except (OSError, ValueError, KeyError, EOFError) as e:
         raise RecordError("results record %s is unreadable (%s): restore it with git checkout, or delete it "
                           "and rerun the run" % (path, e)) from None
-    for k in JSON_ATTRS:
-        if k in attrs:
-            attrs[k] = json.loads(attrs[k])
+    except Exception as e:          # zipfile.BadZipFile and zlib errors on damaged bytes
+        raise RecordError("results record %s is unreadable (%s: %s): restore it with git checkout, or delete it "
+                          "and rerun the run" % (path, type(e).__name__, e)) from None
     if attrs.get("sha256") != _digest(data, attrs.get("summary", {})):
         raise RecordError("results record %s fails its checksum: restore it with git checkout, or delete it and "
                           "rerun the run" % path)
@@ -127,7 +121,7 @@ def verify_record(path, expected_name=None):
     """read_record, and check the record is the run it is named for (its config hashes to its name)."""
     from catalog.naming import physics_hash
     attrs, s, prof = read_record(path)
-    name = os.path.basename(path)[:-3]
+    name = os.path.basename(path)[:-4]
     if attrs.get("record_of") != name or (expected_name and expected_name != name):
         raise RecordError("results record %s holds run %r, not %r" % (path, attrs.get("record_of"), expected_name or name))
     if not name.endswith(physics_hash(attrs["config"])) and not attrs["config"].get("output.name"):
@@ -140,4 +134,4 @@ def list_records(results_dir, preset):
     folder = os.path.join(results_dir, preset)
     if not os.path.isdir(folder):
         return []
-    return sorted(os.path.join(folder, f) for f in os.listdir(folder) if f.endswith(".h5"))
+    return sorted(os.path.join(folder, f) for f in os.listdir(folder) if f.endswith(".npz"))

@@ -57,18 +57,17 @@ def test_records_round_trip_decimate_and_refuse_damage(tmp_path):
     series = dict(t=t, vx_top=v, phi=0.18 + 1e-3 * t, x_top=np.cumsum(v) * 1e-4)
     profiles = dict(t=t[::10], vx=np.ones((n // 10, 7)))
     attrs = dict(config={"a.b": 1, "output.name": "r"}, t0=1.0, status="complete")
-    path = str(tmp_path / "paper" / "r.h5")
+    path = str(tmp_path / "paper" / "r.npz")
     size = records.write_record(path, attrs, series, profiles, {"mode": "I", "vmax": 5.0})
     assert size < 300e3
     a, s, p = records.read_record(path)
     assert a["summary"]["mode"] == "I" and a["config"]["a.b"] == 1
     assert len(s["t"]) <= records.MAX_SERIES + 2 and np.max(s["vx_top"]) == pytest.approx(5.0)
     assert len(p["t"]) <= records.MAX_PROFILES + 1 and s["t"].dtype == np.float64
-    with h5py.File(path, "a") as f:                             # a changed value: the checksum refuses it
-        d = f["series"]["phi"][()]
-        d[3] += 0.01
-        del f["series"]["phi"]
-        f["series"].create_dataset("phi", data=d)
+    z = dict(np.load(path))                                     # a changed value: the checksum refuses it
+    z["series/phi"] = z["series/phi"] + np.float32(0.01)
+    np.savez_compressed(path[:-4] + "_x.npz", **z)
+    os.replace(path[:-4] + "_x.npz", path)
     with pytest.raises(records.RecordError, match="checksum"):
         records.read_record(path)
     with open(path, "r+b") as f:                                # overwritten bytes: unreadable, path named
