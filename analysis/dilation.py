@@ -3,6 +3,8 @@
 Arrays in SI; porosity is the layer's 2D porosity (engines.geometry.layer_porosity).
 """
 import numpy as np
+
+from analysis.cycles import cycle_masks
 from scipy.optimize import curve_fit
 
 __all__ = ["failure_porosity", "cycle_means", "ratchet_drift", "thickness_change", "phase_space",
@@ -16,12 +18,9 @@ def failure_porosity(t, phi, t_fail):
 
 def cycle_means(t, y, period, t_start, t_end=None):
     """Mean of y over each complete forcing cycle from t_start (to t_end): (cycle index, means)."""
-    t, y = np.asarray(t), np.asarray(y)
-    t_end = t[-1] if t_end is None else t_end
-    n = int(np.floor((t_end - t_start) / period + 1e-9))
-    k = np.arange(n)
-    means = np.array([y[(t >= t_start + i * period) & (t < t_start + (i + 1) * period)].mean() for i in k])
-    return k, means
+    y = np.asarray(y)
+    means = np.array([y[m].mean() for m in cycle_masks(t, period, t_start, t_end) if m.any()])
+    return np.arange(means.size), means
 
 
 def ratchet_drift(t, phi, period, t_start, t_end=None):

@@ -24,6 +24,8 @@ and offline on a run's series (:func:`slip_onsets`); tests check they agree.
 """
 import numpy as np
 
+from analysis.cycles import cycle_masks
+
 __all__ = ["windowed_slip_rate", "slip_onsets", "WindowRate", "OnsetTracker", "RestTest", "running_mean", "failure_onset", "cycle_extrema", "classify_mode", "max_velocity", "slip_lag", "wet_dry_delay", "MODES", "MODULATION",
            "ARREST_FRACTION"]
 
@@ -163,10 +165,8 @@ def failure_onset(t, v, vstar, v_th, t_ramp=0.0):
 def cycle_extrema(t, v, vstar, period, t_start):
     """(max, min) of |V|/V* in each complete forcing cycle starting at t_start: two arrays."""
     t, v = np.asarray(t), np.abs(np.asarray(v)) / vstar
-    n = int(np.floor((t[-1] - t_start) / period + 1e-9))
     mx, mn = [], []
-    for k in range(n):
-        m = (t >= t_start + k * period) & (t < t_start + (k + 1) * period)
+    for m in cycle_masks(t, period, t_start):
         if np.count_nonzero(m) >= 2:
             mx.append(v[m].max())
             mn.append(v[m].min())
@@ -203,10 +203,8 @@ def slip_lag(t, v, sigma_eff, period, t_start):
     """Mean over cycles of (time of peak |V|) - (time of minimum sigma'_n) [s]: how long after the
     weakest point of each cycle the layer slips fastest."""
     t, v, s = np.asarray(t), np.abs(np.asarray(v)), np.asarray(sigma_eff)
-    n = int(np.floor((t[-1] - t_start) / period + 1e-9))
     lags = []
-    for k in range(n):
-        m = (t >= t_start + k * period) & (t < t_start + (k + 1) * period)
+    for m in cycle_masks(t, period, t_start):
         if np.count_nonzero(m) >= 3:
             lags.append(t[m][np.argmax(v[m])] - t[m][np.argmin(s[m])])
     return float(np.mean(lags)) if lags else float("nan")
