@@ -78,7 +78,7 @@ def lock_holder(path):
 def run_status(path):
     """One of STATUSES: 'running' is a live run (its lock held), 'dead' an unfinished one nobody runs."""
     if not os.path.exists(path):
-        return "missing"
+        return "running" if lock_holder(path) else "missing"   # a live run still making its start state
     try:
         with h5py.File(path, "r") as f:
             st = str(f.attrs.get("status", "running"))

@@ -16,7 +16,10 @@ from engines.runfile import read_run  # noqa: E402
 
 
 def main(run_path, out_path):
-    attrs, s, _ = read_run(run_path)
+    try:
+        attrs, s, _ = read_run(run_path)
+    except OSError as e:                 # RunFileError: truncated or failing its checksums
+        sys.exit("fig_demo: %s" % e)
     E = attrs["config"]["grains.E"]
     t = s["t"] / attrs["t0"]
     fig, ax = plt.subplots(figsize=(7, 3.5))

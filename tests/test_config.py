@@ -65,3 +65,27 @@ def test_batch_row_and_command_line(tmp_path):
     assert p.forcing.kind == "cyclic_pressure" and p.forcing.frequency == 50 and p.forcing.cycles == 2
     p, flags = resolve(["configs/dry_cyclic.toml", "preset=tiny", "interactive=1"], ROOT, environ={})
     assert flags == {"interactive": 1} and p.forcing.kind == "cyclic_sigma"
+
+
+def test_unknown_preparation_or_wall_kind_is_refused_naming_the_key():
+    from configs.params import ConfigError
+    from tests.conftest import tiny_params
+    for key, bad in (("prep__kind", "shaken"), ("layer__walls", "smooth"), ("layer__top_wall_mass", "heavy"),
+                     ("grains__restitution_match", "both"), ("start__kind", "later")):
+        with pytest.raises(ConfigError, match=key.replace("__", ".")):
+            tiny_params(**{key: bad})
+
+
+def test_interactive_flag_is_validated_and_writes_aside():
+    from configs.params import ConfigError
+    with pytest.raises(ConfigError, match="interactive"):
+        resolve(["configs/dry_cyclic.toml", "preset=tiny", "interactive=yes"], ROOT, environ={})
+    p, flags = resolve(["configs/dry_cyclic.toml", "preset=tiny", "interactive=1"], ROOT, environ={})
+    assert p.output.dir.endswith("interactive") and p.output.overwrite
+
+
+def test_grid_finer_than_a_grain_is_refused():
+    from configs.params import ConfigError
+    from tests.conftest import tiny_params
+    with pytest.raises(ConfigError, match="fluid.grid_spacing_over_d"):
+        tiny_params(["wet_cyclic.toml"], fluid__grid_spacing_over_d=0.5)

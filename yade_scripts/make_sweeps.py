@@ -60,6 +60,7 @@ def thresholds(preset, results_dir=None):
         prep = [f for f in e.row.get("config", "").split(",") if "/prep/" in f]
         key = (e.p.layer.seed, prep[0] if prep else "")
         out.setdefault(key, {})["wet" if e.p.wet else "dry"] = thr["sliding"]
+        out[key]["first_" + ("wet" if e.p.wet else "dry")] = thr["first"]
     return out, missing
 
 
@@ -110,7 +111,7 @@ def main(argv):
     packs = [int(s) for s in str(over.get("packings", "1,2,3")).split(",")]
     n_rep = int(over.get("replicates", 2))
     thr, missing = thresholds(preset)
-    thr = {seed: v for (seed, prep), v in thr.items() if prep == PREP and len(v) == 2}
+    thr = {seed: v for (seed, prep), v in thr.items() if prep == PREP and "dry" in v and "wet" in v}
     lacking = [s for s in packs if s not in thr]
     if lacking:
         sys.exit("no dry and wet continuous-sliding thresholds for packings %s of preset %s (%s): run "
@@ -173,6 +174,15 @@ def main(argv):
         r.setdefault("start.perturbation_over_vstar", 1e-6)
     write(os.path.join(out, preset + "_startcompare.table"), cmp_rows,
           "start.kind ramp (the first sweeps) against rest, packing %d" % main_seed)
+    # which threshold sets the loads (docs/choices.md): the same rows with the trough / peak 'margin' from the
+    # first slip instead of continuous sliding, at a frequency of the paper's non-failure window and one of Mode III
+    first = {"dry": thr[main_seed]["first_dry"], "wet": thr[main_seed]["first_wet"]}
+    fd, fp = loads(first, margin, amp)
+    crit = rows_for("dry_cyclic.toml", main_seed, fd, amp, (100, 1000), "firstslip_dry") + \
+        rows_for("wet_cyclic.toml", main_seed, fp, amp, (100, 1000), "firstslip_wet_i")
+    write(os.path.join(out, preset + "_loadcriterion.table"), crit,
+          "loads from the first slip (dry %.4f, wet %.4f) instead of continuous sliding, packing %d"
+          % (first["dry"], first["wet"], main_seed))
     for seed in packs:
         print("packing %d: thresholds dry %.4f wet %.4f -> dry mean %.4f, wet P0 %.4f (pair i)"
               % ((seed, thr[seed]["dry"], thr[seed]["wet"]) + loads(thr[seed], margin, amp)))

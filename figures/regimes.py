@@ -1,0 +1,84 @@
+"""The regime map as probabilities: one row per cyclic run of a study, and P(mode | protocol, frequency).
+
+Writes results/<preset>/regimes.csv (protocol, pair, frequency, packing, replicate, start, mode, onset
+[t0], onset [cycles], max V/V*, first-cycle max rate/V*, phi0, phi_f, cycles run, record) from the
+records (or complete run files) of every table of the study, replicates included, and prints per
+protocol and frequency the number of draws and the probability of each mode with a 95 % Wilson interval.
+
+Usage: /usr/bin/python3 figures/regimes.py [preset=paper] [out=results/<preset>/regimes.csv]
+"""
+import csv
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from common import ROOT, WET_PAIRS, index, load, preset_from_argv, summarize  # noqa: E402
+
+MODES = ("non-failure", "I", "II", "III")
+FIELDS = ("protocol", "pair", "frequency", "packing", "replicate", "start", "tau0", "mode", "onset_t0",
+          "onset_cycles", "vmax", "first_cycle_vmax", "phi0", "phi_f", "cycles", "record")
+
+
+def wilson(k, n, z=1.96):
+    """95 % Wilson score interval (lo, hi) of a binomial proportion k/n."""
+    if n == 0:
+        return float("nan"), float("nan")
+    p = k / n
+    c = (p + z * z / (2 * n)) / (1 + z * z / n)
+    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return max(0.0, c - h), min(1.0, c + h)
+
+
+def rows(preset):
+    out = []
+    for path, c in index(preset, replicates=True):
+        kind = c["forcing.kind"]
+        if kind not in ("cyclic_sigma", "cyclic_pressure", "square_sigma"):
+            continue
+        a, s, prof = load(path)
+        m = summarize(a, s, prof)
+        amp = c["forcing.amplitude_over_sigma0"]
+        pair = "" if kind != "cyclic_pressure" else next((k for k, v in WET_PAIRS.items() if abs(v - amp) < 1e-9), "%g" % amp)
+        out.append(dict(protocol="dry" if kind == "cyclic_sigma" else ("wet" if kind == "cyclic_pressure" else kind),
+                        pair=pair, frequency=c["forcing.frequency"], packing=c["layer.seed"],
+                        replicate=c.get("start.replicate", 0), start=c.get("start.kind", "rest"),
+                        tau0=c["load.tau_over_sigma0"] == 0, mode=m["mode"], onset_t0=m.get("t_fail_t0"),
+                        onset_cycles=m.get("t_fail_cycles"), vmax=m["vmax"], first_cycle_vmax=m.get("first_cycle_vmax"),
+                        phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"),
+                        record=os.path.relpath(path, ROOT)))
+    return sorted(out, key=lambda r: (r["protocol"], r["pair"], r["tau0"], r["start"], r["frequency"], r["packing"], r["replicate"]))
+
+
+def main(preset, out=None):
+    rs = rows(preset)
+    out = out or os.path.join(ROOT, "results", preset, "regimes.csv")
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    with open(out + ".part", "w", newline="") as f:
+        w = csv.DictWriter(f, FIELDS)
+        w.writeheader()
+        for r in rs:
+            w.writerow({k: ("%.6g" % v if isinstance(v, float) else v) for k, v in r.items()})
+    os.replace(out + ".part", out)
+    print("wrote %s (%d runs)\n" % (os.path.relpath(out, ROOT), len(rs)))
+    groups = {}
+    for r in rs:
+        groups.setdefault((r["protocol"], r["pair"], r["tau0"], r["start"], r["frequency"]), []).append(r["mode"])
+    print("| protocol | pair | tau = 0 | start | f [Hz] | draws | " + " | ".join("P(%s) [95 %% CI]" % m for m in MODES) + " |")
+    print("|---|---|---|---|---|---|" + "---|" * len(MODES))
+    for key in sorted(groups):
+        modes = groups[key]
+        n = len(modes)
+        cells = []
+        for m in MODES:
+            k = modes.count(m)
+            lo, hi = wilson(k, n)
+            cells.append("%.2f [%.2f, %.2f]" % (k / n, lo, hi) if k else "0 [0, %.2f]" % hi)
+        print("| %s | %s | %s | %s | %g | %d | %s |" % (key[0], key[1] or "-", "yes" if key[2] else "no", key[3], key[4], n,
+                                                      " | ".join(cells)))
+
+
+if __name__ == "__main__":
+    argv = sys.argv[1:]
+    outp = next((a.split("=", 1)[1] for a in argv if a.startswith("out=")), None)
+    main(preset_from_argv(argv), outp)
