@@ -124,6 +124,7 @@ def _build(p, root, log, path, lock):
                  h0=meta["h0"], n_gouge=meta["n_gouge"], sample_dt=n_sample * p.dt, wet=p.wet,
                  entry_phase=float(forcing.entry_phase(p)), run_name=os.path.basename(path)[:-3],
                  start_state=start_meta["path"] if start_meta else "", hold_t0=start_meta["at_rest_t0"] if start_meta else np.nan,
+                 hold_seconds=start_meta.get("wall_seconds", np.nan) if start_meta else np.nan,
                  engines=[type(e).__name__ + (":" + e.label if e.label else "") for e in O.engines])
     if session.fluid is not None:
         attrs.update(session.fluid.attrs())

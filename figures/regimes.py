@@ -46,7 +46,8 @@ def rows(preset):
                         tau0=c["load.tau_over_sigma0"] == 0, mode=m["mode"], onset_t0=m.get("t_fail_t0"),
                         onset_cycles=m.get("t_fail_cycles"), vmax=m["vmax"], first_cycle_vmax=m.get("first_cycle_vmax"),
                         phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"),
-                        record=os.path.relpath(path, ROOT)))
+                        record=os.path.relpath(path, ROOT), seconds=m.get("seconds"),
+                        start_state=a.get("start_state", ""), hold_seconds=a.get("hold_seconds", float("nan"))))
     return sorted(out, key=lambda r: (r["protocol"], r["pair"], r["tau0"], r["start"], r["frequency"], r["packing"], r["replicate"]))
 
 
@@ -58,9 +59,14 @@ def main(preset, out=None):
         w = csv.DictWriter(f, FIELDS)
         w.writeheader()
         for r in rs:
-            w.writerow({k: ("%.6g" % v if isinstance(v, float) else v) for k, v in r.items()})
+            w.writerow({k: ("%.6g" % v if isinstance(v, float) else v) for k, v in r.items() if k in FIELDS})
     os.replace(out + ".part", out)
     print("wrote %s (%d runs)\n" % (os.path.relpath(out, ROOT), len(rs)))
+    runs_s = sum(r["seconds"] for r in rs if r["seconds"] == r["seconds"])
+    holds = {r["start_state"]: r["hold_seconds"] for r in rs if r["start_state"]}
+    holds_s = sum(v for v in holds.values() if v == v)
+    print("cost: %.2f CPU-hours in %d cyclic runs (their own wall time) + %.2f in %d shared starts (%d starts without a "
+          "recorded cost)\n" % (runs_s / 3600, len(rs), holds_s / 3600, len(holds), sum(v != v for v in holds.values())))
     groups = {}
     for r in rs:
         groups.setdefault((r["protocol"], r["pair"], r["tau0"], r["start"], r["frequency"]), []).append(r["mode"])
