@@ -21,7 +21,7 @@ from catalog import records
 from catalog.naming import run_name, run_path
 from catalog.status import run_status
 
-__all__ = ["Entry", "table_lines", "read_row", "entries", "TODO", "study_tables"]
+__all__ = ["Entry", "table_lines", "read_row", "entries", "TODO", "study_tables", "tables_from_argv"]
 
 TODO = ("dead", "failed", "missing", "unreadable", "damaged record")   # what a sweep should (re)run
 
@@ -55,6 +55,15 @@ def read_row(path, line):
 def study_tables(root, preset):
     """The tables of a preset's study: configs/sweeps/<preset>_*.table, sorted."""
     return sorted(glob.glob(os.path.join(root, "configs", "sweeps", "%s_*.table" % preset)))
+
+
+def tables_from_argv(argv, root):
+    """Tables named on a command line: ``*.table`` paths, and ``preset=P`` for every table of P's study."""
+    tables = [os.path.abspath(a) for a in argv if a.endswith(".table")]
+    for a in argv:
+        if a.startswith("preset="):
+            tables += study_tables(root, a.split("=", 1)[1])
+    return tables
 
 
 class Entry:

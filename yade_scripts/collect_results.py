@@ -14,7 +14,7 @@ sys.path.insert(0, ROOT)
 
 from analysis.study import summarize  # noqa: E402
 from catalog import records  # noqa: E402
-from catalog.study import entries, study_tables  # noqa: E402
+from catalog.study import entries, tables_from_argv  # noqa: E402
 from engines.runfile import read_run  # noqa: E402
 
 
@@ -29,10 +29,7 @@ def collect(entry):
 
 
 def main(argv):
-    tables = [os.path.abspath(a) for a in argv if a.endswith(".table")]
-    for a in argv:
-        if a.startswith("preset="):
-            tables += study_tables(ROOT, a.split("=", 1)[1])
+    tables = tables_from_argv(argv, ROOT)
     if not tables:
         sys.exit(__doc__)
     n = 0

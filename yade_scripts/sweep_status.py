@@ -14,14 +14,11 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0] if sys.argv[0].endswith(".py") else __file__)))
 sys.path.insert(0, ROOT)
 
-from catalog.study import TODO, entries, study_tables  # noqa: E402
+from catalog.study import TODO, entries, tables_from_argv  # noqa: E402
 
 
 def main(argv):
-    tables = [os.path.abspath(a) for a in argv if a.endswith(".table")]
-    for a in argv:
-        if a.startswith("preset="):
-            tables += study_tables(ROOT, a.split("=", 1)[1])
+    tables = tables_from_argv(argv, ROOT)
     if not tables:
         sys.exit(__doc__)
     total = {}
