@@ -126,6 +126,8 @@ RANGES = {
     "fluid.coupling_interval": (lambda v: v >= 1, ">= 1"),
     "fluid.scheme": (lambda v: v in SCHEMES, "one of %s" % (SCHEMES,)),
     "fluid.phi_clip_max": (lambda v: 0 < v < 1, "in (0, 1)"),
+    "fluid.phi_clip_min": (lambda v: 0 <= v < 0.5, "in [0, 0.5)"),
+    "fluid.wall_spreading": (lambda v: v in ("rows", "centre"), "one of ('rows', 'centre')"),
     "numerics.dt_over_tcrit": (lambda v: 0 < v <= MAX_DT_OVER_TCRIT,
                                "in (0, %g] (stable-step bound, docs/contact_law.md)" % MAX_DT_OVER_TCRIT),
     "numerics.threads": (lambda v: v >= 1, ">= 1"),

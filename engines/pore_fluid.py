@@ -5,7 +5,11 @@ Called from a PyRunner every ``fluid.coupling_interval`` DEM steps. Each call:
 1. positions of all bodies in two C++ calls (``utils.coordsAndDisplacements``), no per-body Python loop;
 2. grain -> grid: bilinear spreading of disk areas (gouge grains whole, wall grains' inner halves on the
    boundary rows) -> solid fraction and 2D porosity phi on the nodes (control areas, half cells on the
-   boundary rows); the grid spans the current wall centre lines, so it stretches with the layer;
+   boundary rows); the grid spans the current wall centre lines, so it stretches with the layer. With
+   ``fluid.wall_spreading = "rows"`` each wall grain's inner half is split by exact disk areas between its
+   boundary half-cell (within dy/2 of the wall line) and the next row: a 2x GranFrix wall grain (radius
+   up to 1.2 d) reaches past the half-cell of a 2 d grid, and "centre" (all of it on the wall row, the
+   first version) over-filled those nodes (nodal phi clipped at 0, docs/stability.md);
 3. compaction source div(u_s) = (phi - phi_prev) / ((1 - phi) dt_f) from the change of nodal porosity over
    the coupling interval dt_f (solid mass conservation, Eq. 3, in the frame of the stretching grid);
 4. permeability from Carman-Kozeny (Eq. 7) with k_c set so that k(phi0) = ``fluid.k_mean`` (Table 1);
@@ -20,7 +24,7 @@ Steps 2-6 are one call of the compiled helper ``engines.native.porefluid_native.
 """
 import numpy as np
 
-from engines import forcing
+from engines import forcing, geometry
 from engines.yade_env import O, utils
 
 try:
@@ -48,6 +52,9 @@ class PoreFluid:
         r_w = np.array([bodies[int(i)].shape.radius for i in self.walls])
         self.volume = np.pi * r_g ** 2 * self.thickness                       # V_i [m3]
         self.area = np.concatenate([np.pi * r_g ** 2, 0.5 * np.pi * r_w ** 2])  # in-layer disk areas [m2]
+        self.r_w = r_w
+        self.inward = np.concatenate([np.ones(len(ids.bottom_members)), -np.ones(len(ids.top_members))])
+        self.split = fl.wall_spreading == "rows"
         self.nx = max(int(round(ids.length / (fl.grid_spacing_over_d * p.d))), 1)
         self.ny = max(int(round(self._h() / (fl.grid_spacing_over_d * p.d))) + 1, 2)
         c = np.ones(self.ny)
@@ -84,13 +91,28 @@ class PoreFluid:
         ys = np.asarray(utils.coordsAndDisplacements(1)[0])
         self._x, self._y = xs[self._idx] % self.ids.length, ys[self._idx]
 
+    def _spread_points(self):
+        """(x, y, area) handed to the helper: gouge grains, then wall grains' inner halves; with
+        wall_spreading = "rows" the part of each inner half beyond dy/2 from the wall line is a second point
+        one row inward, so each boundary half-cell holds exactly the wall area inside it."""
+        if not self.split:
+            return self._x, self._y, self.area
+        n = self.gouge.size
+        xw, yw = self._x[n:], self._y[n:]
+        half = 0.5 * np.pi * self.r_w ** 2
+        beyond = np.pi * self.r_w ** 2 - geometry.disk_area_below(0.0, self.r_w, 0.5 * self.dy)   # past dy/2
+        near = half - beyond
+        return (np.concatenate([self._x, xw]), np.concatenate([self._y[:n], yw, yw + self.inward * self.dy]),
+                np.concatenate([self.area[:n], near, beyond]))
+
     def _couple(self, phi_prev, k_c, dt_f, pb_old, pb_new):
         """(P, phi, fx, fy) from the helper at the current positions (steps 2-6 of the module docstring)."""
         fl = self.p.fluid
         self._read_positions()
-        return native.couple(self._x, self._y, self.area, self.volume, self.P, phi_prev, k_c, fl.beta, fl.eta,
+        x, y, area = self._spread_points()
+        return native.couple(x, y, area, self.volume, self.P, phi_prev, k_c, fl.beta, fl.eta,
                              dt_f, self.theta, pb_old, pb_new, self.dx, self.nx, self.ids.y_bottom, self.dy,
-                             self.ny, fl.phi_clip_max, self.gouge.size)
+                             self.ny, fl.phi_clip_max, self.gouge.size, fl.phi_clip_min)
 
     # ---- one coupling ----------------------------------------------------------------------
     def step(self):

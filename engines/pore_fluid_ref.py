@@ -124,9 +124,9 @@ def carman_kozeny(phi, k_c):
 
 
 def couple(x, y, area, vol_i, P, phi_prev, k_c, beta, eta, dt_f, theta, pb_old, pb_new, dx, nx, y0, dy, ny,
-           phi_max, n_drag):
+           phi_max, n_drag, phi_min=0.0):
     """One coupling (see engines.pore_fluid): returns (P, phi, fx, fy) like the helper's ``couple``."""
-    phi = np.clip(1.0 - spread(x, y, area, 0.0, dx, nx, y0, dy, ny) / control_volumes(nx, ny, dx, dy), 0.0, phi_max)
+    phi = np.clip(1.0 - spread(x, y, area, 0.0, dx, nx, y0, dy, ny) / control_volumes(nx, ny, dx, dy), phi_min, phi_max)
     k = carman_kozeny(phi, k_c)
     if dt_f > 0:
         src = (phi - phi_prev) / ((1.0 - phi) * dt_f)

@@ -59,7 +59,10 @@ def test_static_saturated_layer_obeys_terzaghi(work_dir, tiny_packing):
     # Carman-Kozeny (Eq. 7) calibrated so that the mean permeability at phi0 is Table 1's k
     from engines.pore_fluid_ref import carman_kozeny
     assert carman_kozeny(attrs["phi0_grid"], attrs["k_c"]) == pytest.approx(p.fluid.k_mean)
-    assert attrs["phi0_grid"] == pytest.approx(attrs["phi0"], abs=1e-9)   # grid and layer porosity agree
+    # the alternating walls' 2x grains over-fill some wall-row nodes of the 2 d grid: those are floored at
+    # the densest disk packing, so the grid holds a little less solid than the layer (docs/stability.md)
+    assert attrs["phi0"] - 1e-9 <= attrs["phi0_grid"] < attrs["phi0"] + 0.03
+    assert np.min(prof["phi_grid"]) >= p.fluid.phi_clip_min - 1e-12
 
 
 def test_dry_and_wet_agree_in_the_first_cycle(work_dir, tiny_packing):
@@ -79,3 +82,18 @@ def test_dry_and_wet_agree_in_the_first_cycle(work_dir, tiny_packing):
     dphi_d = np.ptp(sd["phi"][sd["t_forcing"] > 0])
     dphi_w = np.ptp(sw["phi"][sw["t_forcing"] > 0])
     assert 0.5 < dphi_w / dphi_d < 2.0
+
+
+def test_grid_porosity_is_the_layer_porosity_with_uniform_walls(work_dir):
+    """Solid conservation of the grain -> grid spreading: with walls no grain of which reaches past its
+    boundary half-cell and no porosity floor, the grid's mean porosity is the layer's exactly; the floor
+    (the densest disk packing) moves it by less than 1e-3."""
+    import os
+    over = dict(output__packing_dir=os.path.join(work_dir, "packings_uniform"), forcing__cycles=0.25,
+                forcing__frequency=10.0, fluid__phi_clip_min=0.0)
+    p, path = run_tiny(work_dir, ["wet_cyclic.toml", "prep/uniform_walls.toml"], "uniform_grid", **over)
+    attrs, s, prof = read_run(path)
+    assert attrs["phi0_grid"] == pytest.approx(attrs["phi0"], abs=1e-9)
+    over.pop("fluid__phi_clip_min")
+    _, path = run_tiny(work_dir, ["wet_cyclic.toml", "prep/uniform_walls.toml"], "uniform_grid_floor", **over)
+    assert read_run(path)[0]["phi0_grid"] == pytest.approx(attrs["phi0"], abs=1e-3)

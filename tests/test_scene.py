@@ -35,7 +35,10 @@ def test_grain_mass_inertia_and_locked_dofs():
     assert b.state.blockedDOFs == "zXY"
     top = O.bodies[ids.top_clump]
     assert top.state.blockedDOFs == "zXYZ"
-    assert top.state.mass == pytest.approx(sum(O.bodies[i].state.mass for i in ids.top_members))
+    if p.layer.top_wall_mass == "sum":
+        assert top.state.mass == pytest.approx(sum(O.bodies[i].state.mass for i in ids.top_members))
+    else:                                           # GranFrix: one mean-grain mass per wall grain
+        assert top.state.mass == pytest.approx(len(ids.top_members) * p.mass_mean)
     assert O.cell.hSize[2, 2] > 2 * p.d_max
 
 
