@@ -1,6 +1,7 @@
 """The regime map as probabilities: one row per cyclic run of a study, and P(mode | protocol, frequency).
 
-Writes results/<preset>/regimes.csv (protocol, pair, frequency, packing, replicate, start, mode, onset
+Writes results/<preset>/regimes.csv (protocol, pair, loads: the threshold the loads are set from, continuous
+sliding or first slip (the _loadcriterion table), mean load, frequency, packing, replicate, start, mode, onset
 [t0], onset [cycles], max V/V*, first-cycle max rate/V*, phi0, phi_f, cycles run, record) from the
 records (or complete run files) of every table of the study, replicates included, and prints per
 protocol and frequency the number of draws and the probability of each mode with a 95 % Wilson interval.
@@ -16,7 +17,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from common import ROOT, WET_PAIRS, index, load, preset_from_argv, summarize  # noqa: E402
 
 MODES = ("non-failure", "I", "II", "III")
-FIELDS = ("protocol", "pair", "frequency", "packing", "replicate", "start", "tau0", "mode", "onset_t0",
+FIELDS = ("protocol", "pair", "loads", "mean", "frequency", "packing", "replicate", "start", "tau0", "mode", "onset_t0",
           "onset_cycles", "vmax", "first_cycle_vmax", "phi0", "phi_f", "cycles", "record")
 
 
@@ -41,7 +42,8 @@ def rows(preset):
         amp = c["forcing.amplitude_over_sigma0"]
         pair = "" if kind != "cyclic_pressure" else next((k for k, v in WET_PAIRS.items() if abs(v - amp) < 1e-9), "%g" % amp)
         out.append(dict(protocol="dry" if kind == "cyclic_sigma" else ("wet" if kind == "cyclic_pressure" else kind),
-                        pair=pair, frequency=c["forcing.frequency"], packing=c["layer.seed"],
+                        pair=pair, mean=c["forcing.mean_over_sigma0"],
+                        loads="first slip" if "loadcriterion" in str(a.get("study_table", "")) else "sliding", frequency=c["forcing.frequency"], packing=c["layer.seed"],
                         replicate=c.get("start.replicate", 0), start=c.get("start.kind", "rest"),
                         tau0=c["load.tau_over_sigma0"] == 0, mode=m["mode"], onset_t0=m.get("t_fail_t0"),
                         onset_cycles=m.get("t_fail_cycles"), vmax=m["vmax"], first_cycle_vmax=m.get("first_cycle_vmax"),
@@ -69,9 +71,9 @@ def main(preset, out=None):
           "recorded cost)\n" % (runs_s / 3600, len(rs), holds_s / 3600, len(holds), sum(v != v for v in holds.values())))
     groups = {}
     for r in rs:
-        groups.setdefault((r["protocol"], r["pair"], r["tau0"], r["start"], r["frequency"]), []).append(r["mode"])
-    print("| protocol | pair | tau = 0 | start | f [Hz] | draws | " + " | ".join("P(%s) [95 %% CI]" % m for m in MODES) + " |")
-    print("|---|---|---|---|---|---|" + "---|" * len(MODES))
+        groups.setdefault((r["protocol"], r["pair"], r["tau0"], r["start"], r["frequency"], r["loads"]), []).append(r["mode"])
+    print("| protocol | pair | tau = 0 | start | f [Hz] | loads from | draws | " + " | ".join("P(%s) [95 %% CI]" % m for m in MODES) + " |")
+    print("|---|---|---|---|---|---|---|" + "---|" * len(MODES))
     for key in sorted(groups):
         modes = groups[key]
         n = len(modes)
@@ -80,8 +82,8 @@ def main(preset, out=None):
             k = modes.count(m)
             lo, hi = wilson(k, n)
             cells.append("%.2f [%.2f, %.2f]" % (k / n, lo, hi) if k else "0 [0, %.2f]" % hi)
-        print("| %s | %s | %s | %s | %g | %d | %s |" % (key[0], key[1] or "-", "yes" if key[2] else "no", key[3], key[4], n,
-                                                      " | ".join(cells)))
+        print("| %s | %s | %s | %s | %g | %s | %d | %s |" % (key[0], key[1] or "-", "yes" if key[2] else "no", key[3], key[4],
+                                                           key[5], n, " | ".join(cells)))
 
 
 if __name__ == "__main__":
