@@ -5,7 +5,8 @@ summarize(attrs, series, profiles) -> one dict of numbers per run:
 - cyclic runs: mode and onset (analysis.failure.classify_mode on the net slip rate of the top wall over
   min(T, failure.window_t0) -- the recorder's criterion), onset in t0 and in cycles, phi_f, ratchet
   drift per cycle (pre-failure), peak Delta h/h0, the first cycle's max net slip rate / V*
-  (``first_cycle_vmax``: the start's imprint, issue on the initial state), the hold before the cycles
+  (``first_cycle_vmax``: max net slip rate over the windows that end within one window of the first
+  cycle's end -- the start's imprint; ``first_cycle_vmax_inst``: max |V| in the first cycle), the hold before the cycles
   (``hold_t0``), time-averaged momentum-balance magnitudes (pre-failure, Eq. 18);
 - ramps: the thresholds by both criteria (analysis.thresholds.ramp_thresholds).
 """
@@ -54,7 +55,9 @@ def summarize(attrs, s, prof):
         mode, t_fail = "none", None
     end = t_fail if t_fail is not None else s["t"][-1]
     after = s["t"] >= ramp
-    first = after & (s["t"] < ramp + period) if cyclic else after
+    # the first cycle's slip, seen by the windowed rate up to one window after the cycle's end
+    w = min(c.get("failure.window_t0", 1000.0) * t0, period) if cyclic else 0.0
+    first = after & (s["t"] <= ramp + period + w) if cyclic else after
     out.update(mode=mode, t_fail=t_fail, t_fail_t0=(t_fail - ramp) / t0 if t_fail is not None else None,
                t_fail_cycles=(t_fail - ramp) / period if (t_fail is not None and cyclic) else None,
                vmax=failure.max_velocity(s["t"], s["vx_top"], vstar, ramp),

@@ -50,12 +50,13 @@ def tables(preset, replicates=False):
 def index(preset, replicates=False):
     """[(path, config)] of every job of the study with a record or a complete run file; unreadable
     records raise Missing naming the path."""
-    out = []
+    out, seen = [], set()
     for e in entries(tables(preset, replicates), ROOT, os.environ.get("GOUGE_RESULTS")):
         if e.status == "damaged record":
             raise Missing("unreadable: " + e.error)
         src = e.source()
-        if src is not None:
+        if src is not None and src not in seen:          # a run named by two tables counts once
+            seen.add(src)
             cfg = dict(e.p.flat, preset=e.p.preset)
             out.append((src, cfg))
     return out

@@ -1,7 +1,8 @@
 """Write the figure-ready record (results/<preset>/<run name>.h5) of every complete run of a study's tables.
 
 Usage: /usr/bin/python3 yade_scripts/collect_results.py configs/sweeps/paper_dry.table [...]
-       /usr/bin/python3 yade_scripts/collect_results.py preset=paper
+       /usr/bin/python3 yade_scripts/collect_results.py preset=paper [again=1]
+again=1 rewrites the records whose run file is still here (after a change of analysis/study.py).
 Each record (catalog/records.py) holds the run's attributes and provenance, its summary
 (analysis.study.summarize on the full-resolution run) and its decimated series and profiles, with a
 checksum. Commit results/ after it: what is recorded is never run again. No YADE is started.
@@ -32,9 +33,13 @@ def main(argv):
     tables = tables_from_argv(argv, ROOT)
     if not tables:
         sys.exit(__doc__)
-    n = 0
+    again = "again=1" in argv
+    n, done = 0, set()
     for e in entries(tables, ROOT):
-        if e.status == "complete":
+        if e.name in done:
+            continue
+        done.add(e.name)
+        if e.status == "complete" or (again and e.status == "recorded" and os.path.exists(e.run_file)):
             size = collect(e)
             print("recorded %s (%.0f kB)" % (os.path.relpath(e.record, ROOT), size / 1e3))
             n += 1
