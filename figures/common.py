@@ -28,7 +28,8 @@ from engines.runfile import read_run  # noqa: E402
 
 WET_PAIRS = {"i": 0.07, "ii": 0.05}          # Delta P / sigma0 of the paper's two pairs (Sec. 2.2)
 INJECTION_RATE = 10.0                        # configs/wet_injection.toml (thresholds ramp at 2)
-EXCLUDED = ("_replicates.table",)            # tables that enter only the probability statements
+EXCLUDED = ("_replicates.table", "_startcompare.table", "_loadcriterion.table")   # draws and comparisons:
+#                                              the regime table (figures/regimes.py) reads them, the figures do not
 USED = []                                    # files drawn since the last save()
 
 
