@@ -14,14 +14,18 @@ __all__ = ["physics_hash", "run_name", "run_path", "NON_PHYSICS"]
 NON_PHYSICS = ("output.", "numerics.threads")
 # pore-fluid keys added after the first study runs: they cannot change a dry run, and leaving them out of
 # dry runs' hashes keeps those runs' names (a wet run's name changes with them, as its physics does)
-LATE_FLUID_KEYS = ("fluid.wall_spreading", "fluid.phi_clip_min")
+LATE_FLUID_KEYS = ("fluid.wall_spreading", "fluid.phi_clip_min", "fluid.carman_kozeny_exponent")
+# keys added later still, at the value that reproduces the runs made before them: left out of every hash
+# while they hold it, so those runs keep their names
+LATE_DEFAULTS = {"fluid.carman_kozeny_exponent": 2.0}
 
 
 def physics_hash(flat, n=8):
     """Short sha1 of every key of a resolved flat config that changes the simulated physics."""
     from engines.forcing import is_wet          # pure numpy
     skip = () if is_wet(flat["forcing.kind"]) else LATE_FLUID_KEYS
-    items = sorted((k, v) for k, v in flat.items() if not k.startswith(NON_PHYSICS) and k not in skip)
+    items = sorted((k, v) for k, v in flat.items() if not k.startswith(NON_PHYSICS) and k not in skip
+                   and not (k in LATE_DEFAULTS and v == LATE_DEFAULTS[k]))
     return hashlib.sha1(json.dumps(items).encode()).hexdigest()[:n]
 
 

@@ -121,6 +121,7 @@ RANGES = {
     "fluid.eta": (_pos, "> 0 Pa s"),
     "fluid.rho_f": (_pos, "> 0"),
     "fluid.k_mean": (_pos, "> 0 m2"),
+    "fluid.carman_kozeny_exponent": (_pos, "> 0"),
     "fluid.grid_spacing_over_d": (lambda v: v >= 1.0, ">= 1 (below ~1 d the bilinear spreading loses solid area: "
                                   "grid phi0 0.433 against 0.189 at 0.5 d)"),
     "fluid.coupling_interval": (lambda v: v >= 1, ">= 1"),

@@ -25,6 +25,7 @@ Steps 2-6 are one call of the compiled helper ``engines.native.porefluid_native.
 import numpy as np
 
 from engines import forcing, geometry
+from engines.pore_fluid_ref import calibrated_k_c
 from engines.yade_env import O, utils
 
 try:
@@ -65,7 +66,7 @@ class PoreFluid:
         self.P = np.zeros((self.ny, self.nx))
         phi = self._couple(np.zeros_like(self.P), 0.0, 0.0, 0.0, 0.0)[1]   # dt_f = 0: porosity only
         phi0 = float(np.sum(phi * self.vol) / np.sum(self.vol))
-        self.k_c = fl.k_mean * (1 - phi0) ** 2 / (1 + 2 * phi0) ** 2        # so that k(phi0) = k_mean
+        self.k_c = calibrated_k_c(fl.k_mean, phi0, fl.carman_kozeny_exponent)   # so that k(phi0) = k_mean
         self.phi0_grid = phi0
         self.phi_prev = phi
         self.pb = float(forcing.base_pressure(p, O.time - t_start))
@@ -112,7 +113,7 @@ class PoreFluid:
         x, y, area = self._spread_points()
         return native.couple(x, y, area, self.volume, self.P, phi_prev, k_c, fl.beta, fl.eta,
                              dt_f, self.theta, pb_old, pb_new, self.dx, self.nx, self.ids.y_bottom, self.dy,
-                             self.ny, fl.phi_clip_max, self.gouge.size, fl.phi_clip_min)
+                             self.ny, fl.phi_clip_max, self.gouge.size, fl.phi_clip_min, fl.carman_kozeny_exponent)
 
     # ---- one coupling ----------------------------------------------------------------------
     def step(self):

@@ -11,7 +11,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-__all__ = ["bilinear_weights", "spread", "interpolate", "theta_step", "control_volumes", "gradient", "carman_kozeny",
+__all__ = ["bilinear_weights", "spread", "interpolate", "theta_step", "control_volumes", "gradient", "carman_kozeny", "calibrated_k_c",
            "couple"]
 
 
@@ -118,16 +118,22 @@ def gradient(P, dx, dy):
     return gx, gy
 
 
-def carman_kozeny(phi, k_c):
-    """Permeability [m2] of paper Eq. 7, k = k_c (1 + 2 phi)^2 / (1 - phi)^2, phi the 2D porosity."""
-    return k_c * (1 + 2 * phi) ** 2 / (1 - phi) ** 2
+def carman_kozeny(phi, k_c, exponent=2.0):
+    """Permeability [m2] of paper Eq. 7, k = k_c (1 + 2 phi)^n / (1 - phi)^2, phi the 2D porosity; n = 2 as
+    printed (``fluid.carman_kozeny_exponent``; the authors' code cubes the numerator)."""
+    return k_c * (1 + 2 * phi) ** exponent / (1 - phi) ** 2
+
+
+def calibrated_k_c(k_mean, phi0, exponent=2.0):
+    """k_c [m2] such that carman_kozeny(phi0, k_c, exponent) = k_mean (Table 1's mean permeability)."""
+    return k_mean / carman_kozeny(phi0, 1.0, exponent)
 
 
 def couple(x, y, area, vol_i, P, phi_prev, k_c, beta, eta, dt_f, theta, pb_old, pb_new, dx, nx, y0, dy, ny,
-           phi_max, n_drag, phi_min=0.0):
+           phi_max, n_drag, phi_min=0.0, ck_exponent=2.0):
     """One coupling (see engines.pore_fluid): returns (P, phi, fx, fy) like the helper's ``couple``."""
     phi = np.clip(1.0 - spread(x, y, area, 0.0, dx, nx, y0, dy, ny) / control_volumes(nx, ny, dx, dy), phi_min, phi_max)
-    k = carman_kozeny(phi, k_c)
+    k = carman_kozeny(phi, k_c, ck_exponent)
     if dt_f > 0:
         src = (phi - phi_prev) / ((1.0 - phi) * dt_f)
         P = theta_step(P, phi, k, src, pb_old, pb_new, beta, eta, dt_f, theta, dx, dy)

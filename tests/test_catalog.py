@@ -22,6 +22,13 @@ def test_run_names_change_with_the_physics_and_only_with_it():
     assert run_name(a) != run_name(tiny_params(["dry_cyclic.toml"], start__replicate=1))
     assert "_r1_" in run_name(tiny_params(["dry_cyclic.toml"], start__replicate=1))
     assert run_name(a).endswith(physics_hash(a.flat))
+    # a key added later, at the value that reproduces the runs before it, renames nothing; changed, it does
+    w = tiny_params(["wet_cyclic.toml"])
+    flat = {k: v for k, v in w.flat.items() if k != "fluid.carman_kozeny_exponent"}
+    assert physics_hash(flat) == physics_hash(w.flat)
+    assert run_name(w) != run_name(tiny_params(["wet_cyclic.toml"], fluid__carman_kozeny_exponent=3.0))
+    # a dry run's name ignores the pore-fluid keys added after the first study runs
+    assert run_name(a) == run_name(tiny_params(["dry_cyclic.toml"], fluid__wall_spreading="centre"))
 
 
 def _hold(path, seconds):

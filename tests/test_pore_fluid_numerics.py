@@ -31,8 +31,9 @@ def test_helper_matches_reference_to_roundoff(theta):
     assert np.allclose(native.interpolate(f, x, y, 0, dx, 0, dy), ref.interpolate(f, x, y, 0, dx, 0, dy))
 
 
-@pytest.mark.parametrize("dt_f,theta", [(1e-6, 1.0), (1e-6, 0.5), (0.0, 1.0)])
-def test_fused_coupling_matches_reference(dt_f, theta):
+@pytest.mark.parametrize("dt_f,theta,extra", [(1e-6, 1.0, ()), (1e-6, 0.5, ()), (0.0, 1.0, ()),
+                                              (1e-6, 1.0, (0.0931, 3.0))])   # porosity floor, n = 3 (authors')
+def test_fused_coupling_matches_reference(dt_f, theta, extra):
     nx, ny, dx, dy, y0 = 6, 8, 0.02, 0.021, 0.006
     n, n_drag = 120, 100
     x, y = RNG.uniform(-0.05, 0.2, n), RNG.uniform(y0, y0 + dy * (ny - 1), n)
@@ -40,7 +41,8 @@ def test_fused_coupling_matches_reference(dt_f, theta):
     vol = area[:n_drag] * 0.008
     P = RNG.uniform(0, 1e6, (ny, nx))
     phi_prev = RNG.uniform(0.15, 0.3, (ny, nx))
-    args = (x, y, area, vol, P, phi_prev, 3.6e-12, 1e-9, 1e-3, dt_f, theta, 1e5, 2e5, dx, nx, y0, dy, ny, 0.9, n_drag)
+    args = (x, y, area, vol, P, phi_prev, 3.6e-12, 1e-9, 1e-3, dt_f, theta, 1e5, 2e5, dx, nx, y0, dy, ny, 0.9,
+            n_drag) + tuple(extra)
     for a, b in zip(native.couple(*args), ref.couple(*args)):
         assert np.allclose(a, b, rtol=1e-9, atol=1e-9 * np.max(np.abs(b)))
 
@@ -127,3 +129,12 @@ def test_high_permeability_large_step_stays_bounded():
         P = native.theta_step(P, np.full((ny, nx), 0.2), np.full((ny, nx), 1e-8), np.zeros((ny, nx)),
                               1e6, 1e6, 1e-9, 1e-3, 1e-2, 1.0, 0.02, 0.02)
     assert np.all(np.isfinite(P)) and P.min() >= -1e-6 and P.max() <= 1e6 * (1 + 1e-12)
+
+
+@pytest.mark.parametrize("n", [2.0, 3.0])
+def test_carman_kozeny_calibration_gives_the_mean_permeability(n):
+    """Eq. 7 with the printed exponent 2 or the authors' 3: k_c is calibrated so k(phi0) = k_mean, and a
+    looser node is more permeable."""
+    k_c = ref.calibrated_k_c(1e-11, 0.185, n)
+    assert ref.carman_kozeny(0.185, k_c, n) == pytest.approx(1e-11, rel=1e-12)
+    assert ref.carman_kozeny(0.25, k_c, n) > 1e-11 > ref.carman_kozeny(0.12, k_c, n)

@@ -172,7 +172,7 @@ void gradient(const double* P, long ny, long nx, double dx, double dy, double* g
 // -V_i/(1-phi) grad P (Eq. 8) on the first n_drag points. Returns (P, phi, fx, fy).
 py::tuple couple(Arr x, Arr y, Arr area, Arr vol_i, Arr P, Arr phi_prev, double k_c, double beta, double eta,
                  double dt_f, double theta, double pb_old, double pb_new, double dx, long nx, double y0,
-                 double dy, long ny, double phi_max, long n_drag, double phi_min) {
+                 double dy, long ny, double phi_max, long n_drag, double phi_min, double ck_exponent) {
     Arr solid = spread(x, y, area, 0.0, dx, nx, y0, dy, ny);
     auto S = solid.mutable_unchecked<2>();
     auto PP = phi_prev.unchecked<2>();
@@ -185,7 +185,8 @@ py::tuple couple(Arr x, Arr y, Arr area, Arr vol_i, Arr P, Arr phi_prev, double 
             ph = ph < phi_min ? phi_min : (ph > phi_max ? phi_max : ph);
             PH(j, i) = ph;
             SR(j, i) = dt_f > 0 ? (ph - PP(j, i)) / ((1.0 - ph) * dt_f) : 0.0;
-            K(j, i) = k_c * (1 + 2 * ph) * (1 + 2 * ph) / ((1 - ph) * (1 - ph));
+            const double num = ck_exponent == 2.0 ? (1 + 2 * ph) * (1 + 2 * ph) : std::pow(1 + 2 * ph, ck_exponent);
+            K(j, i) = k_c * num / ((1 - ph) * (1 - ph));
         }
     }
     Arr Pn = dt_f > 0 ? theta_step(P, phi, k, src, pb_old, pb_new, beta, eta, dt_f, theta, dx, dy) : Arr(P);
@@ -221,5 +222,5 @@ PYBIND11_MODULE(porefluid_native, m) {
           py::arg("x"), py::arg("y"), py::arg("area"), py::arg("vol_i"), py::arg("P"), py::arg("phi_prev"),
           py::arg("k_c"), py::arg("beta"), py::arg("eta"), py::arg("dt_f"), py::arg("theta"), py::arg("pb_old"),
           py::arg("pb_new"), py::arg("dx"), py::arg("nx"), py::arg("y0"), py::arg("dy"), py::arg("ny"),
-          py::arg("phi_max"), py::arg("n_drag"), py::arg("phi_min") = 0.0);
+          py::arg("phi_max"), py::arg("n_drag"), py::arg("phi_min") = 0.0, py::arg("ck_exponent") = 2.0);
 }
