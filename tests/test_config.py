@@ -89,3 +89,13 @@ def test_grid_finer_than_a_grain_is_refused():
     from tests.conftest import tiny_params
     with pytest.raises(ConfigError, match="fluid.grid_spacing_over_d"):
         tiny_params(["wet_cyclic.toml"], fluid__grid_spacing_over_d=0.5)
+
+
+def test_every_numeric_and_choice_key_of_base_has_a_range():
+    """A key added to base.toml without a range would accept any value: every number and every choice
+    (string keys other than paths and names) must be range-checked."""
+    from configs.params import BASE, RANGES, _read_toml
+    flat = _read_toml(BASE)
+    free = ("output.dir", "output.name", "output.packing_dir")
+    missing = [k for k, v in flat.items() if not isinstance(v, bool) and k not in RANGES and k not in free]
+    assert missing == []
