@@ -51,7 +51,12 @@ def main():
     return 0
 
 
-status = main()
+try:
+    status = main()
+except Exception:                        # yade -x would print the traceback and exit 0: a failed run must not
+    import traceback                     # look like a success to yade-batch, SLURM or a queue
+    traceback.print_exc()
+    sys.exit(1)
 if status is not None:
     from engines.yade_env import utils
     if isinstance(status, str):
