@@ -22,7 +22,6 @@ MAX_SERIES = 1200        # rows: 1200 x ~20 series x 4-8 bytes: ~0.1 MB a record
 MAX_PROFILES = 150       # rows of (slab) profiles
 DROPPED = ("t_forcing", "P_base_applied")   # t - ramp_time; the base pressure the fluid last applied (= P_base)
 GRIDS = ("P_grid", "phi_grid")              # kept as row means over x (what analysis.momentum reads)
-FLOAT32_OK = ("series",)  # series are stored in float32 except these, which need double precision
 DOUBLE = ("t", "t_forcing", "x_top", "y_top", "h")
 
 

@@ -20,7 +20,6 @@ import fcntl
 import json
 import os
 import shutil
-import time
 
 import numpy as np
 
@@ -62,7 +61,7 @@ def _save_state(folder, session, hold_path):
     os.makedirs(tmp)
     O.save(os.path.join(tmp, "scene.yade.gz"))
     meta = dict(time=O.time, iter=O.iter, hold_run=os.path.basename(hold_path),
-                wall_seconds=float(time.time() - session.recorder._wall0),
+                wall_seconds=float(session.recorder.state()["wall"]),
                 at_rest_t0=float(session.recorder.rest.since - session.p.ramp_time) / session.p.t0)
     if session.fluid is not None:
         arrays, scalars = session.fluid.state()

@@ -93,7 +93,6 @@ def per_frequency(runs, kind, preset, amplitude=None, tau0=False):
     return {f: v[1] for f, v in sorted(best.items())}
 
 
-newest_per_frequency = per_frequency        # the name the first figure scripts used
 
 
 def load(path):

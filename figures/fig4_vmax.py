@@ -4,12 +4,12 @@ the paper's non-failure window 30-200 Hz as a dashed box; the failure threshold 
 Usage: /usr/bin/python3 figures/fig4_vmax.py [preset=small]
 """
 
-from common import WET_PAIRS, index, load, Missing, newest_per_frequency, plt, save, script
+from common import WET_PAIRS, index, load, Missing, per_frequency, plt, save, script
 from common import summarize
 
 
 def curve(runs, kind, preset, amplitude=None):
-    return [(f, summarize(*load(p))["vmax"]) for f, p in newest_per_frequency(runs, kind, preset, amplitude).items()]
+    return [(f, summarize(*load(p))["vmax"]) for f, p in per_frequency(runs, kind, preset, amplitude).items()]
 
 
 def main(preset):

@@ -4,7 +4,7 @@
 Usage: /usr/bin/python3 figures/fig8_momentum_freq.py [preset=small]
 """
 
-from common import WET_PAIRS, index, load, Missing, newest_per_frequency, plt, save, script
+from common import WET_PAIRS, index, load, Missing, per_frequency, plt, save, script
 from common import summarize
 from fig7_momentum_time import COLOURS
 
@@ -16,7 +16,7 @@ def main(preset):
     for ax, (kind, amp, lab) in zip(axes, (("cyclic_sigma", None, "(A) dry"),
                                            ("cyclic_pressure", WET_PAIRS["i"], "(B) wet"))):
         pts = []
-        for f, path in newest_per_frequency(runs, kind, preset, amp).items():
+        for f, path in per_frequency(runs, kind, preset, amp).items():
             m = summarize(*load(path))
             if "momentum" in m:
                 pts.append((f, m["momentum"]))

@@ -7,7 +7,7 @@ import sys
 
 import numpy as np
 
-from common import WET_PAIRS, find, index, load, newest_per_frequency, preset_from_argv
+from common import WET_PAIRS, find, index, load, per_frequency, preset_from_argv
 from analysis.dilation import chen_spiers_mu, fit_chen_spiers
 from common import summarize
 from analysis.timescales import fit_lambda, zeta_p, zeta_v
@@ -24,7 +24,7 @@ def fmt(x, f="%.3g"):
 def main(preset):
     runs = index(preset)
     for title, kind, amp, tau0 in SETS:
-        sel = newest_per_frequency(runs, kind, preset, amp, tau0)
+        sel = per_frequency(runs, kind, preset, amp, tau0)
         if not sel:
             continue
         a0 = load(next(iter(sel.values())))[0]["config"]
