@@ -20,10 +20,20 @@ LATE_FLUID_KEYS = ("fluid.wall_spreading", "fluid.phi_clip_min", "fluid.carman_k
 LATE_DEFAULTS = {"fluid.carman_kozeny_exponent": 2.0}
 
 
+def _irrelevant(flat):
+    """Keys that cannot change this run: where a replicate is perturbed means nothing without a replicate or
+    for a ramp start (perturbed before its ramp either way); "cycle" is how replicates were made before the
+    key existed, so those runs keep their names."""
+    if (not flat.get("start.replicate", 0) or flat.get("start.kind") == "ramp"
+            or flat.get("start.perturb", "cycle") == "cycle"):
+        return ("start.perturb",)
+    return ()
+
+
 def physics_hash(flat, n=8):
     """Short sha1 of every key of a resolved flat config that changes the simulated physics."""
     from engines.forcing import is_wet          # pure numpy
-    skip = () if is_wet(flat["forcing.kind"]) else LATE_FLUID_KEYS
+    skip = (() if is_wet(flat["forcing.kind"]) else LATE_FLUID_KEYS) + _irrelevant(flat)
     items = sorted((k, v) for k, v in flat.items() if not k.startswith(NON_PHYSICS) and k not in skip
                    and not (k in LATE_DEFAULTS and v == LATE_DEFAULTS[k]))
     return hashlib.sha1(json.dumps(items).encode()).hexdigest()[:n]

@@ -21,6 +21,7 @@ BASE = os.path.join(CONFIG_DIR, "base.toml")
 
 from engines.forcing import KINDS as FORCING_KINDS, is_hold, is_periodic, is_ramp, is_wet  # noqa: E402 (pure numpy)
 START_KINDS = ("rest", "ramp")
+PERTURB_AT = ("hold", "cycle")                  # engines/start.py perturb; docs/choices.md "replicates"
 DEFAULT_PRESET = "small"        # a forgotten preset= must not start a paper-scale (hours) job                  # engines/start.py; docs/choices.md "start from rest"
 SCHEMES = ("backward_euler", "crank_nicolson", "explicit")
 PREP_KINDS = ("compaction", "granfrix")         # engines/packing.py PREPARATIONS
@@ -102,6 +103,7 @@ RANGES = {
     "start.max_hold_t0": (_pos, "> 0"),
     "start.replicate": (_nonneg, ">= 0"),
     "start.perturbation_over_vstar": (_nonneg, ">= 0"),
+    "start.perturb": (lambda v: v in PERTURB_AT, "one of %s" % (PERTURB_AT,)),
     "forcing.frequency": (_pos, "> 0 Hz"),
     "forcing.h_ref_over_d": (_pos, "> 0"),
     "forcing.mean_over_sigma0": (lambda v: v >= 0, ">= 0"),

@@ -11,10 +11,13 @@ amplitude of the same protocol, mean load, packing and numerics. It depends on n
 it costs nothing per frequency. A hold that does not reach rest within ``start.max_hold_t0`` is an error
 naming that key.
 
-Replicates (``start.replicate = k > 0``): after loading the start state, every gouge grain gets a random
-velocity of rms ``start.perturbation_over_vstar`` V* (numpy generator seeded by k), far below the creep of
-the non-failure window (~1e-5 V*); near the threshold the trajectories diverge and each replicate is an
-independent draw of the run's outcome (../shared/DESIGN.md, "the mode of one run is a random draw").
+Replicates (``start.replicate = k > 0``): every gouge grain gets a random velocity of rms
+``start.perturbation_over_vstar`` V* (numpy generator seeded by k and the packing seed), far below the
+creep of the non-failure window (~1e-5 V*). With ``start.perturb = "hold"`` (default) it is applied to the
+packing before the ramp to the mean load, so it is amplified through the ramp's slip and the hold, and
+each replicate has a start of its own; ``"cycle"`` applies it to the shared start at the cycle's start,
+where a layer at rest barely amplifies it (docs/choices.md, "replicates"). Each replicate is a draw of
+the run's outcome (../shared/DESIGN.md, "the mode of one run is a random draw").
 """
 import fcntl
 import json
@@ -43,10 +46,11 @@ def hold_params(p):
         "forcing.kind": forcing.hold_kind(p.forcing.kind), "forcing.frequency": 1.0,
         "forcing.amplitude_over_sigma0": 0.0, "forcing.cycles": 1.0, "forcing.duration": 0.0,
         "forcing.failure_threshold_over_sigma0": 0.0, "forcing.rate_over_sigma0": 0.0,
-        "forcing.ramp_stop_over_sigma0": 0.0, "start.replicate": 0, "start.perturbation_over_vstar": 0.0,
-        "failure.stop_after_t0": 0.0, "output.name": "", "output.overwrite": False, "output.profile_every": 0,
+        "forcing.ramp_stop_over_sigma0": 0.0, "failure.stop_after_t0": 0.0, "output.name": "", "output.overwrite": False, "output.profile_every": 0,
         "output.dir": os.path.join(p.output.packing_dir, "starts"),
     })
+    if p.start.perturb != "hold":           # one start shared by every replicate
+        flat.update({"start.replicate": 0, "start.perturbation_over_vstar": 0.0})
     return Params(flat, p.preset, p.sources)
 
 
@@ -109,9 +113,10 @@ def ensure_start(p, root, log=print):
 
 
 def perturb(p, ids):
-    """Replicate k > 0: random gouge velocities of rms start.perturbation_over_vstar V* (seeded by k)."""
+    """Replicate k > 0: random gouge velocities of rms start.perturbation_over_vstar V* (seeded by k), on
+    the packing of a hold or a ramp start, or on the shared start (start.perturb = "cycle")."""
     k = p.start.replicate
-    if not k:
+    if not k or (p.from_rest and p.start.perturb == "hold"):       # the start carries it already
         return
     rng = np.random.default_rng(1000003 * k + p.layer.seed)
     amp = p.start.perturbation_over_vstar * p.vstar / np.sqrt(2.0)      # per component: rms of |v| is amp*sqrt(2)

@@ -27,6 +27,15 @@ def test_run_names_change_with_the_physics_and_only_with_it():
     flat = {k: v for k, v in w.flat.items() if k != "fluid.carman_kozeny_exponent"}
     assert physics_hash(flat) == physics_hash(w.flat)
     assert run_name(w) != run_name(tiny_params(["wet_cyclic.toml"], fluid__carman_kozeny_exponent=3.0))
+    # where a replicate is perturbed: no key for an unperturbed run or a ramp start; "cycle" (the replicates
+    # made before the key) keeps their names; "hold" (the default) is a different draw, a different name
+    r1 = tiny_params(["dry_cyclic.toml"], start__replicate=1, start__perturb="cycle")
+    assert physics_hash({k: v for k, v in r1.flat.items() if k != "start.perturb"}) == physics_hash(r1.flat)
+    assert run_name(r1) != run_name(tiny_params(["dry_cyclic.toml"], start__replicate=1))
+    assert run_name(a) == run_name(tiny_params(["dry_cyclic.toml"], start__perturb="cycle"))
+    ramp = dict(start__kind="ramp", start__replicate=1)
+    assert run_name(tiny_params(["dry_cyclic.toml"], **ramp)) == \
+        run_name(tiny_params(["dry_cyclic.toml"], start__perturb="cycle", **ramp))
     # a dry run's name ignores the pore-fluid keys added after the first study runs
     assert run_name(a) == run_name(tiny_params(["dry_cyclic.toml"], fluid__wall_spreading="centre"))
 

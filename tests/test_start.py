@@ -27,16 +27,23 @@ def test_frequencies_share_one_start_state_held_at_rest(work_dir, tiny_packing):
         assert abs(s["vx_top"][0]) < 1e-5 * p.vstar
 
 
-def test_replicates_are_distinct_draws_of_the_same_state(work_dir, tiny_packing):
+@pytest.mark.parametrize("where", ["cycle", "hold"])
+def test_replicates_are_distinct_draws_of_the_same_state(work_dir, tiny_packing, where):
     over = dict(forcing__cycles=1.0, forcing__frequency=10.0, forcing__mean_over_sigma0=0.86,
-                output__packing_dir=os.path.join(work_dir, "startpk"))
-    _, r0 = run_tiny(work_dir, ["dry_cyclic.toml"], "rep0", **over)
-    _, r1 = run_tiny(work_dir, ["dry_cyclic.toml"], "rep1", start__replicate=1, **over)
-    _, r1b = run_tiny(work_dir, ["dry_cyclic.toml"], "rep1b", start__replicate=1, **over)
-    s0, s1, s1b = (read_run(x)[1] for x in (r0, r1, r1b))
+                start__perturb=where, output__packing_dir=os.path.join(work_dir, "startpk_" + where))
+    _, r0 = run_tiny(work_dir, ["dry_cyclic.toml"], "rep0" + where, **over)
+    _, r1 = run_tiny(work_dir, ["dry_cyclic.toml"], "rep1" + where, start__replicate=1, **over)
+    _, r1b = run_tiny(work_dir, ["dry_cyclic.toml"], "rep1b" + where, start__replicate=1, **over)
+    (a0, s0, _), (a1, s1, _), (_, s1b, _) = (read_run(x) for x in (r0, r1, r1b))
     assert np.array_equal(s1["x_top"], s1b["x_top"])             # a replicate is reproducible
     assert not np.array_equal(s0["x_top"], s1["x_top"])          # and differs from the unperturbed run
-    assert s1["phi"][0] == pytest.approx(s0["phi"][0], abs=1e-9)  # the same macroscopic state
+    holds = glob.glob(os.path.join(work_dir, "startpk_" + where, "starts", "hold_sigma_*.h5"))
+    if where == "cycle":                                         # one shared start, perturbed afterwards
+        assert len(holds) == 1 and a1["start_state"] == a0["start_state"]
+        assert s1["phi"][0] == pytest.approx(s0["phi"][0], abs=1e-9)
+    else:                                                        # its own start, perturbed before the ramp
+        assert len(holds) == 2 and a1["start_state"] != a0["start_state"] and "_r1_" in a1["start_state"]
+        assert s1["phi"][0] == pytest.approx(s0["phi"][0], abs=2e-3)   # the same state, macroscopically
 
 
 def test_a_failing_cyclic_run_stops_once_its_mode_is_decided(work_dir, tiny_packing):

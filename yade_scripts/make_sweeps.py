@@ -29,7 +29,7 @@ sys.path.insert(0, ROOT)
 from analysis.thresholds import thresholds_of  # noqa: E402
 from catalog import records  # noqa: E402
 from catalog.study import entries  # noqa: E402
-from configs import load_params, parse_overrides  # noqa: E402
+from configs import ConfigError, load_params, parse_overrides  # noqa: E402
 from engines.runfile import read_run  # noqa: E402
 
 FREQS = (0.5, 1, 5, 10, 30, 50, 100, 200, 500, 1000, 5000, 10000)      # Hz, paper Sec. 2.2
@@ -127,7 +127,10 @@ def main(argv):
         base.update(extra)
         rows = []
         for f in freqs:
-            r = dict(base, **duration_keys(preset, f, proto, base))
+            try:
+                r = dict(base, **duration_keys(preset, f, proto, base))
+            except ConfigError as e:
+                sys.exit("packing %d, %s at %g Hz: %s" % (seed, tag, f, e))
             r.update(description="%s_s%d_r%d_f%g" % (tag, seed, replicate, f), config="configs/%s,%s" % (proto, PREP),
                      preset=preset)
             rows.append(r)
@@ -169,9 +172,10 @@ def main(argv):
             for extra, tag in ((ramp, "ramp_dry"), ({}, "dry")):
                 cmp_rows += rows_for("dry_cyclic.toml", main_seed, dry_mean, amp, START_MODE_FREQS, tag,
                                      dict(extra, **{"start.perturbation_over_vstar": 1e-6}), replicate=k)
-    for r in cmp_rows:
+    for r in cmp_rows:       # their replicates were perturbed on the shared start (docs/choices.md "replicates")
         r.setdefault("start.kind", "rest")
         r.setdefault("start.perturbation_over_vstar", 1e-6)
+        r.setdefault("start.perturb", "cycle")
     write(os.path.join(out, preset + "_startcompare.table"), cmp_rows,
           "start.kind ramp (the first sweeps) against rest, packing %d" % main_seed)
     # which threshold sets the loads (docs/choices.md): the same rows with the trough / peak 'margin' from the
