@@ -26,7 +26,7 @@ $(NATIVE): engines/native/porefluid.cpp
 demo: build    ## short real dry cyclic scene at preset small: one HDF5 run file and one PNG
 	$(YADE) -n -x yade_scripts/run.py configs/dry_cyclic.toml preset=$(PRESET) forcing.frequency=1 \
 	    forcing.cycles=2 output.name=demo_dry output.overwrite=true
-	$(PY) figures/fig_demo.py runs/demo_dry.h5 figures/out/demo_dry.png
+	$(PY) figures/fig_demo.py run=runs/demo_dry.h5 out=figures/out/demo_dry.png
 
 test: build
 	$(PY) -m pytest -q tests

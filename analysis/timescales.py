@@ -7,6 +7,8 @@ zeta_P, the crossover frequency f_c = 1/zeta_v, and the velocity-strengthening c
 """
 import numpy as np
 
+from physics.fluid import diffusivity
+
 __all__ = ["zeta_v", "zeta_p", "fit_lambda"]
 
 
@@ -16,8 +18,8 @@ def zeta_v(rho_s, phi, h, sigma_eff, lam):
 
 
 def zeta_p(beta, phi, eta, h, k):
-    """Pore-pressure diffusion time [s]."""
-    return beta * phi * eta * h ** 2 / k
+    """Pore-pressure diffusion time h^2 / D [s] (D: physics.fluid.diffusivity)."""
+    return h ** 2 / diffusivity(k, beta, eta, phi)
 
 
 def fit_lambda(v, h, mu, v_min=0.0):

@@ -11,8 +11,12 @@ import os
 import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import ROOT, Option, OptionError, integers, parse_options  # noqa: E402
+
 OUT = os.path.join(ROOT, "benchmarks", "out")
+OPTIONS = (Option("heights", lambda t: [float(x) for x in t.split(",")], [8, 16, 32, 48, 64], "layer heights h/d"),
+           Option("threads", integers, [1, 2], "OpenMP threads"))
 
 
 def point(h, threads):
@@ -27,9 +31,11 @@ def point(h, threads):
 
 
 def main(argv):
-    opts = dict(a.split("=", 1) for a in argv)
-    heights = [float(x) for x in opts.get("heights", "8,16,32,48,64").split(",")]
-    threads = [int(x) for x in opts.get("threads", "1,2").split(",")]
+    try:
+        o = parse_options(argv, OPTIONS, "scaling.py")
+    except OptionError as e:
+        sys.exit(str(e))
+    heights, threads = o.heights, o.threads
     rows = [point(h, t) for t in threads for h in heights]
     with open(os.path.join(OUT, "scaling.json"), "w") as f:
         json.dump(rows, f, indent=1)

@@ -18,23 +18,22 @@ import time
 
 import numpy as np
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, ROOT)
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import ROOT  # noqa: E402
 
+from engines import pore_fluid_ref  # noqa: E402
 from engines.native import porefluid_native as native  # noqa: E402
+from physics.fluid import diffusivity  # noqa: E402
+from physics.paper import PHI0  # noqa: E402
 
-BETA, ETA, K, PHI = 1e-9, 1e-3, 1e-11, 0.185   # Table 1 (phi0)
-D = K / (BETA * PHI * ETA)
+BETA, ETA, K, PHI = 1e-9, 1e-3, 1e-11, PHI0    # Table 1
+D = diffusivity(K, BETA, ETA, PHI)
 H = 0.48                                         # paper layer, 48 d
 NX = 3                                           # uniform in x: a few columns suffice
 
 
 def series(y, t, p_b, terms=400):
-    out = np.full_like(y, p_b)
-    for n in range(terms):
-        lam = (2 * n + 1) * np.pi / (2 * H)
-        out -= p_b * 4 / ((2 * n + 1) * np.pi) * np.sin(lam * y) * np.exp(-D * lam ** 2 * t)
-    return out
+    return pore_fluid_ref.step_response_1d(y, t, H, D, p_b, terms)
 
 
 def run(ny, dt, n_steps, theta, base):

@@ -10,12 +10,15 @@ import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, ROOT)
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import ROOT, Option, OptionError, parse_options  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from configs import load_params, parse_overrides  # noqa: E402
+from configs import ConfigError, load_params, parse_overrides  # noqa: E402
+
+OPTIONS = (Option("steps", int, 20000, "DEM steps timed per scene"),
+           Option("tag", str, None, "suffix of the JSON file in benchmarks/out"))
 from engines import packing, pore_fluid_ref, runner, scene  # noqa: E402
 from engines.yade_env import O, wrapper as w  # noqa: E402
 
@@ -28,16 +31,16 @@ def timed_steps(n):
 
 
 def bare(p, n):
-    ids, _, _ = packing.ensure_packing(p, ROOT, log=lambda *a: None)
+    layer, _, _ = packing.ensure_packing(p, ROOT, log=lambda *a: None)
     tau = p.load.tau_over_sigma0 * p.load.sigma0
     O.engines = scene.base_engines() + [
-        w.ForceEngine(ids=[ids.top_clump], force=(tau * ids.wall_area, -p.load.sigma0 * ids.wall_area, 0)),
+        w.ForceEngine(ids=[layer.top_clump], force=(tau * layer.wall_area, -p.load.sigma0 * layer.wall_area, 0)),
         w.NewtonIntegrator(damping=0)]
     for e in O.engines:
         if hasattr(e, "ompThreads"):
             e.ompThreads = p.numerics.threads
     O.dt = p.dt
-    return timed_steps(n), len(ids.gouge)
+    return timed_steps(n), len(layer.gouge)
 
 
 def ours(over, n, files):
@@ -49,10 +52,13 @@ def ours(over, n, files):
 
 
 def main(argv):
-    _, over = parse_overrides(argv)
-    n = int(over.pop("steps", 20000))
-    tag = over.pop("tag", None)
-    p = load_params([], over)
+    try:                       # its options, then config keys (preset=, numerics.threads=, ...)
+        o = parse_options(argv, OPTIONS, "step_cost.py", passthrough=True)
+        _, over = parse_overrides(o.rest)
+        p = load_params([], over)
+    except (OptionError, ConfigError) as e:
+        sys.exit(str(e))
+    n, tag = o.steps, o.tag
     res = {"preset": p.preset, "threads": p.numerics.threads, "steps": n}
     res["bare_s"], res["n_gouge"] = bare(p, n)
     res["dry_s"], _ = ours(over, n, ["dry_cyclic.toml"])
@@ -63,7 +69,7 @@ def main(argv):
     for _ in range(reps):
         fl.step()
     res["helper_per_coupling_s"] = (time.time() - t) / reps
-    dx, dy, y0 = fl.dx, fl.dy, sess.ids.y_bottom
+    dx, dy, y0 = fl.dx, fl.dy, sess.layer.y_bottom
     phi = fl.phi_prev
     k = np.full_like(phi, p.fluid.k_mean)
     t = time.time()

@@ -19,7 +19,8 @@ __all__ = ["RecordError", "MAX_SERIES", "MAX_PROFILES", "record_path", "write_re
            "verify_record", "list_records"]
 
 MAX_SERIES = 1200        # rows: 1200 x ~20 series x 4-8 bytes: ~0.1 MB a record (results/ <= 40 MB)
-MAX_PROFILES = 150       # rows of (slab) profiles
+MAX_PROFILES = 150       # rows of (slab) profiles over the whole run, plus every row of the window below
+PRE_FAILURE_CYCLES = 3   # periods before a cyclic run's failure onset kept at full profile density (Figs. 7-8)
 DROPPED = ("t_forcing", "P_base_applied")   # t - ramp_time; the base pressure the fluid last applied (= P_base)
 GRIDS = ("P_grid", "phi_grid")              # kept as row means over x (what analysis.momentum reads)
 DOUBLE = ("t", "t_forcing", "x_top", "y_top", "h")
@@ -53,6 +54,17 @@ def _digest(groups, summary):
     return h.hexdigest()
 
 
+def _pre_failure_rows(profiles, attrs, summary, m):
+    """Profile rows within PRE_FAILURE_CYCLES periods before the failure onset (or the run's end if none)
+    of a cyclic run: the momentum-balance figures' pre-failure window keeps every recorded profile."""
+    if not m or "t" not in profiles or not attrs.get("period") or summary.get("mode") in (None, "ramp", "none"):
+        return ()
+    t = np.asarray(profiles["t"][:m])
+    end = summary.get("t_fail")
+    end = t[-1] if end is None else end
+    return np.flatnonzero((t >= end - PRE_FAILURE_CYCLES * attrs["period"]) & (t <= end))
+
+
 def write_record(path, attrs, series, profiles, summary):
     """Write the record of one run atomically (temporary file, then rename); returns its size [bytes]."""
     n = min((len(v) for v in series.values()), default=0)
@@ -65,7 +77,7 @@ def write_record(path, attrs, series, profiles, summary):
         v = np.asarray(v[:n])[rows]
         data["series"][k] = v if k in DOUBLE else v.astype(np.float32)
     m = min((len(v) for v in profiles.values()), default=0)
-    prows = _keep(m, MAX_PROFILES)
+    prows = _keep(m, MAX_PROFILES, _pre_failure_rows(profiles, attrs, summary, m))
     for k, v in profiles.items():
         v = np.asarray(v[:m])[prows]
         if k in GRIDS:
@@ -94,7 +106,7 @@ def _jsonable(v):
 
 
 def read_record(path):
-    """(attrs, series, profiles) of a record, like engines.runfile.read_run; attrs["summary"] decoded.
+    """(attrs, series, profiles) of a record, like catalog.runfile.read_run; attrs["summary"] decoded.
     Raises RecordError naming the path when it is unreadable or its checksum does not match."""
     try:
         with np.load(path, allow_pickle=False) as z:

@@ -9,7 +9,7 @@ import fcntl
 import os
 import socket
 
-import h5py
+from catalog.runfile import RunFileError, read_status
 
 __all__ = ["RunLocked", "RunLock", "lock_holder", "run_status", "STATUSES"]
 
@@ -80,9 +80,8 @@ def run_status(path):
     if not os.path.exists(path):
         return "running" if lock_holder(path) else "missing"   # a live run still making its start state
     try:
-        with h5py.File(path, "r") as f:
-            st = str(f.attrs.get("status", "running"))
-    except OSError:
+        st = read_status(path)
+    except RunFileError:
         return "running" if lock_holder(path) else "unreadable"
     if st == "running" and not lock_holder(path):
         return "dead"

@@ -57,12 +57,11 @@ def study_tables(root, preset):
     return sorted(glob.glob(os.path.join(root, "configs", "sweeps", "%s_*.table" % preset)))
 
 
-def tables_from_argv(argv, root):
-    """Tables named on a command line: ``*.table`` paths, and ``preset=P`` for every table of P's study."""
-    tables = [os.path.abspath(a) for a in argv if a.endswith(".table")]
-    for a in argv:
-        if a.startswith("preset="):
-            tables += study_tables(root, a.split("=", 1)[1])
+def tables_of(paths, presets, root):
+    """The tables a command line names: its ``*.table`` paths, and every table of each preset's study."""
+    tables = [os.path.abspath(t) for t in paths]
+    for preset in presets:
+        tables += study_tables(root, preset)
     return tables
 
 

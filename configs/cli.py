@@ -5,15 +5,17 @@ Batch table (yade-batch format: first non-comment line = column names, one job p
 line number in ``$YADE_BATCH`` as ``table:line``): columns are config keys with their dotted names, plus
 ``config`` (protocol TOML file(s), comma-separated, relative to the repository), ``preset`` and
 ``description`` (yade-batch's job name, ignored here). Table values override the command line.
-Driver flags that are not config keys: ``interactive=1`` (build the scene, do not run).
+Driver options that are not config keys (RUN_OPTIONS, bootstrap.py): ``interactive=1`` (build the scene,
+do not run).
 """
 import os
 
+from bootstrap import Option, OptionError, flag, parse_options
 from .params import ConfigError, load_params, parse_overrides, parse_value
 
-__all__ = ["read_table_row", "resolve"]
+__all__ = ["read_table_row", "resolve", "RUN_OPTIONS"]
 
-DRIVER_FLAGS = ("interactive",)
+RUN_OPTIONS = (Option("interactive", flag, False, "build the scene, do not run; writes under runs/interactive/"),)
 
 
 def read_table_row(table_file, line):
@@ -27,7 +29,11 @@ def read_table_row(table_file, line):
 
 def resolve(argv, root, environ=os.environ):
     """Params and driver flags from argv (after the script name) and $YADE_BATCH; files relative to root."""
-    files, over = parse_overrides(argv)
+    try:
+        o = parse_options(argv, RUN_OPTIONS, "run", passthrough=True)
+    except OptionError as e:
+        raise ConfigError(str(e)) from None
+    files, over = parse_overrides(o.rest)
     batch = environ.get("YADE_BATCH", "")
     if batch:
         table, line = batch.rsplit(":", 1)
@@ -37,10 +43,7 @@ def resolve(argv, root, environ=os.environ):
             files = [f for f in row.pop("config").split(",") if f]
         over.update({k: parse_value(v) for k, v in row.items()})
     files = [f if os.path.isabs(f) else os.path.join(root, f) for f in files]
-    flags = {k: over.pop(k) for k in DRIVER_FLAGS if k in over}
-    for k, v in flags.items():
-        if v not in (0, 1, True, False):
-            raise ConfigError("%s = %r: expected 0/1 or true/false" % (k, v))
+    flags = {"interactive": o.interactive}
     p = load_params(files, over)
     if flags.get("interactive"):         # an interactive session never writes a study's run file
         p.flat["output.dir"] = os.path.join(p.output.dir, "interactive")

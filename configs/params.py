@@ -9,7 +9,6 @@ A scene is ``base.toml`` < a preset of ``presets.toml`` < a protocol file < over
 
 Nothing here imports YADE, so configs can be checked before any simulation time is spent.
 """
-import math
 import os
 import tomllib
 
@@ -20,129 +19,136 @@ PRESETS = os.path.join(CONFIG_DIR, "presets.toml")
 BASE = os.path.join(CONFIG_DIR, "base.toml")
 
 from engines.forcing import KINDS as FORCING_KINDS, is_hold, is_periodic, is_ramp, is_wet  # noqa: E402 (pure numpy)
-START_KINDS = ("rest", "ramp")
+from physics import contact, fluid as fluid_physics  # noqa: E402 (pure)
+
+START_KINDS = ("rest", "ramp")                  # engines/start.py; docs/choices.md "start from rest"
 PERTURB_AT = ("hold", "cycle")                  # engines/start.py perturb; docs/choices.md "replicates"
-DEFAULT_PRESET = "small"        # a forgotten preset= must not start a paper-scale (hours) job                  # engines/start.py; docs/choices.md "start from rest"
+DEFAULT_PRESET = "small"        # a forgotten preset= must not start a paper-scale (hours) job
 SCHEMES = ("backward_euler", "crank_nicolson", "explicit")
 PREP_KINDS = ("compaction", "granfrix")         # engines/packing.py PREPARATIONS
-WALL_KINDS = ("uniform", "alternating")         # engines/geometry.py WALL_ROWS
+WALL_KINDS = ("uniform", "alternating")         # engines/geometry.py LAYOUTS
 WALL_MASSES = ("sum", "mean_per_grain")
-PHI_REF = 0.185        # paper Table 1 initial porosity, used only for the explicit-scheme limit estimate
-MAX_DT_OVER_TCRIT = 0.5  # dense 2D packings: ~4 contacts per grain raise the stiffness (docs/contact_law.md)
-MIN_STEPS_PER_PERIOD = 50
-CN_MAX_DIFFUSION_NUMBER = 2.0   # D dt_f / dx^2 above which CN coupled to the grains blew up (docs/stability.md)
-
-
-def tension_free_rebound(zeta):
-    """Restitution of a linear spring-dashpot whose contact ends when its force k x + c x' reaches zero
-    (YADE's ViscEl law, no tension): -x'(t_s)/x'(0) with omega_d t_s = pi - atan(2 z sqrt(1-z^2)/(1-2z^2))."""
-    wd = math.sqrt(1.0 - zeta * zeta)
-    ts = (math.pi - math.atan2(2.0 * zeta * wd, 1.0 - 2.0 * zeta * zeta)) / wd      # in 1/omega_0
-    return -math.exp(-zeta * ts) * (math.cos(wd * ts) - zeta / wd * math.sin(wd * ts))
-
-
-def zeta_for_tension_free_rebound(e):
-    """Damping ratio whose tension-free rebound (:func:`tension_free_rebound`) is e, by bisection."""
-    lo, hi = 0.0, 0.7
-    for _ in range(60):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if tension_free_rebound(mid) > e else (lo, mid)
-    return 0.5 * (lo + hi)
+RESTITUTION_MATCHES = ("coefficient", "rebound")
+WALL_SPREADINGS = ("rows", "centre")            # engines/pore_fluid.py
+MIN_STEPS_PER_PERIOD = 50       # a forcing period resolved by fewer DEM steps is refused (make_sweeps asks 60)
+MAX_DT_OVER_TCRIT = contact.MAX_DT_OVER_TCRIT
 
 
 class ConfigError(ValueError):
     """A configuration key is unknown, of the wrong type or out of range (message names the key)."""
 
 
-def _pos(v):
-    return v > 0
+# ---- ranges: each helper gives the predicate and its message once ---------------------------------
+def positive(unit=""):
+    return (lambda v: v > 0), ("> 0 " + unit).strip()
 
 
-def _nonneg(v):
-    return v >= 0
+def nonneg(note=""):
+    return (lambda v: v >= 0), (">= 0 " + note).strip()
 
 
-# key -> (predicate, description of the allowed range); keys absent here only get a type check
+def at_least(lo, note=""):
+    return (lambda v: v >= lo), (">= %g %s" % (lo, note)).strip()
+
+
+def above(lo, note=""):
+    return (lambda v: v > lo), ("> %g %s" % (lo, note)).strip()
+
+
+def in_range(lo, hi, closed_lo=True, closed_hi=False, note=""):
+    """lo <= v < hi by default; the brackets of the message follow the closedness."""
+    def pred(v):
+        return (v >= lo if closed_lo else v > lo) and (v <= hi if closed_hi else v < hi)
+    text = "in %s%g, %g%s %s" % ("[" if closed_lo else "(", lo, hi, "]" if closed_hi else ")", note)
+    return pred, text.strip()
+
+
+def one_of(choices):
+    return (lambda v: v in choices), "one of %s" % (tuple(choices),)
+
+
+# key -> (predicate, description of the allowed range); every numeric or choice key of base.toml has one
+# (tests/test_config.py), booleans and free strings only get a type check
 RANGES = {
-    "grains.d": (_pos, "> 0 m"),
-    "grains.size_std_over_d": (_nonneg, ">= 0"),
-    "grains.size_clip": (lambda v: 0 <= v < 0.5, "in [0, 0.5)"),
-    "grains.rho_s": (_pos, "> 0 kg/m3"),
-    "grains.E": (_pos, "> 0 Pa (a stiffness must be positive)"),
-    "grains.mu_g": (_nonneg, ">= 0"),
-    "grains.restitution": (lambda v: 0 < v <= 1, "in (0, 1]"),
-    "grains.ks_over_kn": (_nonneg, ">= 0"),
-    "grains.restitution_match": (lambda v: v in ("coefficient", "rebound"), "one of ('coefficient', 'rebound')"),
-    "layer.h_over_d": (lambda v: v >= 4, ">= 4"),
-    "layer.l_over_h": (_pos, "> 0"),
-    "layer.seed": (_nonneg, ">= 0"),
-    "layer.walls": (lambda v: v in WALL_KINDS, "one of %s" % (WALL_KINDS,)),
-    "layer.top_wall_mass": (lambda v: v in WALL_MASSES, "one of %s" % (WALL_MASSES,)),
-    "prep.kind": (lambda v: v in PREP_KINDS, "one of %s" % (PREP_KINDS,)),
-    "prep.fill_porosity": (lambda v: 0.1 <= v < 0.5, "in [0.1, 0.5)"),
-    "prep.box_ratio": (lambda v: v > 1.2, "> 1.2 (room above the draped rows)"),
-    "prep.settle_accel": (_nonneg, ">= 0 d/t0^2"),
-    "prep.settle_t0": (_nonneg, ">= 0"),
-    "prep.load_min_t0": (_nonneg, ">= 0"),
-    "load.sigma0": (_pos, "> 0 Pa"),
-    "load.tau_over_sigma0": (lambda v: 0 <= v < 1, "in [0, 1)"),
-    "prep.ocr": (lambda v: v >= 1, ">= 1"),
-    "prep.mu_compaction": (_nonneg, ">= 0"),
-    "prep.damping": (lambda v: 0 <= v < 1, "in [0, 1)"),
-    "prep.unbalanced_tol": (_pos, "> 0"),
-    "prep.wall_speed_tol": (_pos, "> 0"),
-    "prep.max_steps": (_pos, "> 0"),
-    "prep.compaction_speed_over_vstar": (_pos, "> 0"),
-    "prep.shear_ramp_t0": (_nonneg, ">= 0"),
-    "prep.final_relax_t0": (_nonneg, ">= 0"),
-    "prep.dt_over_tcrit": (lambda v: 0 < v <= MAX_DT_OVER_TCRIT, "in (0, %g]" % MAX_DT_OVER_TCRIT),
-    "forcing.kind": (lambda v: v in FORCING_KINDS, "one of %s" % (tuple(FORCING_KINDS),)),
-    "start.kind": (lambda v: v in START_KINDS, "one of %s" % (START_KINDS,)),
-    "start.rest_rate_over_vstar": (_pos, "> 0"),
-    "start.window_t0": (_pos, "> 0"),
-    "start.max_hold_t0": (_pos, "> 0"),
-    "start.replicate": (_nonneg, ">= 0"),
-    "start.perturbation_over_vstar": (_nonneg, ">= 0"),
-    "start.perturb": (lambda v: v in PERTURB_AT, "one of %s" % (PERTURB_AT,)),
-    "forcing.frequency": (_pos, "> 0 Hz"),
-    "forcing.h_ref_over_d": (_pos, "> 0"),
-    "forcing.mean_over_sigma0": (lambda v: v >= 0, ">= 0"),
-    "forcing.amplitude_over_sigma0": (_nonneg, ">= 0"),
-    "forcing.cycles": (_pos, "> 0"),
-    "forcing.ramp_t0": (_nonneg, ">= 0"),
-    "forcing.rate_over_sigma0": (_nonneg, ">= 0"),
-    "forcing.ramp_stop_over_sigma0": (lambda v: 0 <= v < 1, "in [0, 1)"),
-    "forcing.failure_threshold_over_sigma0": (lambda v: 0 <= v < 1, "in [0, 1)"),
-    "forcing.duration": (_nonneg, ">= 0 s"),
-    "failure.velocity_over_vstar": (_pos, "> 0"),
-    "failure.stop_after_t0": (_nonneg, ">= 0"),
-    "failure.stop_cycles": (_nonneg, ">= 0"),
-    "failure.window_t0": (_nonneg, ">= 0"),
-    "failure.sustain_t0": (_nonneg, ">= 0 (0: continuous sliding = first slip)"),
-    "fluid.beta": (_nonneg, ">= 0 1/Pa (0 = incompressible limit)"),
-    "fluid.eta": (_pos, "> 0 Pa s"),
-    "fluid.rho_f": (_pos, "> 0"),
-    "fluid.k_mean": (_pos, "> 0 m2"),
-    "fluid.carman_kozeny_exponent": (_pos, "> 0"),
-    "fluid.grid_spacing_over_d": (lambda v: v >= 1.0, ">= 1 (below ~1 d the bilinear spreading loses solid area: "
-                                  "grid phi0 0.433 against 0.189 at 0.5 d)"),
-    "fluid.coupling_interval": (lambda v: v >= 1, ">= 1"),
-    "fluid.scheme": (lambda v: v in SCHEMES, "one of %s" % (SCHEMES,)),
-    "fluid.phi_clip_max": (lambda v: 0 < v < 1, "in (0, 1)"),
-    "fluid.phi_clip_min": (lambda v: 0 <= v < 0.5, "in [0, 0.5)"),
-    "fluid.wall_spreading": (lambda v: v in ("rows", "centre"), "one of ('rows', 'centre')"),
-    "numerics.dt_over_tcrit": (lambda v: 0 < v <= MAX_DT_OVER_TCRIT,
-                               "in (0, %g] (stable-step bound, docs/contact_law.md)" % MAX_DT_OVER_TCRIT),
-    "numerics.threads": (lambda v: v >= 1, ">= 1"),
-    "numerics.force_table_per_period": (lambda v: v >= 8, ">= 8"),
-    "output.samples_per_period": (lambda v: v >= 4, ">= 4"),
-    "output.min_sample_t0": (_pos, "> 0"),
-    "output.max_samples": (_pos, "> 0"),
-    "output.profile_every": (_nonneg, ">= 0 (0 = no profiles)"),
-    "output.profile_bins_over_d": (_pos, "> 0"),
-    "output.progress_s": (_pos, "> 0"),
-    "output.checkpoint_s": (_nonneg, ">= 0"),
-    "output.checkpoint_every": (_nonneg, ">= 0"),
+    "grains.d": positive("m"),
+    "grains.size_std_over_d": nonneg(),
+    "grains.size_clip": in_range(0, 0.5),
+    "grains.rho_s": positive("kg/m3"),
+    "grains.E": positive("Pa (a stiffness must be positive)"),
+    "grains.mu_g": nonneg(),
+    "grains.restitution": in_range(0, 1, closed_lo=False, closed_hi=True),
+    "grains.ks_over_kn": nonneg(),
+    "grains.restitution_match": one_of(RESTITUTION_MATCHES),
+    "layer.h_over_d": at_least(4),
+    "layer.l_over_h": positive(),
+    "layer.seed": nonneg(),
+    "layer.walls": one_of(WALL_KINDS),
+    "layer.top_wall_mass": one_of(WALL_MASSES),
+    "prep.kind": one_of(PREP_KINDS),
+    "prep.fill_porosity": in_range(0.1, 0.5),
+    "prep.box_ratio": above(1.2, "(room above the draped rows)"),
+    "prep.settle_accel": nonneg("d/t0^2"),
+    "prep.settle_t0": nonneg(),
+    "prep.load_min_t0": nonneg(),
+    "prep.ocr": at_least(1),
+    "prep.mu_compaction": nonneg(),
+    "prep.damping": in_range(0, 1),
+    "prep.unbalanced_tol": positive(),
+    "prep.wall_speed_tol": positive(),
+    "prep.max_steps": positive(),
+    "prep.compaction_speed_over_vstar": positive(),
+    "prep.shear_ramp_t0": nonneg(),
+    "prep.final_relax_t0": nonneg(),
+    "prep.dt_over_tcrit": in_range(0, MAX_DT_OVER_TCRIT, closed_lo=False, closed_hi=True),
+    "load.sigma0": positive("Pa"),
+    "load.tau_over_sigma0": in_range(0, 1),
+    "forcing.kind": one_of(FORCING_KINDS),
+    "forcing.frequency": positive("Hz"),
+    "forcing.h_ref_over_d": positive(),
+    "forcing.mean_over_sigma0": nonneg(),
+    "forcing.amplitude_over_sigma0": nonneg(),
+    "forcing.cycles": positive(),
+    "forcing.ramp_t0": nonneg(),
+    "forcing.rate_over_sigma0": nonneg(),
+    "forcing.ramp_stop_over_sigma0": in_range(0, 1),
+    "forcing.failure_threshold_over_sigma0": in_range(0, 1),
+    "forcing.duration": nonneg("s"),
+    "start.kind": one_of(START_KINDS),
+    "start.rest_rate_over_vstar": positive(),
+    "start.window_t0": positive(),
+    "start.max_hold_t0": positive(),
+    "start.replicate": nonneg(),
+    "start.perturbation_over_vstar": nonneg(),
+    "start.perturb": one_of(PERTURB_AT),
+    "failure.velocity_over_vstar": positive(),
+    "failure.stop_after_t0": nonneg(),
+    "failure.stop_cycles": nonneg(),
+    "failure.window_t0": nonneg(),
+    "failure.sustain_t0": nonneg("(0: continuous sliding = first slip)"),
+    "fluid.beta": nonneg("1/Pa (0 = incompressible limit)"),
+    "fluid.eta": positive("Pa s"),
+    "fluid.rho_f": positive(),
+    "fluid.k_mean": positive("m2"),
+    "fluid.carman_kozeny_exponent": positive(),
+    "fluid.grid_spacing_over_d": at_least(1.0, "(below ~1 d the bilinear spreading loses solid area: grid "
+                                               "phi0 0.433 against 0.189 at 0.5 d)"),
+    "fluid.coupling_interval": at_least(1),
+    "fluid.scheme": one_of(SCHEMES),
+    "fluid.phi_clip_max": in_range(0, 1, closed_lo=False),
+    "fluid.phi_clip_min": in_range(0, 0.5),
+    "fluid.wall_spreading": one_of(WALL_SPREADINGS),
+    "numerics.dt_over_tcrit": in_range(0, MAX_DT_OVER_TCRIT, closed_lo=False, closed_hi=True,
+                                       note="(stable-step bound, docs/contact_law.md)"),
+    "numerics.threads": at_least(1),
+    "numerics.force_table_per_period": at_least(8),
+    "output.samples_per_period": at_least(4),
+    "output.min_sample_t0": positive(),
+    "output.max_samples": positive(),
+    "output.profile_every": nonneg("(0 = no profiles)"),
+    "output.profile_bins_over_d": positive(),
+    "output.progress_s": positive(),
+    "output.checkpoint_s": nonneg(),
+    "output.checkpoint_every": nonneg(),
 }
 
 
@@ -241,17 +247,17 @@ class Params:
     @property
     def kn(self):
         """Contact normal stiffness [N/m]: E*d, so that t0 = sqrt(m/kn) for the mean sphere mass."""
-        return self.grains.E * self.grains.d
+        return contact.kn(self.grains.E, self.grains.d)
 
     @property
     def mass_mean(self):
         """Mass of a sphere of the mean diameter [kg] (YADE/authors' 3D mass)."""
-        return math.pi * self.grains.rho_s * self.grains.d ** 3 / 6.0
+        return contact.sphere_mass(self.grains.rho_s, self.grains.d)
 
     @property
     def t0(self):
         """Characteristic time d*sqrt(pi rho_s / 6E) [s] (Table 1): 3.63e-6 s for Table 1."""
-        return self.grains.d * math.sqrt(math.pi * self.grains.rho_s / (6.0 * self.grains.E))
+        return contact.t0(self.grains.d, self.grains.rho_s, self.grains.E)
 
     @property
     def vstar(self):
@@ -260,17 +266,18 @@ class Params:
 
     @property
     def d_min(self):
+        """Smallest grain diameter [m] (the clipped size distribution)."""
         return self.grains.d * (1.0 - self.grains.size_clip)
 
     @property
     def d_max(self):
+        """Largest grain diameter [m]."""
         return self.grains.d * (1.0 + self.grains.size_clip)
 
     @property
     def t_crit(self):
-        """Critical step of one contact between two smallest grains, 2/omega = 2 sqrt((m_min/2)/kn) [s]."""
-        m_min = math.pi * self.grains.rho_s * self.d_min ** 3 / 6.0
-        return 2.0 * math.sqrt(0.5 * m_min / self.kn)
+        """Critical step of one contact between two smallest grains [s] (physics.contact.t_crit)."""
+        return contact.t_crit(self.grains.rho_s, self.d_min, self.kn)
 
     @property
     def dt(self):
@@ -284,17 +291,14 @@ class Params:
         grains.restitution_match = "coefficient": the e of a dashpot that may pull (the authors' law; e = 0.3
         gives their damping 0.5 in E, d, m units); "rebound": the e that YADE's tension-free law gives."""
         e = self.grains.restitution
-        if e >= 1.0:
-            return 0.0
         if self.grains.restitution_match == "rebound":
-            return zeta_for_tension_free_rebound(e)
-        le = math.log(e)
-        return -le / math.sqrt(math.pi ** 2 + le ** 2)
+            return contact.zeta_for_tension_free_rebound(e)
+        return contact.restitution_damping_ratio(e)
 
     @property
     def cn(self):
         """Normal viscous coefficient [N s/m] of a pair of mean grains: 2 zeta sqrt(kn m*), m* = m/2."""
-        return 2.0 * self.damping_ratio * math.sqrt(self.kn * 0.5 * self.mass_mean)
+        return contact.cn(self.damping_ratio, self.kn, self.mass_mean)
 
     # ---- geometry ----------------------------------------------------------------------------
     @property
@@ -370,23 +374,27 @@ class Params:
         return fc.cycles * self.period
 
     @property
-    def max_coupling_time(self):
-        """Longest stable fluid coupling interval [s] (docs/stability.md).
-
-        The pore fluid holds each grain with an undrained spring: moving a grain of area A = pi d^2/4 by
-        delta across a grid cell of size dx changes the cell's porosity by A delta/dx^2, the pressure by that
-        over beta phi (1 - phi) (Eq. 6), and the drag (Eq. 8, V = A D) by V/(1 - phi) dP/dx, so
-        k_f = D A^2 / ((1 - phi)^2 beta phi dx^4). Held constant over the coupling interval T (explicit
-        staggering), such a spring is stable for omega T <= 2, omega = sqrt(k_f/m). beta = 0 has no finite
-        spring: only coupling every step (measured stable) is allowed."""
+    def diffusivity(self):
+        """Pressure diffusivity of Eq. 6 at Table 1's porosity [m2/s] (physics.fluid.diffusivity)."""
         fl = self.fluid
-        if fl.beta == 0:
-            return self.dt
-        area = math.pi * self.d ** 2 / 4
-        dx = fl.grid_spacing_over_d * self.d
-        thickness = math.pi * self.d / 4            # D = sum(pi r^2)/L for a row of mean grains
-        k_f = thickness * area ** 2 / ((1 - PHI_REF) ** 2 * fl.beta * PHI_REF * dx ** 4)
-        return 2.0 / math.sqrt(k_f / self.mass_mean)
+        return fluid_physics.diffusivity(fl.k_mean, fl.beta, fl.eta)
+
+    @property
+    def grid_dx(self):
+        """Nominal pore-fluid grid spacing [m] (the grid fits the cell: engines/pore_fluid.py)."""
+        return self.fluid.grid_spacing_over_d * self.d
+
+    @property
+    def fluid_dt(self):
+        """Time between pore-fluid updates [s]."""
+        return self.fluid.coupling_interval * self.dt
+
+    @property
+    def max_coupling_time(self):
+        """Longest stable fluid coupling interval [s] (physics.fluid.max_coupling_time; docs/stability.md);
+        at beta = 0, coupling every step."""
+        t = fluid_physics.max_coupling_time(self.d, self.grid_dx, self.fluid.beta, self.mass_mean)
+        return t if t > 0 else self.dt
 
     @property
     def sample_dt(self):
@@ -397,9 +405,6 @@ class Params:
             dt = max(self.period / o.samples_per_period, dt)
         return max(dt, (self.ramp_time + self.duration) / o.max_samples)
 
-    def describe(self):
-        return "\n".join("%s = %r" % kv for kv in sorted(self.flat.items()))
-
 
 def _validate(flat):
     for key, (pred, text) in RANGES.items():
@@ -407,62 +412,97 @@ def _validate(flat):
             raise ConfigError("%s = %r is out of range: must be %s" % (key, flat[key], text))
 
 
-def _validate_physics(p):
+def _check_dry_load_stays_above_threshold(p):
+    """Protocol 1: sigma_n stays positive and its trough above the measured failure threshold."""
     fc = p.forcing
-    thr = fc.failure_threshold_over_sigma0
-    if p.periodic and not p.wet:
-        low = fc.mean_over_sigma0 - fc.amplitude_over_sigma0
-        if low <= 0:
-            raise ConfigError("forcing.amplitude_over_sigma0 = %g: sigma_n would reach %g sigma0 <= 0"
-                              % (fc.amplitude_over_sigma0, low))
-        if thr and low <= thr:
-            raise ConfigError("forcing.amplitude_over_sigma0 = %g crosses the failure threshold: trough "
-                              "sigma_n = %g sigma0 <= threshold %g sigma0" % (fc.amplitude_over_sigma0, low, thr))
-    if p.periodic and p.wet:
-        low = 1.0 - fc.mean_over_sigma0 - fc.amplitude_over_sigma0
-        if fc.amplitude_over_sigma0 > fc.mean_over_sigma0:
-            raise ConfigError("forcing.amplitude_over_sigma0 = %g > forcing.mean_over_sigma0 = %g: the base "
-                              "pressure P0 - Delta P would be negative" % (fc.amplitude_over_sigma0, fc.mean_over_sigma0))
-        if low <= 0:
-            raise ConfigError("forcing.amplitude_over_sigma0 = %g: peak P would exceed sigma0"
-                              % fc.amplitude_over_sigma0)
-        if thr and low <= thr:
-            raise ConfigError("forcing.amplitude_over_sigma0 = %g crosses the failure threshold: peak P "
-                              "leaves sigma'_n = %g sigma0 <= threshold %g sigma0"
-                              % (fc.amplitude_over_sigma0, low, thr))
-    if p.ramp and fc.rate_over_sigma0 <= 0:
-        raise ConfigError("forcing.rate_over_sigma0 must be > 0 for %s" % fc.kind)
-    if p.periodic:
-        steps = p.period / p.dt
-        if steps < MIN_STEPS_PER_PERIOD:
-            raise ConfigError("forcing.frequency = %g Hz: simulated period %.3g s is only %.1f DEM steps "
-                              "(< %d); lower the frequency or numerics.dt_over_tcrit"
-                              % (fc.frequency, p.period, steps, MIN_STEPS_PER_PERIOD))
+    thr, low = fc.failure_threshold_over_sigma0, fc.mean_over_sigma0 - fc.amplitude_over_sigma0
+    if low <= 0:
+        raise ConfigError("forcing.amplitude_over_sigma0 = %g: sigma_n would reach %g sigma0 <= 0"
+                          % (fc.amplitude_over_sigma0, low))
+    if thr and low <= thr:
+        raise ConfigError("forcing.amplitude_over_sigma0 = %g crosses the failure threshold: trough "
+                          "sigma_n = %g sigma0 <= threshold %g sigma0" % (fc.amplitude_over_sigma0, low, thr))
+
+
+def _check_wet_pressure_stays_physical(p):
+    """Protocol 2: 0 <= P0 - dP and P0 + dP < sigma0, the peak's sigma'_n above the measured threshold."""
+    fc = p.forcing
+    thr, low = fc.failure_threshold_over_sigma0, 1.0 - fc.mean_over_sigma0 - fc.amplitude_over_sigma0
+    if fc.amplitude_over_sigma0 > fc.mean_over_sigma0:
+        raise ConfigError("forcing.amplitude_over_sigma0 = %g > forcing.mean_over_sigma0 = %g: the base "
+                          "pressure P0 - Delta P would be negative" % (fc.amplitude_over_sigma0, fc.mean_over_sigma0))
+    if low <= 0:
+        raise ConfigError("forcing.amplitude_over_sigma0 = %g: peak P would exceed sigma0" % fc.amplitude_over_sigma0)
+    if thr and low <= thr:
+        raise ConfigError("forcing.amplitude_over_sigma0 = %g crosses the failure threshold: peak P "
+                          "leaves sigma'_n = %g sigma0 <= threshold %g sigma0" % (fc.amplitude_over_sigma0, low, thr))
+
+
+def _check_ramp_moves(p):
+    """A threshold ramp must change the load."""
+    if p.forcing.rate_over_sigma0 <= 0:
+        raise ConfigError("forcing.rate_over_sigma0 must be > 0 for %s" % p.forcing.kind)
+
+
+def _check_period_resolved(p):
+    """A forcing period spans at least MIN_STEPS_PER_PERIOD DEM steps."""
+    steps = p.period / p.dt
+    if steps < MIN_STEPS_PER_PERIOD:
+        raise ConfigError("forcing.frequency = %g Hz: simulated period %.3g s is only %.1f DEM steps "
+                          "(< %d); lower the frequency or numerics.dt_over_tcrit"
+                          % (p.forcing.frequency, p.period, steps, MIN_STEPS_PER_PERIOD))
+
+
+def _check_cell_long_enough(p):
+    """The periodic cell is longer than 4 of the largest grains (YADE's collider and the wall rows)."""
     if p.length < 4 * p.d_max:
         raise ConfigError("layer.l_over_h = %g: periodic length %.3g m is under 4 d_max" % (p.layer.l_over_h, p.length))
-    if p.wet:
-        fl = p.fluid
-        dx = fl.grid_spacing_over_d * p.d
-        dt_f = fl.coupling_interval * p.dt
-        diff = fl.k_mean / (fl.beta * PHI_REF * fl.eta) if fl.beta > 0 else math.inf  # m2/s, ~54 for Table 1
-        if fl.scheme == "crank_nicolson" and diff * dt_f / dx ** 2 > CN_MAX_DIFFUSION_NUMBER:
-            raise ConfigError("fluid.scheme = 'crank_nicolson' with D dt_f/dx^2 = %.3g > %g: CN is not L-stable and "
-                              "its stiff pressure modes, driven by the grains, blew up in this regime; use "
-                              "backward_euler or a smaller fluid.coupling_interval"
-                              % (diff * dt_f / dx ** 2, CN_MAX_DIFFUSION_NUMBER))
-        if fl.scheme == "explicit":
-            if fl.beta == 0:
-                raise ConfigError("fluid.scheme = 'explicit' cannot solve the beta -> 0 (elliptic) limit")
-            limit = dx ** 2 / (4.0 * diff)
-            if dt_f > limit:
-                raise ConfigError("fluid.scheme = 'explicit' is unstable here: fluid step %.3g s > dx^2/(4D) = "
-                                  "%.3g s (D = %.3g m2/s); use an implicit scheme or a smaller "
-                                  "fluid.coupling_interval" % (dt_f, limit, diff))
-        t_max = p.max_coupling_time
-        if dt_f > t_max:
-            raise ConfigError("fluid.coupling_interval = %d: %.3g t0 between fluid updates exceeds the stable %.3g t0 "
-                              "of the staggered grain-fluid coupling (fluid.beta = %g; docs/stability.md)"
-                              % (fl.coupling_interval, dt_f / p.t0, t_max / p.t0, fl.beta))
+
+
+def _check_fluid_scheme_stable(p):
+    """The pressure scheme is stable at this fluid step (docs/stability.md)."""
+    fl, dt_f, D = p.fluid, p.fluid_dt, p.diffusivity
+    number = D * dt_f / p.grid_dx ** 2
+    if fl.scheme == "crank_nicolson" and number > fluid_physics.CN_MAX_DIFFUSION_NUMBER:
+        raise ConfigError("fluid.scheme = 'crank_nicolson' with D dt_f/dx^2 = %.3g > %g: CN is not L-stable and "
+                          "its stiff pressure modes, driven by the grains, blew up in this regime; use "
+                          "backward_euler or a smaller fluid.coupling_interval"
+                          % (number, fluid_physics.CN_MAX_DIFFUSION_NUMBER))
+    if fl.scheme == "explicit":
+        if fl.beta == 0:
+            raise ConfigError("fluid.scheme = 'explicit' cannot solve the beta -> 0 (elliptic) limit")
+        limit = fluid_physics.explicit_step_limit(p.grid_dx, D)
+        if dt_f > limit:
+            raise ConfigError("fluid.scheme = 'explicit' is unstable here: fluid step %.3g s > dx^2/(4D) = "
+                              "%.3g s (D = %.3g m2/s); use an implicit scheme or a smaller "
+                              "fluid.coupling_interval" % (dt_f, limit, D))
+
+
+def _check_coupling_stable(p):
+    """The staggered grain-fluid coupling interval is below its stability bound (physics.fluid)."""
+    fl, t_max = p.fluid, p.max_coupling_time
+    if p.fluid_dt > t_max:
+        raise ConfigError("fluid.coupling_interval = %d: %.3g t0 between fluid updates exceeds the stable %.3g t0 "
+                          "of the staggered grain-fluid coupling (fluid.beta = %g; docs/stability.md)"
+                          % (fl.coupling_interval, p.fluid_dt / p.t0, t_max / p.t0, fl.beta))
+
+
+# (applies to, check): the cross-key limits, each named for what it protects
+PHYSICS_CHECKS = (
+    (lambda p: p.periodic and not p.wet, _check_dry_load_stays_above_threshold),
+    (lambda p: p.periodic and p.wet, _check_wet_pressure_stays_physical),
+    (lambda p: p.ramp, _check_ramp_moves),
+    (lambda p: p.periodic, _check_period_resolved),
+    (lambda p: True, _check_cell_long_enough),
+    (lambda p: p.wet, _check_fluid_scheme_stable),
+    (lambda p: p.wet, _check_coupling_stable),
+)
+
+
+def _validate_physics(p):
+    for applies, check in PHYSICS_CHECKS:
+        if applies(p):
+            check(p)
 
 
 def load_params(files=(), overrides=None, preset=None):

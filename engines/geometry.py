@@ -14,6 +14,8 @@ import math
 
 import numpy as np
 
+from physics.paper import PHI0
+
 __all__ = ["truncated_gaussian_diameters", "wall_row", "alternating_wall_row", "WALL_ROWS", "gouge_count",
            "loose_lattice", "draped_rows", "layer_porosity", "disk_area_below", "LayerLayout", "layout",
            "layout_loose", "layout_draped", "LAYOUTS"]
@@ -175,7 +177,7 @@ def _walls(p, rng):
     return bottom, top, half
 
 
-def layout_loose(p, rng, target_porosity=0.185, jitter=0.2):
+def layout_loose(p, rng, target_porosity=PHI0, jitter=0.2):
     """Loose square-lattice layer for ``prep.kind = "compaction"`` (the wall then compacts it).
 
     target_porosity (paper Table 1: phi0 ~ 0.185) only sets how many grains fill h_over_d*d once dense;

@@ -19,13 +19,12 @@ import json
 import os
 import time
 
-import numpy as np
 
 from engines import geometry, scene
+from engines.observables import gouge_unbalanced, layer_state, top_reaction
 from engines.yade_env import O, VERSION, wrapper as w
 
-__all__ = ["packing_key", "packing_paths", "prepare", "load_packing", "ensure_packing", "top_reaction",
-           "layer_state"]
+__all__ = ["packing_key", "packing_paths", "prepare", "load_packing", "ensure_packing"]
 
 KEY_SECTIONS = ("grains.", "layer.", "load.", "prep.")
 CHECK_EVERY = 500   # steps between equilibrium checks (a check costs one unbalancedForce call)
@@ -45,89 +44,65 @@ def packing_paths(p, root):
     return os.path.join(folder, stem + ".yade.gz"), os.path.join(folder, stem + ".json")
 
 
-def top_reaction(ids):
-    """Contact force the gouge exerts on the top wall [N], (x, y): sum over its grains."""
-    fx = fy = 0.0
-    for i in ids.top_members:
-        f = O.forces.f(i, sync=True)
-        fx += f[0]
-        fy += f[1]
-    return fx, fy
-
-
-def layer_state(ids):
-    """(h [m], 2D porosity) of the layer between the wall centre lines."""
-    h = O.bodies[ids.top_clump].state.pos[1] - ids.y_bottom
-    return h, geometry.layer_porosity(h, ids.length, ids.gouge_area, ids.wall_area_half)
-
-
-def gouge_unbalanced(ids):
-    """Mean resultant force on gouge grains / mean contact normal force (YADE's measure restricted to the
-    gouge: utils.unbalancedForce also counts the walls, whose blocked DOFs carry a reaction)."""
-    net = np.mean([O.forces.f(i, sync=True).norm() for i in ids.gouge])
-    fn = [i.phys.normalForce.norm() for i in O.interactions if i.isReal]
-    return net / np.mean(fn) if fn else float("inf")
-
-
-def _at_rest(p, ids):
-    v = O.bodies[ids.top_clump].state.vel
-    return (gouge_unbalanced(ids) < p.prep.unbalanced_tol
+def _at_rest(p, layer):
+    v = O.bodies[layer.top_clump].state.vel
+    return (gouge_unbalanced(layer) < p.prep.unbalanced_tol
             and max(abs(v[0]), abs(v[1])) < p.prep.wall_speed_tol * p.vstar)
 
 
-def _run_until(p, ids, done, budget, log, stage):
+def _run_until(p, layer, done, budget, log, stage):
     start = O.iter
     while O.iter - start < budget:
         O.run(CHECK_EVERY, True)
         if done():
-            log("  %-16s done after %7d steps, unbalanced %.2e" % (stage, O.iter - start, gouge_unbalanced(ids)))
+            log("  %-16s done after %7d steps, unbalanced %.2e" % (stage, O.iter - start, gouge_unbalanced(layer)))
             return
     raise RuntimeError("preparation stage %r did not converge within %d steps (unbalanced force %.3g); "
-                       "raise prep.max_steps or prep.damping" % (stage, budget, gouge_unbalanced(ids)))
+                       "raise prep.max_steps or prep.damping" % (stage, budget, gouge_unbalanced(layer)))
 
 
-def _compaction(p, ids, normal, log):
+def _compaction(p, layer, normal, log):
     """Stages 1-3 of prep.kind = "compaction": close the loose lattice at controlled wall speed with
     friction prep.mu_compaction, over-consolidate at ocr*sigma0, friction mu_g on, unload to sigma0."""
-    s0, area, budget = p.load.sigma0, ids.wall_area, p.prep.max_steps
-    top = O.bodies[ids.top_clump]
+    s0, area, budget = p.load.sigma0, layer.wall_area, p.prep.max_steps
+    top = O.bodies[layer.top_clump]
     scene.set_friction(p.prep.mu_compaction)
     top.state.blockedDOFs = "xyzXYZ"
     top.state.vel = (0, -p.prep.compaction_speed_over_vstar * p.vstar, 0)
     target = p.prep.ocr * s0 * area
-    _run_until(p, ids, lambda: top_reaction(ids)[1] >= target, budget, log, "compaction")
+    _run_until(p, layer, lambda: top_reaction(layer)[1] >= target, budget, log, "compaction")
     top.state.vel = (0, 0, 0)
     top.state.blockedDOFs = "xzXYZ"
     normal.force = (0, -target, 0)
-    _run_until(p, ids, lambda: _at_rest(p, ids), budget, log, "over-consolidate")
+    _run_until(p, layer, lambda: _at_rest(p, layer), budget, log, "over-consolidate")
     scene.set_friction(p.grains.mu_g)
     normal.force = (0, -s0 * area, 0)
-    _run_until(p, ids, lambda: _at_rest(p, ids), budget, log, "unload")
+    _run_until(p, layer, lambda: _at_rest(p, layer), budget, log, "unload")
 
 
-def _granfrix(p, ids, normal, log):
+def _granfrix(p, layer, normal, log):
     """Stages 1-2 of prep.kind = "granfrix" (GranFrix GranLayer.f90 with examples/init/gran.init):
     settle the draped rows for prep.settle_t0 under a body force of prep.settle_accel d/t0^2, full
     friction mu_g, top wall fixed; then gravity off, the top wall set down on the highest grain (its
     largest grain touching it, GranFrix set_phi) and sigma0 applied at once, held at least
     prep.load_min_t0 and until at rest."""
-    top = O.bodies[ids.top_clump]
+    top = O.bodies[layer.top_clump]
     newton = O.engines[-1]
     scene.set_friction(p.grains.mu_g)
     top.state.blockedDOFs = "xyzXYZ"
     newton.gravity = (0, -p.prep.settle_accel * p.d / p.t0 ** 2, 0)
     O.run(max(int(p.prep.settle_t0 * p.t0 / O.dt), 1), True)
-    log("  %-16s done after %7d steps, unbalanced %.2e" % ("settle", O.iter, gouge_unbalanced(ids)))
+    log("  %-16s done after %7d steps, unbalanced %.2e" % ("settle", O.iter, gouge_unbalanced(layer)))
     newton.gravity = (0, 0, 0)
-    highest = max(O.bodies[i].state.pos[1] + O.bodies[i].shape.radius for i in ids.gouge)
-    w_max = max(O.bodies[i].shape.radius for i in ids.top_members)
+    highest = max(O.bodies[i].state.pos[1] + O.bodies[i].shape.radius for i in layer.gouge)
+    w_max = max(O.bodies[i].shape.radius for i in layer.top_members)
     pos = top.state.pos
     top.state.pos = (pos[0], highest + w_max, pos[2])
     top.state.vel = (0, 0, 0)
     top.state.blockedDOFs = "xzXYZ"
-    normal.force = (0, -p.load.sigma0 * ids.wall_area, 0)
+    normal.force = (0, -p.load.sigma0 * layer.wall_area, 0)
     O.run(max(int(p.prep.load_min_t0 * p.t0 / O.dt), 1), True)
-    _run_until(p, ids, lambda: _at_rest(p, ids), p.prep.max_steps, log, "sigma0 at once")
+    _run_until(p, layer, lambda: _at_rest(p, layer), p.prep.max_steps, log, "sigma0 at once")
 
 
 PREPARATIONS = {"compaction": _compaction, "granfrix": _granfrix}   # prep.kind -> stages up to sigma0
@@ -141,15 +116,15 @@ def prepare(p, log=print):
     prep.final_relax_t0 of undamped relaxation."""
     t_wall = time.time()
     lay = geometry.layout(p)
-    ids = scene.create_bodies(p, lay, friction=False)
-    s0, area = p.load.sigma0, ids.wall_area
-    top = O.bodies[ids.top_clump]
-    normal = w.ForceEngine(ids=[ids.top_clump], force=(0, 0, 0), label="normal_load")
-    scene.install_engines(p, ids, damping=p.prep.damping, loads=[normal])
+    layer = scene.create_bodies(p, lay, friction=False)
+    s0, area = p.load.sigma0, layer.wall_area
+    top = O.bodies[layer.top_clump]
+    normal = w.ForceEngine(ids=[layer.top_clump], force=(0, 0, 0), label="normal_load")
+    scene.install_engines(p, layer, damping=p.prep.damping, loads=[normal])
     O.dt = p.prep.dt_over_tcrit * p.t_crit
     log("preparing %d gouge grains (%s, %s walls), L = %.3g m, target sigma0 = %.3g Pa"
-        % (len(ids.gouge), p.prep.kind, p.layer.walls, ids.length, s0))
-    PREPARATIONS[p.prep.kind](p, ids, normal, log)
+        % (len(layer.gouge), p.prep.kind, p.layer.walls, layer.length, s0))
+    PREPARATIONS[p.prep.kind](p, layer, normal, log)
     # shear stress; the wall is freed in x even when tau = 0 (the runs need it free)
     tau = p.load.tau_over_sigma0 * s0
     top.state.blockedDOFs = "zXYZ"
@@ -158,16 +133,16 @@ def prepare(p, log=print):
         for k in range(1, 21):
             normal.force = (tau * area * k / 20.0, -s0 * area, 0)
             O.run(max(n_ramp // 20, 1), True)
-        _run_until(p, ids, lambda: _at_rest(p, ids), p.prep.max_steps, log, "shear")
+        _run_until(p, layer, lambda: _at_rest(p, layer), p.prep.max_steps, log, "shear")
     else:
-        _run_until(p, ids, lambda: _at_rest(p, ids), p.prep.max_steps, log, "free in x")
+        _run_until(p, layer, lambda: _at_rest(p, layer), p.prep.max_steps, log, "free in x")
     # undamped relaxation
     O.engines[-1].damping = 0.0
     O.run(max(int(p.prep.final_relax_t0 * p.t0 / O.dt), 1), True)
-    h0, phi0 = layer_state(ids)
-    fx, fy = top_reaction(ids)
-    meta = dict(ids=ids.to_dict(), h0=h0, phi0=phi0, n_gouge=len(ids.gouge), n_bodies=len(O.bodies),
-                unbalanced=gouge_unbalanced(ids), reaction_sigma_over_sigma0=fy / area / s0,
+    h0, phi0 = layer_state(layer)
+    fx, fy = top_reaction(layer)
+    meta = dict(ids=layer.to_dict(), h0=h0, phi0=phi0, n_gouge=len(layer.gouge), n_bodies=len(O.bodies),
+                unbalanced=gouge_unbalanced(layer), reaction_sigma_over_sigma0=fy / area / s0,
                 reaction_tau_over_sigma0=-fx / area / s0, steps=O.iter, sim_time=O.time,
                 wall_seconds=time.time() - t_wall, key=packing_key(p), preset=p.preset, yade=VERSION,
                 n_contacts=O.interactions.countReal(), config=p.flat, prep_kind=p.prep.kind,
@@ -189,11 +164,11 @@ def save_packing(path, meta_path, meta):
 
 
 def load_packing(path, meta_path):
-    """Load a saved packing into O; return (SceneIds, metadata)."""
+    """Load a saved packing into O; return (BuiltLayer, metadata)."""
     with open(meta_path) as f:
         meta = json.load(f)
     O.load(path)
-    return scene.SceneIds.from_dict(meta["ids"]), meta
+    return scene.BuiltLayer.from_dict(meta["ids"]), meta
 
 
 def ensure_packing(p, root, log=print):
@@ -208,5 +183,5 @@ def ensure_packing(p, root, log=print):
             meta = prepare(p, log)
             save_packing(path, meta_path, meta)
             log("saved packing %s" % path)
-        ids, meta = load_packing(path, meta_path)
-    return ids, meta, path
+        layer, meta = load_packing(path, meta_path)
+    return layer, meta, path

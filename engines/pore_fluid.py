@@ -25,7 +25,7 @@ Steps 2-6 are one call of the compiled helper ``engines.native.porefluid_native.
 import numpy as np
 
 from engines import forcing, geometry
-from engines.pore_fluid_ref import calibrated_k_c
+from engines.pore_fluid_ref import calibrated_k_c, control_volumes
 from engines.yade_env import O, utils
 
 try:
@@ -41,26 +41,24 @@ THETA = {"backward_euler": 1.0, "crank_nicolson": 0.5, "explicit": 0.0}
 class PoreFluid:
     """State and coupling of the pore fluid; ``step()`` is the PyRunner's command."""
 
-    def __init__(self, p, ids, t_start):
-        self.p, self.ids, self.t_start = p, ids, t_start
+    def __init__(self, p, layer, t_start):
+        self.p, self.layer, self.t_start = p, layer, t_start
         fl = p.fluid
         self.theta = THETA[fl.scheme]
-        self.thickness = ids.wall_area / ids.length                          # D [m]
+        self.thickness = layer.wall_area / layer.length                          # D [m]
         bodies = O.bodies
-        self.gouge = np.asarray(ids.gouge)
-        self.walls = np.asarray(list(ids.bottom_members) + list(ids.top_members))
+        self.gouge = np.asarray(layer.gouge)
+        self.walls = np.asarray(list(layer.bottom_members) + list(layer.top_members))
         r_g = np.array([bodies[int(i)].shape.radius for i in self.gouge])
         r_w = np.array([bodies[int(i)].shape.radius for i in self.walls])
         self.volume = np.pi * r_g ** 2 * self.thickness                       # V_i [m3]
         self.area = np.concatenate([np.pi * r_g ** 2, 0.5 * np.pi * r_w ** 2])  # in-layer disk areas [m2]
         self.r_w = r_w
-        self.inward = np.concatenate([np.ones(len(ids.bottom_members)), -np.ones(len(ids.top_members))])
+        self.inward = np.concatenate([np.ones(len(layer.bottom_members)), -np.ones(len(layer.top_members))])
         self.split = fl.wall_spreading == "rows"
-        self.nx = max(int(round(ids.length / (fl.grid_spacing_over_d * p.d))), 1)
+        self.nx = max(int(round(layer.length / (fl.grid_spacing_over_d * p.d))), 1)
         self.ny = max(int(round(self._h() / (fl.grid_spacing_over_d * p.d))) + 1, 2)
-        c = np.ones(self.ny)
-        c[0] = c[-1] = 0.5                                                     # half cells on boundary rows
-        self._cv = c[:, None] * np.ones(self.nx)                              # control area / (dx dy)
+        self._cv = control_volumes(self.nx, self.ny, 1.0, 1.0)       # control area / (dx dy): half cells on the walls
         self._idx = np.concatenate([self.gouge, self.walls])
         self._update_geometry()
         self.P = np.zeros((self.ny, self.nx))
@@ -79,10 +77,10 @@ class PoreFluid:
 
     # ---- grid geometry: x0 = 0, y0 = y_bottom; spacing follows the wall positions ------------
     def _h(self):
-        return O.bodies[self.ids.top_clump].state.pos[1] - self.ids.y_bottom
+        return O.bodies[self.layer.top_clump].state.pos[1] - self.layer.y_bottom
 
     def _update_geometry(self):
-        self.dx = self.ids.length / self.nx
+        self.dx = self.layer.length / self.nx
         self.dy = self._h() / (self.ny - 1)
         self.vol = self._cv * (self.dx * self.dy)                              # node control areas [m2]
 
@@ -90,7 +88,7 @@ class PoreFluid:
         """Grain and wall-grain centres (x wrapped into the cell) in two C++ calls, no per-body loop."""
         xs = np.asarray(utils.coordsAndDisplacements(0)[0])
         ys = np.asarray(utils.coordsAndDisplacements(1)[0])
-        self._x, self._y = xs[self._idx] % self.ids.length, ys[self._idx]
+        self._x, self._y = xs[self._idx] % self.layer.length, ys[self._idx]
 
     def _spread_points(self):
         """(x, y, area) handed to the helper: gouge grains, then wall grains' inner halves; with
@@ -112,7 +110,7 @@ class PoreFluid:
         self._read_positions()
         x, y, area = self._spread_points()
         return native.couple(x, y, area, self.volume, self.P, phi_prev, k_c, fl.beta, fl.eta,
-                             dt_f, self.theta, pb_old, pb_new, self.dx, self.nx, self.ids.y_bottom, self.dy,
+                             dt_f, self.theta, pb_old, pb_new, self.dx, self.nx, self.layer.y_bottom, self.dy,
                              self.ny, fl.phi_clip_max, self.gouge.size, fl.phi_clip_min, fl.carman_kozeny_exponent)
 
     # ---- one coupling ----------------------------------------------------------------------
@@ -135,7 +133,7 @@ class PoreFluid:
         # (0.20 against 0.61 us a call, docs/performance.md)
         for i, a, b in zip(self.gouge.tolist(), fx.tolist(), fy.tolist()):
             setp(i, (a, b, 0.0))
-        setp(self.ids.top_clump, (0.0, self.p_top * self.ids.wall_area, 0.0))
+        setp(self.layer.top_clump, (0.0, self.p_top * self.layer.wall_area, 0.0))
         self.drag = np.array([fx.sum(), fy.sum()])
 
     # ---- checkpoints -----------------------------------------------------------------------
@@ -169,4 +167,4 @@ class PoreFluid:
     def attrs(self):
         return dict(grid_nx=self.nx, grid_ny=self.ny, k_c=self.k_c, phi0_grid=self.phi0_grid,
                     fluid_scheme=self.p.fluid.scheme, coupling_interval=self.p.fluid.coupling_interval,
-                    grid_dx=self.ids.length / self.nx)
+                    grid_dx=self.layer.length / self.nx)

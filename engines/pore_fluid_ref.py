@@ -11,7 +11,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-__all__ = ["bilinear_weights", "spread", "interpolate", "theta_step", "control_volumes", "gradient", "carman_kozeny", "calibrated_k_c",
+__all__ = ["bilinear_weights", "spread", "interpolate", "theta_step", "control_volumes", "step_response_1d", "gradient", "carman_kozeny", "calibrated_k_c",
            "couple"]
 
 
@@ -44,6 +44,16 @@ def interpolate(fields, x, y, x0, dx, y0, dy):
     i0, i1, j0, fx, fy = bilinear_weights(x, y, x0, dx, nx, y0, dy, ny)
     return (fields[:, j0, i0] * (1 - fx) * (1 - fy) + fields[:, j0, i1] * fx * (1 - fy)
             + fields[:, j0 + 1, i0] * (1 - fx) * fy + fields[:, j0 + 1, i1] * fx * fy)
+
+
+def step_response_1d(y, t, h, D, p_base, terms=200):
+    """Analytic P(y, t) [Pa] of dP/dt = D P'' on [0, h] with P(0) = p_base, P'(h) = 0 and P(y, 0) = 0
+    (Fourier series, ``terms`` odd modes): the 1D check of the pressure solver."""
+    out = np.full_like(np.asarray(y, dtype=float), p_base)
+    for n in range(terms):
+        lam = (2 * n + 1) * np.pi / (2 * h)
+        out -= p_base * 4 / ((2 * n + 1) * np.pi) * np.sin(lam * y) * np.exp(-D * lam ** 2 * t)
+    return out
 
 
 def control_volumes(nx, ny, dx, dy):

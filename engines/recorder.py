@@ -14,7 +14,7 @@ Called from a PyRunner every ``round(p.sample_dt / p.dt)`` steps. Series (SI uni
 
 Profiles every ``output.profile_every`` samples over a fixed number of slabs between the walls (about
 ``output.profile_bins_over_d`` d thick at the start, stretching with the layer): y_centre [m], solid_fraction [-] (exact disk areas, wall grains' inner halves included),
-vx, vy [m/s] (area-weighted means).
+vx, vy [m/s] (sphere-mass-weighted means over the slab: momentum / mass, Eq. 18), density [kg/m3].
 """
 import sys
 import time
@@ -23,30 +23,30 @@ import numpy as np
 
 from analysis.failure import OnsetTracker, RestTest
 from engines import forcing, geometry
-from engines.packing import layer_state, top_reaction
+from engines.observables import layer_state, top_reaction
 from engines.yade_env import O, utils
 
 __all__ = ["Recorder", "grain_arrays"]
 
 
-def grain_arrays(ids, walls=False):
+def grain_arrays(layer, walls=False):
     """(x, y, vx, vy, r) arrays of the gouge grains, and of the wall grains after them if walls (x wrapped)."""
-    members = list(ids.gouge) + (list(ids.bottom_members) + list(ids.top_members) if walls else [])
+    members = list(layer.gouge) + (list(layer.bottom_members) + list(layer.top_members) if walls else [])
     out = np.empty((5, len(members)))
     bodies = O.bodies
     for k, i in enumerate(members):
         b = bodies[i]
         pos, vel = b.state.pos, b.state.vel
         out[0, k], out[1, k], out[2, k], out[3, k], out[4, k] = pos[0], pos[1], vel[0], vel[1], b.shape.radius
-    out[0] %= ids.length
+    out[0] %= layer.length
     return out
 
 
 class Recorder:
     """Samples the scene; owns the stop condition and the progress log."""
 
-    def __init__(self, p, ids, runfile, t_start, fluid=None, log=print, checkpoint=None):
-        self.p, self.ids, self.rf, self.t_start, self.fluid, self.log = p, ids, runfile, t_start, fluid, log
+    def __init__(self, p, layer, runfile, t_start, fluid=None, log=print, checkpoint=None):
+        self.p, self.layer, self.rf, self.t_start, self.fluid, self.log = p, layer, runfile, t_start, fluid, log
         self.checkpoint = checkpoint        # called with the sample count after each sample (may arm one)
         self.end = p.ramp_time + p.duration
         self.n = 0
@@ -57,7 +57,7 @@ class Recorder:
         self._last_log = time.time()
         eng = {e.label: e for e in O.engines if e.label}
         self.normal = eng.get("normal_load")
-        h0, _ = layer_state(ids)            # slab count fixed at the start; slabs stretch with the layer
+        h0, _ = layer_state(layer)            # slab count fixed at the start; slabs stretch with the layer
         self.n_slabs = max(int(round(h0 / (p.output.profile_bins_over_d * p.d))), 1)
         w = p.failure.window_t0 * p.t0
         self.window = min(w, p.period) if p.periodic else w
@@ -79,18 +79,18 @@ class Recorder:
             O.pause()
 
     def _sample(self):
-        p, ids = self.p, self.ids
+        p, layer = self.p, self.layer
         t = O.time - self.t_start
-        top = O.bodies[ids.top_clump].state
-        h, phi = layer_state(ids)
-        fx, fy = top_reaction(ids)
+        top = O.bodies[layer.top_clump].state
+        h, phi = layer_state(layer)
+        fx, fy = top_reaction(layer)
         row = dict(t=t, t_forcing=t - p.ramp_time, x_top=top.pos[0], y_top=top.pos[1],
                    vx_top=top.vel[0], vy_top=top.vel[1], h=h, phi=phi,
-                   sigma_n=-self.normal.force[1] / ids.wall_area if self.normal else 0.0,
-                   tau=self.shear.force[0] / ids.wall_area if self.shear else 0.0,
+                   sigma_n=-self.normal.force[1] / layer.wall_area if self.normal else 0.0,
+                   tau=self.shear.force[0] / layer.wall_area if self.shear else 0.0,
                    sigma_eff_target=float(forcing.effective_stress(p, t)),
                    P_base=float(forcing.base_pressure(p, t)),
-                   reaction_n=fy / ids.wall_area, reaction_t=-fx / ids.wall_area,
+                   reaction_n=fy / layer.wall_area, reaction_t=-fx / layer.wall_area,
                    n_contacts=O.interactions.countReal(), e_kin=utils.kineticEnergy())
         if self.fluid is not None:
             row.update(self.fluid.series_row())
@@ -125,17 +125,17 @@ class Recorder:
         self._wall0 = time.time() - st["wall"]
 
     def profile(self, h):
-        p, ids = self.p, self.ids
-        x, y, vx, vy, r = grain_arrays(ids, walls=True)     # wall halves count in the end slabs
-        edges = ids.y_bottom + np.linspace(0.0, h, self.n_slabs + 1)
+        p, layer = self.p, self.layer
+        x, y, vx, vy, r = grain_arrays(layer, walls=True)     # wall halves count in the end slabs
+        edges = layer.y_bottom + np.linspace(0.0, h, self.n_slabs + 1)
         w = np.diff(geometry.disk_area_below(y[None, :], r[None, :], edges[:, None]), axis=0)  # (slab, grain)
         area = w.sum(axis=1)
         mass = w @ (self.rho_s * 4.0 / 3.0 * r)       # sphere mass in the slab: rho (4/3) pi r^3 x area share
         with np.errstate(invalid="ignore", divide="ignore"):
             mvx = np.where(mass > 0, w @ (vx * self.rho_s * 4.0 / 3.0 * r) / mass, 0.0)
             mvy = np.where(mass > 0, w @ (vy * self.rho_s * 4.0 / 3.0 * r) / mass, 0.0)
-        volume = ids.length * np.diff(edges) * ids.wall_area / ids.length      # L dy D
-        row = dict(y_centre=0.5 * (edges[1:] + edges[:-1]), solid_fraction=area / (ids.length * np.diff(edges)),
+        volume = layer.length * np.diff(edges) * layer.wall_area / layer.length      # L dy D
+        row = dict(y_centre=0.5 * (edges[1:] + edges[:-1]), solid_fraction=area / (layer.length * np.diff(edges)),
                    density=mass / volume, vx=mvx, vy=mvy, t=O.time - self.t_start)
         if p.output.stress_profiles:
             row["sigma_yy"] = self.stress_profile(edges, volume)

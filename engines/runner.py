@@ -17,17 +17,17 @@ import types
 
 import numpy as np
 
+from bootstrap import ROOT as REPO
+
 from catalog import naming
 from catalog.naming import run_name
 from catalog.status import RunLock, RunLocked, run_status
 from engines import checkpoint, forcing, packing, scene, start
 from engines.recorder import Recorder
-from engines.runfile import RunFile, git_commit
+from catalog.runfile import RunFile, git_commit
 from engines.yade_env import O, VERSION, wrapper as w
 
 __all__ = ["REPO", "RunComplete", "RunLocked", "run_name", "run_path", "run_status", "build_run", "run", "run_session"]
-
-REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 class RunComplete(FileExistsError):
@@ -80,11 +80,13 @@ def build_run(p, root=REPO, log=print, path=None):
         raise
 
 
-def _build(p, root, log, path, lock):
-    # 2. the initial state: checkpoint, or packing (+ start from rest)
+def _initial_state(p, root, log, path):
+    """Step 2: load the checkpoint to resume from, or the packing (+ the start from rest and the
+    replicate's perturbation). Returns (layer, packing meta, packing path, checkpoint folder and state or
+    None, start meta or None, start fluid arrays or None)."""
     resume = _check_existing(p, path, log)
-    ids, meta, pack_path = packing.ensure_packing(p, root, log)
-    state, start_meta, start_fluid = None, None, None
+    layer, meta, pack_path = packing.ensure_packing(p, root, log)
+    folder = state = start_meta = start_fluid = None
     if resume is not None:
         folder, state = resume
         O.load(os.path.join(folder, "scene.yade.gz"))
@@ -92,48 +94,67 @@ def _build(p, root, log, path, lock):
     else:
         if p.from_rest:
             start_meta, start_fluid = start.ensure_start(p, root, log)
-        start.perturb(p, ids)                  # replicates only (start.replicate > 0)
+        start.perturb(p, layer)                  # replicates only (start.replicate > 0)
+    return layer, meta, pack_path, folder, state, start_meta, start_fluid
+
+
+def _pore_fluid(session, folder, state, start_meta, start_fluid):
+    """Step 3 (wet): the pore-fluid engine, its field from the checkpoint or the start; returns its PyRunner."""
+    from engines.pore_fluid import PoreFluid
+    p = session.p
+    session.fluid = PoreFluid(p, session.layer, session.t_start)
+    if state:
+        session.fluid.restore(dict(np.load(os.path.join(folder, "fluid.npz"))), state["fluid"])
+    elif start_fluid is not None:
+        session.fluid.restore(start_fluid, start_meta["fluid"])
+    return w.PyRunner(command="_gouge.fluid.step()", iterPeriod=p.fluid.coupling_interval, label="pore_fluid")
+
+
+def _provenance(p, root, layer, meta, pack_path, path, n_sample, start_meta, fluid):
+    """Step 5: the run file's attributes: config, provenance, scales, geometry, start, engines."""
+    sm = start_meta or {}
+    attrs = dict(config=p.flat, preset=p.preset, sources=p.sources, yade_version=VERSION,
+                 git_commit=git_commit(), seed=p.layer.seed, t0=p.t0, vstar=p.vstar, dt=p.dt,
+                 f_sim=p.f_sim, period=p.period, ramp_time=p.ramp_time, duration=p.duration,
+                 length=layer.length, wall_area=layer.wall_area, thickness_D=layer.wall_area / layer.length,
+                 y_bottom=layer.y_bottom, packing=os.path.relpath(pack_path, root), phi0=meta["phi0"],
+                 h0=meta["h0"], n_gouge=meta["n_gouge"], sample_dt=n_sample * p.dt, wet=p.wet,
+                 entry_phase=float(forcing.entry_phase(p)), run_name=os.path.basename(path)[:-3],
+                 start_state=sm.get("path", ""), hold_t0=sm.get("at_rest_t0", np.nan),
+                 hold_seconds=sm.get("wall_seconds", np.nan),
+                 engines=[type(e).__name__ + (":" + e.label if e.label else "") for e in O.engines])
+    if fluid is not None:
+        attrs.update(fluid.attrs())
+    return attrs
+
+
+def _build(p, root, log, path, lock):
+    # 2. the initial state: checkpoint, or packing (+ start from rest)
+    layer, meta, pack_path, folder, state, start_meta, start_fluid = _initial_state(p, root, log, path)
     t_start = state["t_start"] if state else O.time
-    session = types.SimpleNamespace(p=p, ids=ids, meta=meta, fluid=None, recorder=None, t_start=t_start, lock=lock)
+    session = types.SimpleNamespace(p=p, layer=layer, meta=meta, fluid=None, recorder=None, t_start=t_start, lock=lock)
     builtins._gouge = session
-    extra = []
-    if p.wet:
-        from engines.pore_fluid import PoreFluid
-        session.fluid = PoreFluid(p, ids, t_start)
-        if state:
-            session.fluid.restore(dict(np.load(os.path.join(folder, "fluid.npz"))), state["fluid"])
-        elif start_fluid is not None:
-            session.fluid.restore(start_fluid, start_meta["fluid"])
-        extra.append(w.PyRunner(command="_gouge.fluid.step()", iterPeriod=p.fluid.coupling_interval,
-                                label="pore_fluid"))
+    # 3. the engines: pore fluid (wet), recorder's sampling, checkpoints, wall loads
+    extra = [_pore_fluid(session, folder, state, start_meta, start_fluid)] if p.wet else []
     n_sample = max(int(round(p.sample_dt / p.dt)), 1)
     extra.append(w.PyRunner(command="_gouge.recorder.sample()", iterPeriod=n_sample, label="recorder"))
     ckpt = checkpoint.Checkpointer(path, p.output.checkpoint_every, p.output.checkpoint_s,
                                    k=state["k"] if state else 0)
     session.checkpointer = ckpt
-    scene.install_engines(p, ids, extra, t_start=t_start, first=[ckpt.engine])  # PyRunners fire at step 1
-    if state:   # the next sample and coupling on the iterations they would have had without the kill
+    scene.install_engines(p, layer, extra, t_start=t_start, first=[ckpt.engine])  # PyRunners fire at step 1
+    # 4. a resumed run: the next sample and coupling on the iterations they would have had without the kill
+    if state:
         for e in extra:             # nDone > 0, or PeriodicEngine's first call resets iterLast to now
             e.iterLast, e.nDone = state["iter_last"][e.label], 1
     _set_threads(p.numerics.threads)
-    attrs = dict(config=p.flat, preset=p.preset, sources=p.sources, yade_version=VERSION,
-                 git_commit=git_commit(), seed=p.layer.seed, t0=p.t0, vstar=p.vstar, dt=p.dt,
-                 f_sim=p.f_sim, period=p.period, ramp_time=p.ramp_time, duration=p.duration,
-                 length=ids.length, wall_area=ids.wall_area, thickness_D=ids.wall_area / ids.length,
-                 y_bottom=ids.y_bottom, packing=os.path.relpath(pack_path, root), phi0=meta["phi0"],
-                 h0=meta["h0"], n_gouge=meta["n_gouge"], sample_dt=n_sample * p.dt, wet=p.wet,
-                 entry_phase=float(forcing.entry_phase(p)), run_name=os.path.basename(path)[:-3],
-                 start_state=start_meta["path"] if start_meta else "", hold_t0=start_meta["at_rest_t0"] if start_meta else np.nan,
-                 hold_seconds=start_meta.get("wall_seconds", np.nan) if start_meta else np.nan,
-                 engines=[type(e).__name__ + (":" + e.label if e.label else "") for e in O.engines])
-    if session.fluid is not None:
-        attrs.update(session.fluid.attrs())
+    # 5. the run file (new, or reopened at the checkpoint's row count) and the recorder writing it
     if state:
         rf = RunFile.reopen(path, state["rows"])
     else:
-        rf = RunFile(path, attrs, overwrite=p.output.overwrite)
+        rf = RunFile(path, _provenance(p, root, layer, meta, pack_path, path, n_sample, start_meta, session.fluid),
+                     overwrite=p.output.overwrite)
     session.runfile = rf
-    session.recorder = Recorder(p, ids, rf, t_start, fluid=session.fluid, log=log, checkpoint=ckpt.request)
+    session.recorder = Recorder(p, layer, rf, t_start, fluid=session.fluid, log=log, checkpoint=ckpt.request)
     if state:
         session.recorder.restore(state["recorder"])
     return session
@@ -143,7 +164,7 @@ def run_session(p, root=REPO, log=print, path=None):
     """Build and run the scene to its end; returns the session (its scene left in O, lock released)."""
     s = build_run(p, root, log, path)
     log("running %s: %d gouge grains, dt = %.3g t0, %.4g s of simulated time (%.3g steps)"
-        % (os.path.basename(s.runfile.path), len(s.ids.gouge), p.dt / p.t0, p.ramp_time + p.duration,
+        % (os.path.basename(s.runfile.path), len(s.layer.gouge), p.dt / p.t0, p.ramp_time + p.duration,
            (p.ramp_time + p.duration) / p.dt))
     try:
         O.run()

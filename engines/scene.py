@@ -24,15 +24,16 @@ import numpy as np
 from engines.yade_env import Matrix3, O, utils, wrapper as w
 from engines import forcing
 
-__all__ = ["SceneIds", "contact_material", "create_bodies", "install_engines", "set_friction",
+__all__ = ["BuiltLayer", "contact_material", "create_bodies", "install_engines", "set_friction",
            "MASK_GOUGE", "MASK_BOTTOM", "MASK_TOP"]
 
 # collision masks: walls interact with gouge only (clump members never interact with each other)
 MASK_BOTTOM, MASK_TOP, MASK_GOUGE = 0b001, 0b010, 0b011
 
 
-class SceneIds:
-    """Body ids of a built scene, and the geometric constants the engines need (SI units)."""
+class BuiltLayer:
+    """The layer as built in YADE: body ids of the walls (clumps and members) and the gouge, and the
+    geometric constants the engines and measurements need (cell length, wall area, ... SI units)."""
 
     FIELDS = ("bottom_clump", "top_clump", "bottom_members", "top_members", "gouge", "length",
               "y_bottom", "wall_area", "gouge_area", "wall_area_half", "cell_height")
@@ -97,7 +98,7 @@ def create_bodies(p, lay, friction=False):
         O.bodies[i].state.blockedDOFs = "zXY"
     O.dt = p.dt
     wall_area = float(np.sum(np.pi * lay.top[0] ** 2 / 4))
-    return SceneIds(bottom_clump=bottom_id, top_clump=top_id, bottom_members=list(bottom_members),
+    return BuiltLayer(bottom_clump=bottom_id, top_clump=top_id, bottom_members=list(bottom_members),
                     top_members=list(top_members), gouge=list(gouge), length=lay.length,
                     y_bottom=float(lay.bottom[2][0]), wall_area=wall_area, gouge_area=lay.gouge_area,
                     wall_area_half=lay.wall_area_half, cell_height=lay.cell_height)
@@ -113,31 +114,31 @@ def base_engines():
     ]
 
 
-def wall_load_engines(p, ids, t_start):
+def wall_load_engines(p, layer, t_start):
     """Engines loading the top wall: sigma_n(t) table (dry) or constant sigma0 (wet), and tau if > 0."""
     eng = []
     tau = p.load.tau_over_sigma0 * p.load.sigma0
     if p.wet or p.forcing.kind == "none":
-        eng.append(w.ForceEngine(ids=[ids.top_clump], force=(0, -p.load.sigma0 * ids.wall_area, 0),
+        eng.append(w.ForceEngine(ids=[layer.top_clump], force=(0, -p.load.sigma0 * layer.wall_area, 0),
                                  label="normal_load"))
     else:
         t, s = forcing.force_table(p)
         eng.append(w.InterpolatingDirectedForceEngine(
-            ids=[ids.top_clump], direction=(0, -1, 0), times=list(t_start + t),
-            magnitudes=list(s * ids.wall_area), wrap=False, label="normal_load"))
+            ids=[layer.top_clump], direction=(0, -1, 0), times=list(t_start + t),
+            magnitudes=list(s * layer.wall_area), wrap=False, label="normal_load"))
     if tau > 0:
-        eng.append(w.ForceEngine(ids=[ids.top_clump], force=(tau * ids.wall_area, 0, 0), label="shear_load"))
+        eng.append(w.ForceEngine(ids=[layer.top_clump], force=(tau * layer.wall_area, 0, 0), label="shear_load"))
     return eng
 
 
-def install_engines(p, ids, extra=(), t_start=None, damping=0.0, loads=None, first=()):
+def install_engines(p, layer, extra=(), t_start=None, damping=0.0, loads=None, first=()):
     """Replace O.engines with: ``first`` engines, stock engines, wall loads, Newton, ``extra`` engines.
 
     loads: the wall-load engines; None = those of the protocol (:func:`wall_load_engines`).
     first: engines that must run at a step boundary (before ForceResetter), e.g. the checkpoint."""
     t_start = O.time if t_start is None else t_start
     eng = list(first) + base_engines()
-    eng += wall_load_engines(p, ids, t_start) if loads is None else list(loads)
+    eng += wall_load_engines(p, layer, t_start) if loads is None else list(loads)
     eng.append(w.NewtonIntegrator(damping=damping, label="newton"))
     eng += list(extra)
     O.engines = eng

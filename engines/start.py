@@ -112,7 +112,7 @@ def ensure_start(p, root, log=print):
     return meta, arrays
 
 
-def perturb(p, ids):
+def perturb(p, layer):
     """Replicate k > 0: random gouge velocities of rms start.perturbation_over_vstar V* (seeded by k), on
     the packing of a hold or a ramp start, or on the shared start (start.perturb = "cycle")."""
     k = p.start.replicate
@@ -120,6 +120,6 @@ def perturb(p, ids):
         return
     rng = np.random.default_rng(1000003 * k + p.layer.seed)
     amp = p.start.perturbation_over_vstar * p.vstar / np.sqrt(2.0)      # per component: rms of |v| is amp*sqrt(2)
-    for i, (a, b) in zip(ids.gouge, rng.normal(0.0, amp, size=(len(ids.gouge), 2))):
+    for i, (a, b) in zip(layer.gouge, rng.normal(0.0, amp, size=(len(layer.gouge), 2))):
         v = O.bodies[i].state.vel
         O.bodies[i].state.vel = (v[0] + a, v[1] + b, 0.0)

@@ -18,17 +18,20 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402,F401
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, ROOT)
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))   # the repository (bootstrap.py)
+from bootstrap import PRESET, ROOT, OptionError, parse_options  # noqa: E402,F401
 
 from analysis.study import summarize as _summarize  # noqa: E402
 from catalog import records  # noqa: E402
 from catalog.study import entries, study_tables  # noqa: E402
-from engines.runfile import read_run  # noqa: E402
+from catalog.runfile import read_run  # noqa: E402
 
-WET_PAIRS = {"i": 0.07, "ii": 0.05}          # Delta P / sigma0 of the paper's two pairs (Sec. 2.2)
-INJECTION_RATE = 10.0                        # configs/wet_injection.toml (thresholds ramp at 2)
-EXCLUDED = ("_replicates.table", "_startcompare.table", "_loadcriterion.table")   # draws and comparisons:
+from configs import load_params  # noqa: E402
+from physics.paper import PAIRS as WET_PAIRS  # noqa: E402,F401  (Delta P / sigma0 of the two pairs)
+
+# the constant-injection run's rate (the thresholds ramp at 2): read from its protocol file
+INJECTION_RATE = load_params([os.path.join(ROOT, "configs", "wet_injection.toml")]).forcing.rate_over_sigma0
+EXCLUDED = ("_replicates.table", "_startcompare.table", "_loadcriterion.table", "_dtcheck.table")  # draws, comparisons:
 #                                              the regime table (figures/regimes.py) reads them, the figures do not
 USED = []                                    # files drawn since the last save()
 
@@ -138,7 +141,7 @@ def units_note(fig, attrs):
 def script(main, name):
     """Command-line entry of a figure script: main(preset) or a one-line message naming missing runs."""
     try:
-        main(preset_from_argv(sys.argv[1:]))
+        main(figure_options(sys.argv[1:], name).preset)
     except Missing as e:
         sys.exit("%s: %s" % (name, e))
 
@@ -158,9 +161,9 @@ def save(fig, name):
                                              ", ".join(os.path.basename(u) for u in used)))
 
 
-def preset_from_argv(argv):
-    """preset=... from the command line (default small)."""
-    for a in argv:
-        if a.startswith("preset="):
-            return a.split("=", 1)[1]
-    return "small"
+def figure_options(argv, name, extra=()):
+    """A figure script's options (preset=, plus ``extra`` Options), or a one-line exit naming the bad one."""
+    try:
+        return parse_options(argv, (PRESET,) + tuple(extra), name)
+    except OptionError as e:
+        sys.exit(str(e))

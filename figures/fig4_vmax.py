@@ -6,6 +6,8 @@ Usage: /usr/bin/python3 figures/fig4_vmax.py [preset=small]
 
 from common import WET_PAIRS, index, load, Missing, per_frequency, plt, save, script
 from common import summarize
+from configs import load_params
+from physics.paper import NON_FAILURE_WINDOW_HZ
 
 
 def curve(runs, kind, preset, amplitude=None):
@@ -23,8 +25,9 @@ def main(preset):
     for label, (col, pts) in curves.items():
         if pts:
             ax.loglog(*zip(*pts), "o-", color=col, label=label)
-    ax.axvspan(30, 200, fill=False, ls="--", ec="k", label="paper non-failure window")
-    ax.axhline(1e-4, color="k", ls=":", lw=0.8, label="failure threshold")
+    ax.axvspan(*NON_FAILURE_WINDOW_HZ, fill=False, ls="--", ec="k", label="paper non-failure window")
+    v_fail = load_params([], {"preset": preset}).failure.velocity_over_vstar
+    ax.axhline(v_fail, color="k", ls=":", lw=0.8, label="failure threshold (failure.velocity_over_vstar)")
     ax.set(xlabel="frequency [Hz] (paper-equivalent)", ylabel=r"$\max V/V^*$", title="preset " + preset)
     ax.legend(fontsize=8)
     fig.tight_layout()

@@ -1,6 +1,6 @@
 """Work-precision plots of the accuracy study (yade_scripts/accuracy_study.py): error against wall-clock.
 
-Usage: /usr/bin/python3 figures/fig_accuracy.py [runs/accuracy/summary.json] [docs/img/accuracy.png]
+Usage: /usr/bin/python3 figures/fig_accuracy.py [summary=runs/accuracy/summary.json] [out=docs/img/accuracy.png]
 Left: dry, top-wall velocity relative L2 error against seconds for each DEM step (10 Hz and 1 kHz), with the
 chaotic floor (replicate) as a dashed line. Right: wet 1 kHz, max |P_top - P_ref|/sigma0 against seconds
 for coupling intervals, grid spacings and schemes.
@@ -13,6 +13,12 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import Option, OptionError, parse_options  # noqa: E402
+
+OPTIONS = (Option("summary", str, "runs/accuracy/summary.json", "accuracy study summary (JSON)"),
+           Option("out", str, "docs/img/accuracy.png", "PNG to write"))
 
 
 def main(summary, out):
@@ -45,5 +51,8 @@ def main(summary, out):
 
 
 if __name__ == "__main__":
-    a = sys.argv[1:] + [None, None]
-    main(a[0] or "runs/accuracy/summary.json", a[1] or "docs/img/accuracy.png")
+    try:
+        o = parse_options(sys.argv[1:], OPTIONS, "fig_accuracy.py")
+    except OptionError as e:
+        sys.exit(str(e))
+    main(o.summary, o.out)

@@ -1,6 +1,6 @@
 """Demo figure: top-wall slip velocity V/V* and normal stress sigma_n/E against t/t0 for one run file.
 
-Usage: /usr/bin/python3 figures/fig_demo.py runs/demo_dry.h5 figures/out/demo_dry.png
+Usage: /usr/bin/python3 figures/fig_demo.py run=runs/demo_dry.h5 out=figures/out/demo_dry.png
 Axes and normalisation as in the paper (Fig. 2/3: V/V*, Fig. 1C: sigma_n/E; t0, V* from Table 1).
 """
 import os
@@ -11,8 +11,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from engines.runfile import read_run  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import Option, OptionError, parse_options  # noqa: E402
+from catalog.runfile import read_run  # noqa: E402
+
+OPTIONS = (Option("run", str, None, "run file to draw"), Option("out", str, None, "PNG to write"))
 
 
 def main(run_path, out_path):
@@ -39,6 +42,10 @@ def main(run_path, out_path):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
+    try:
+        o = parse_options(sys.argv[1:], OPTIONS, "fig_demo.py")
+    except OptionError as e:
+        sys.exit(str(e))
+    if not (o.run and o.out):
         sys.exit(__doc__)
-    main(sys.argv[1], sys.argv[2])
+    main(o.run, o.out)

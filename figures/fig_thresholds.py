@@ -4,12 +4,10 @@ sigma'_fail ~ 0.67-0.70 sigma0 and phi0 ~ 0.185 shaded (Table 1, Sec. 2.2).
 
 Usage: /usr/bin/python3 figures/fig_thresholds.py [preset=small]
 """
-import os
-import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import Missing, plt, save, script  # noqa: E402
-from thresholds_table import collect  # noqa: E402
+from common import Missing, plt, save, script
+from physics.paper import PHI0, SIGMA_FAIL_OVER_SIGMA0
+from thresholds_table import collect
 
 COLOURS = {"granfrix alternating coefficient": "C0", "granfrix uniform coefficient": "C1",
            "granfrix alternating rebound": "C2", "compaction uniform coefficient": "C3"}
@@ -28,12 +26,13 @@ def main(preset):
             c = COLOURS.get(label, "k")
             ax.plot([r["phi0"] for r in rows], [r["first"] or float("nan") for r in rows], "o", mfc="none", color=c)
             ax.plot([r["phi0"] for r in rows], [r["sliding"] or float("nan") for r in rows], "o", color=c, label=label)
-        ax.axhspan(0.67, 0.70, color="0.85", zorder=0)
-        ax.axvline(0.185, color="0.6", ls="--", lw=0.8)
+        ax.axhspan(*SIGMA_FAIL_OVER_SIGMA0, color="0.85", zorder=0)
+        ax.axvline(PHI0, color="0.6", ls="--", lw=0.8)
         ax.set(xlabel=r"$\phi_0$", title="%s, preset %s" % (proto, preset))
     axes[0].set_ylabel(r"$\sigma'_n/\sigma_0$ at failure")
     axes[0].legend(fontsize=7)
-    fig.suptitle("open: first slip; filled: onset of continuous sliding; grey: the paper (0.67-0.70, 0.185)", fontsize=9)
+    fig.suptitle("open: first slip; filled: onset of continuous sliding; grey: the paper (%g-%g, %g)"
+                 % (SIGMA_FAIL_OVER_SIGMA0 + (PHI0,)), fontsize=9)
     fig.tight_layout()
     save(fig, "fig_thresholds_" + preset)
 

@@ -8,8 +8,7 @@ import importlib
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import Missing, out_dir, preset_from_argv  # noqa: E402
+from common import Missing, figure_options, out_dir  # noqa: E402
 
 FIGURES = ("fig1_forcing", "fig2_delay", "fig3_modes", "fig4_vmax", "fig5_porosity", "fig6_phase_space",
            "fig7_momentum_time", "fig8_momentum_freq", "fig9_shear")
@@ -29,4 +28,4 @@ def main(preset):
 
 
 if __name__ == "__main__":
-    sys.exit(1 if main(preset_from_argv(sys.argv[1:])) else 0)
+    sys.exit(1 if main(figure_options(sys.argv[1:], "make_all.py").preset) else 0)

@@ -13,11 +13,12 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import ROOT, WET_PAIRS, index, load, preset_from_argv, summarize  # noqa: E402
+from common import ROOT, WET_PAIRS, figure_options, index, load, summarize  # noqa: E402
+from bootstrap import Option  # noqa: E402 (common put the repository on sys.path)
 
 MODES = ("non-failure", "I", "II", "III")
-FIELDS = ("protocol", "pair", "loads", "mean", "frequency", "packing", "replicate", "start", "tau0", "mode", "onset_t0",
+FIELDS = ("protocol", "pair", "loads", "mean", "frequency", "dt", "packing", "replicate", "perturb", "start", "tau0",
+          "mode", "onset_t0",
           "onset_cycles", "vmax", "first_cycle_vmax", "phi0", "phi_f", "cycles", "record")
 
 
@@ -45,12 +46,21 @@ def rows(preset):
                         pair=pair, mean=c["forcing.mean_over_sigma0"],
                         loads="first slip" if "loadcriterion" in str(a.get("study_table", "")) else "sliding", frequency=c["forcing.frequency"], packing=c["layer.seed"],
                         replicate=c.get("start.replicate", 0), start=c.get("start.kind", "rest"),
+                        dt=c["numerics.dt_over_tcrit"], perturb=_perturbed_at(c),
                         tau0=c["load.tau_over_sigma0"] == 0, mode=m["mode"], onset_t0=m.get("t_fail_t0"),
                         onset_cycles=m.get("t_fail_cycles"), vmax=m["vmax"], first_cycle_vmax=m.get("first_cycle_vmax"),
                         phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"),
                         record=os.path.relpath(path, ROOT), seconds=m.get("seconds"),
                         start_state=a.get("start_state", ""), hold_seconds=a.get("hold_seconds", float("nan"))))
-    return sorted(out, key=lambda r: (r["protocol"], r["pair"], r["tau0"], r["start"], r["frequency"], r["packing"], r["replicate"]))
+    return sorted(out, key=lambda r: (r["protocol"], r["pair"], r["tau0"], r["start"], r["frequency"], r["dt"],
+                                      r["packing"], r["replicate"]))
+
+
+def _perturbed_at(c):
+    """Where a replicate was perturbed (start.perturb; runs before the key: on the shared start), "" for none."""
+    if not c.get("start.replicate", 0):
+        return ""
+    return "before ramp" if c.get("start.kind") == "ramp" else c.get("start.perturb", "cycle")
 
 
 def main(preset, out=None):
@@ -71,9 +81,12 @@ def main(preset, out=None):
           "recorded cost)\n" % (runs_s / 3600, len(rs), holds_s / 3600, len(holds), sum(v != v for v in holds.values())))
     groups = {}
     for r in rs:
-        groups.setdefault((r["protocol"], r["pair"], r["tau0"], r["start"], r["frequency"], r["loads"]), []).append(r["mode"])
-    print("| protocol | pair | tau = 0 | start | f [Hz] | loads from | draws | " + " | ".join("P(%s) [95 %% CI]" % m for m in MODES) + " |")
-    print("|---|---|---|---|---|---|---|" + "---|" * len(MODES))
+        draw = "cycle" if r["perturb"] == "cycle" else "hold"     # "cycle" replicates barely decorrelate
+        groups.setdefault((r["protocol"], r["pair"], r["tau0"], r["start"], r["frequency"], r["loads"], r["dt"], draw),
+                          []).append(r["mode"])
+    print("| protocol | pair | tau = 0 | start | f [Hz] | loads from | dt/t_crit | draws | "
+          + " | ".join("P(%s) [95 %% CI]" % m for m in MODES) + " |")
+    print("|---|---|---|---|---|---|---|---|" + "---|" * len(MODES))
     for key in sorted(groups):
         modes = groups[key]
         n = len(modes)
@@ -82,11 +95,11 @@ def main(preset, out=None):
             k = modes.count(m)
             lo, hi = wilson(k, n)
             cells.append("%.2f [%.2f, %.2f]" % (k / n, lo, hi) if k else "0 [0, %.2f]" % hi)
-        print("| %s | %s | %s | %s | %g | %s | %d | %s |" % (key[0], key[1] or "-", "yes" if key[2] else "no", key[3], key[4],
-                                                           key[5], n, " | ".join(cells)))
+        start = key[3] + (" (replicates on the shared start)" if key[7] == "cycle" else "")
+        print("| %s | %s | %s | %s | %g | %s | %g | %d | %s |" % (key[0], key[1] or "-", "yes" if key[2] else "no", start,
+                                                                key[4], key[5], key[6], n, " | ".join(cells)))
 
 
 if __name__ == "__main__":
-    argv = sys.argv[1:]
-    outp = next((a.split("=", 1)[1] for a in argv if a.startswith("out=")), None)
-    main(preset_from_argv(argv), outp)
+    o = figure_options(sys.argv[1:], "regimes.py", [Option("out", str, None, "CSV path (default results/<preset>/regimes.csv)")])
+    main(o.preset, o.out)

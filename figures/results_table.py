@@ -7,7 +7,7 @@ import sys
 
 import numpy as np
 
-from common import WET_PAIRS, find, index, load, per_frequency, preset_from_argv
+from common import WET_PAIRS, figure_options, find, index, load, per_frequency
 from analysis.dilation import chen_spiers_mu, fit_chen_spiers
 from common import summarize
 from analysis.timescales import fit_lambda, zeta_p, zeta_v
@@ -93,5 +93,6 @@ def chen_spiers(runs, preset):
 
 
 if __name__ == "__main__":
-    main(preset_from_argv(sys.argv[1:]))
-    chen_spiers(index(preset_from_argv(sys.argv[1:])), preset_from_argv(sys.argv[1:]))
+    preset = figure_options(sys.argv[1:], "results_table.py").preset
+    main(preset)
+    chen_spiers(index(preset), preset)

@@ -9,8 +9,7 @@ configs/sweeps/<preset>_thresholds.table and <preset>_prepcompare.table, records
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from common import ROOT, load, preset_from_argv  # noqa: E402
+from common import ROOT, figure_options, load  # noqa: E402
 from analysis.thresholds import thresholds_of, spread  # noqa: E402
 from catalog.study import entries  # noqa: E402
 
@@ -56,4 +55,4 @@ def main(preset):
 
 
 if __name__ == "__main__":
-    main(preset_from_argv(sys.argv[1:]))
+    main(figure_options(sys.argv[1:], "thresholds_table.py").preset)

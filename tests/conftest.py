@@ -29,11 +29,11 @@ def work_dir(tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def tiny_packing(work_dir):
-    """(params, ids, meta) of the tiny packing, prepared once."""
+    """(params, layer, meta) of the tiny packing, prepared once."""
     from engines import packing
     p = tiny_params(output__packing_dir=os.path.join(work_dir, "packings"))
-    ids, meta, _ = packing.ensure_packing(p, ROOT, log=lambda *a: None)
-    return p, ids, meta
+    layer, meta, _ = packing.ensure_packing(p, ROOT, log=lambda *a: None)
+    return p, layer, meta
 
 
 def run_tiny(work_dir, files, name, **over):

@@ -9,7 +9,7 @@ import time
 
 import numpy as np
 
-from engines.runfile import read_run
+from catalog.runfile import read_run
 from tests.conftest import ROOT
 
 ARGS = ["configs/wet_cyclic.toml", "preset=tiny", "forcing.frequency=10", "forcing.cycles=10",

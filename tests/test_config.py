@@ -99,3 +99,14 @@ def test_every_numeric_and_choice_key_of_base_has_a_range():
     free = ("output.dir", "output.name", "output.packing_dir")
     missing = [k for k, v in flat.items() if not isinstance(v, bool) and k not in RANGES and k not in free]
     assert missing == []
+    assert [k for k in RANGES if k not in flat] == []               # and no range for a key that is gone
+
+
+def test_range_helpers_say_what_they_check():
+    from configs.params import in_range, one_of, positive
+    pred, text = in_range(0, 1, closed_lo=False, closed_hi=True)
+    assert (pred(0), pred(1e-12), pred(1), pred(1.0001)) == (False, True, True, False) and text == "in (0, 1]"
+    pred, text = in_range(0.1, 0.5)
+    assert (pred(0.1), pred(0.5)) == (True, False) and text == "in [0.1, 0.5)"
+    assert positive("Pa")[1] == "> 0 Pa" and not positive()[0](0)
+    assert one_of(("a", "b"))[0]("b") and one_of(("a", "b"))[1] == "one of ('a', 'b')"

@@ -5,12 +5,12 @@ import os
 import shutil
 from collections import namedtuple
 
-import h5py
 import pytest
 
 from catalog.status import run_status
-from engines import checkpoint, runfile
-from engines.runfile import RunFileError, read_run
+from catalog import runfile
+from engines import checkpoint
+from catalog.runfile import RunFileError, read_run
 from tests.conftest import run_tiny
 
 

@@ -59,13 +59,7 @@ def test_bilinear_weights_sum_to_one_and_are_periodic():
     assert np.allclose(native.interpolate(np.ones((1, ny, nx)), x, y, 0, dx, 0, dy), 1.0)
 
 
-def series_solution(y, t, h, D, p_base, terms=200):
-    """P(y, t) for dP/dt = D P'' on [0, h], P(0) = p_base, P'(h) = 0, P(y, 0) = 0."""
-    out = np.full_like(y, p_base, dtype=float)
-    for n in range(terms):
-        lam = (2 * n + 1) * np.pi / (2 * h)
-        out -= p_base * 4 / ((2 * n + 1) * np.pi) * np.sin(lam * y) * np.exp(-D * lam ** 2 * t)
-    return out
+series_solution = ref.step_response_1d
 
 
 def diffuse(ny, dt, t_end, theta, nx=3, h=1.0, beta=1e-9, eta=1e-3, phi=0.2, k=1e-11):

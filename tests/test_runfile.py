@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from engines.runfile import RunFile, read_run
+from catalog.runfile import RunFile, read_run
 
 
 def test_unfinished_file_keeps_flushed_rows_and_refuses_overwrite(tmp_path):

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from engines.runfile import read_run
+from catalog.runfile import read_run
 from tests.conftest import run_tiny
 
 

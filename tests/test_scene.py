@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from configs.params import tension_free_rebound
+from physics.contact import tension_free_rebound
 
 from engines import geometry, packing, scene
 from engines.yade_env import Matrix3, O, utils, wrapper as w
@@ -27,23 +27,23 @@ def test_layout_geometry_and_periodicity():
 
 def test_grain_mass_inertia_and_locked_dofs():
     p = tiny_params()
-    ids = scene.create_bodies(p, geometry.layout(p))
-    b = O.bodies[ids.gouge[0]]
+    layer = scene.create_bodies(p, geometry.layout(p))
+    b = O.bodies[layer.gouge[0]]
     r = b.shape.radius
     assert b.state.mass == pytest.approx(4 / 3 * math.pi * r ** 3 * p.grains.rho_s)
     assert b.state.inertia[2] == pytest.approx(0.4 * b.state.mass * r ** 2)
     assert b.state.blockedDOFs == "zXY"
-    top = O.bodies[ids.top_clump]
+    top = O.bodies[layer.top_clump]
     assert top.state.blockedDOFs == "zXYZ"
     if p.layer.top_wall_mass == "sum":
-        assert top.state.mass == pytest.approx(sum(O.bodies[i].state.mass for i in ids.top_members))
+        assert top.state.mass == pytest.approx(sum(O.bodies[i].state.mass for i in layer.top_members))
     else:                                           # GranFrix: one mean-grain mass per wall grain
-        assert top.state.mass == pytest.approx(len(ids.top_members) * p.mass_mean)
+        assert top.state.mass == pytest.approx(len(layer.top_members) * p.mass_mean)
     assert O.cell.hSize[2, 2] > 2 * p.d_max
 
 
 def test_contact_values_yade_produces(tiny_packing):
-    p, ids, _ = tiny_packing
+    p, layer, _ = tiny_packing
     packing.load_packing(*packing.packing_paths(p, ROOT))
     phys = [i.phys for i in O.interactions if i.isReal]
     assert phys
@@ -103,13 +103,13 @@ def test_rebound_matched_damping_gives_the_authors_rebound():
 def test_top_wall_is_free_in_x_after_preparation_also_without_shear(tiny_packing, work_dir):
     import os
     p0 = tiny_params(load__tau_over_sigma0=0.0, output__packing_dir=os.path.join(work_dir, "packings"))
-    ids, meta, _ = packing.ensure_packing(p0, ROOT, log=lambda *a: None)
-    assert O.bodies[ids.top_clump].state.blockedDOFs == "zXYZ"
+    layer, meta, _ = packing.ensure_packing(p0, ROOT, log=lambda *a: None)
+    assert O.bodies[layer.top_clump].state.blockedDOFs == "zXYZ"
     assert abs(meta["reaction_tau_over_sigma0"]) < 0.01
 
 
 def test_prepared_packing_holds_sigma_and_tau(tiny_packing):
-    p, ids, meta = tiny_packing
+    p, layer, meta = tiny_packing
     assert meta["reaction_sigma_over_sigma0"] == pytest.approx(1.0, rel=0.02)
     assert meta["reaction_tau_over_sigma0"] == pytest.approx(p.load.tau_over_sigma0, rel=0.02)
     assert 0.12 < meta["phi0"] < 0.25

@@ -1,7 +1,7 @@
 """Each protocol's scene has only the engines it needs, and its run file only the fields it records."""
 import pytest
 
-from engines.runfile import read_run
+from catalog.runfile import read_run
 from tests.conftest import run_tiny
 
 FLUID_SERIES = {"P_mean", "P_top", "P_base_applied", "drag_x", "drag_y"}

@@ -3,7 +3,7 @@ import pytest
 
 from analysis.stability import violations
 from configs import ConfigError
-from engines.runfile import read_run
+from catalog.runfile import read_run
 from tests.conftest import run_tiny, tiny_params
 
 SHORT = dict(forcing__frequency=100.0, forcing__cycles=3.0, forcing__ramp_t0=200.0)

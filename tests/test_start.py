@@ -6,7 +6,7 @@ import os
 import numpy as np
 import pytest
 
-from engines.runfile import read_run
+from catalog.runfile import read_run
 from tests.conftest import run_tiny, tiny_params
 
 

@@ -9,7 +9,7 @@ import time
 import numpy as np
 
 from catalog.study import entries
-from engines.runfile import read_run
+from catalog.runfile import read_run
 from tests.conftest import ROOT
 
 ENV = dict(os.environ, OMP_NUM_THREADS="1")
@@ -43,9 +43,11 @@ def test_status_and_slurm_array_list_only_unfinished_jobs(work_dir, tiny_packing
                          capture_output=True, text=True).stdout
     assert out.startswith("#!/bin/bash") and "#SBATCH --array=3\n" in out      # a script, no YADE banner
     assert "YADE_BATCH=%s:$SLURM_ARRAY_TASK_ID" % table in out
-    bad = subprocess.run([sys.executable, "yade_scripts/slurm_array.py", table, "--time"], cwd=ROOT,
-                         capture_output=True, text=True)
-    assert bad.returncode != 0 and "--time needs" in bad.stderr and "Traceback" not in bad.stderr
+    for word, said in (("time=2h", "time = '2h': expected a SLURM time"), ("--time", "unknown argument '--time'")):
+        bad = subprocess.run([sys.executable, "yade_scripts/slurm_array.py", table, word], cwd=ROOT,
+                             capture_output=True, text=True)
+        assert bad.returncode != 0 and said in bad.stderr and "Traceback" not in bad.stderr
+        assert len(bad.stderr.strip().splitlines()) == 1                                 # one line
     again = _run(table, 2)                     # rerunning a done job is a no-op that succeeds
     assert again.returncode == 0 and "is complete" in again.stdout
 

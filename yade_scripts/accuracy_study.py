@@ -11,19 +11,21 @@ porosity, max |P - P_ref|/sigma0 of the mean and top-wall pore pressure; cost = 
 
 Usage: yade -n -x yade_scripts/accuracy_study.py [preset=small] [cycles=1]
 Writes runs/accuracy/<case>.h5 and runs/accuracy/summary.json (figures/fig_accuracy.py plots it).
-Cost at small: about 10 min on one core.
+Cost at small: docs/accuracy.md (measured there).
 """
 import json
 import os
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0])))
-sys.path.insert(0, ROOT)
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import ROOT, PRESET, Option, OptionError, parse_options  # noqa: E402
 
 from analysis import accuracy                  # noqa: E402
-from configs import ConfigError, load_params, parse_overrides  # noqa: E402
+from configs import ConfigError, load_params  # noqa: E402
+
+OPTIONS = (PRESET, Option("cycles", float, 1.0, "cycles of the 10 Hz cases (x3 at 1 kHz)"))
 from engines import runner                     # noqa: E402
-from engines.runfile import read_run           # noqa: E402
+from catalog.runfile import read_run           # noqa: E402
 
 DT_REF = 0.0375
 
@@ -57,9 +59,11 @@ def cases(dry10, dry1k, wet1k):
 
 
 def main(argv):
-    _, over = parse_overrides(argv)
-    preset = over.pop("preset", "small")
-    cycles = float(over.pop("cycles", 1.0))
+    try:
+        o = parse_options(argv, OPTIONS, "accuracy_study.py")
+    except OptionError as e:
+        sys.exit(str(e))
+    preset, cycles = o.preset, o.cycles
     out_dir = os.path.join(ROOT, "runs", "accuracy")
     common = {"preset": preset, "forcing.cycles": cycles, "output.dir": out_dir, "output.overwrite": True,
               "output.progress_s": 1e9, "output.min_sample_t0": 1.0}

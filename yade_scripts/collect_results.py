@@ -10,13 +10,16 @@ checksum. Commit results/ after it: what is recorded is never run again. No YADE
 import os
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0] if sys.argv[0].endswith(".py") else __file__)))
-sys.path.insert(0, ROOT)
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import ROOT, Option, OptionError, flag, parse_options, preset  # noqa: E402
 
 from analysis.study import summarize  # noqa: E402
 from catalog import records  # noqa: E402
-from catalog.study import entries, tables_from_argv  # noqa: E402
-from engines.runfile import read_run  # noqa: E402
+from catalog.study import entries, tables_of  # noqa: E402
+from catalog.runfile import read_run  # noqa: E402
+
+OPTIONS = (Option("preset", preset, None, "every table of this preset's study (repeatable)", repeat=True),
+           Option("again", flag, False, "rewrite the records whose run file is still here"))
 
 
 def collect(entry):
@@ -30,10 +33,14 @@ def collect(entry):
 
 
 def main(argv):
-    tables = tables_from_argv(argv, ROOT)
+    try:
+        o = parse_options(argv, OPTIONS, "collect_results.py", tables=True)
+    except OptionError as e:
+        sys.exit(str(e))
+    tables = tables_of(o.tables, o.preset, ROOT)
     if not tables:
         sys.exit(__doc__)
-    again = "again=1" in argv
+    again = o.again
     n, done = 0, set()
     for e in entries(tables, ROOT):
         if e.name in done:

@@ -23,24 +23,29 @@ first of ``packings``). Needs no YADE. Then: yade_scripts/sweep_status.py preset
 import os
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0] if sys.argv[0].endswith(".py") else __file__)))
-sys.path.insert(0, ROOT)
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import ROOT, Option, OptionError, integers, parse_options, preset  # noqa: E402
 
 from analysis.thresholds import thresholds_of  # noqa: E402
 from catalog import records  # noqa: E402
 from catalog.study import entries  # noqa: E402
-from configs import ConfigError, load_params, parse_overrides  # noqa: E402
-from engines.runfile import read_run  # noqa: E402
+from configs import ConfigError, load_params  # noqa: E402
+from catalog.runfile import read_run  # noqa: E402
 
-FREQS = (0.5, 1, 5, 10, 30, 50, 100, 200, 500, 1000, 5000, 10000)      # Hz, paper Sec. 2.2
+from physics.paper import FREQUENCIES as FREQS, PAIRS  # noqa: E402 (Hz; Delta P / sigma0 of pairs i, ii)
 TAU0_FREQS = (1, 10, 100, 1000, 10000)                                   # paper Sec. 2.2 (Fig. 9: 1-1000)
 REPLICATE_FREQS = (1, 10, 100, 1000)                                     # issue: >= 5 draws each
 START_FREQS = (30, 100, 200)                                             # first-cycle creep, ramp vs rest
 START_MODE_FREQS = (1, 1000)                                             # modes of both starts over replicates
-PAIRS = {"i": 0.07, "ii": 0.05}                                          # Delta P / sigma0, paper Sec. 2.2
+DT_CHECK = (0.075, 0.3)                  # dt/t_crit against the study's 0.15 (issue: 0.3, 0.15, 0.075 t_crit)
+DT_CHECK_DRAWS = {1000: 3, 10: 1}        # Hz: draws per step (replicates 0..n-1): a >= 500 Hz and a low-f failing case
 HIGH_F_T0 = 1.0e5                                                        # t0 of the runs from 500 Hz
 STEPS_PER_PERIOD = 60                                                    # > the refused 50 (configs/params.py)
 PREP = "configs/prep/granfrix.toml"                                      # the default preparation
+OPTIONS = (Option("preset", preset, "small", "preset of configs/presets.toml"),
+           Option("packings", integers, [1, 2, 3], "packing seeds; the first is the main one"),
+           Option("replicates", int, 2, "perturbed draws of the main packing (start.replicate 1..n)"),
+           Option("margin", float, 0.02, "sigma0 between the peak load and the packing's threshold"))
 
 
 def thresholds(preset, results_dir=None):
@@ -104,92 +109,134 @@ def loads(thr, margin, amp):
     return round(thr["dry"] + margin + amp, 4), round(1.0 - thr["wet"] - margin - amp, 4)
 
 
+def rows_for(preset, thr, proto, seed, mean, amp, freqs, tag, extra=None, replicate=0):
+    """Table rows of protocol file proto on packing seed at the given loads, one per frequency."""
+    base = {"forcing.mean_over_sigma0": mean, "forcing.amplitude_over_sigma0": amp, "layer.seed": seed,
+            "start.replicate": replicate,
+            "forcing.failure_threshold_over_sigma0": round(thr[seed]["wet" if "wet" in proto else "dry"], 4)}
+    base.update(extra or {})
+    rows = []
+    for f in freqs:
+        try:
+            r = dict(base, **duration_keys(preset, f, proto, base))
+        except ConfigError as e:
+            sys.exit("packing %d, %s at %g Hz: %s" % (seed, tag, f, e))
+        r.update(description="%s_s%d_r%d_f%g" % (tag, seed, replicate, f), config="configs/%s,%s" % (proto, PREP),
+                 preset=preset)
+        rows.append(r)
+    return rows
+
+
+def protocol_tables(preset, thr, seed, margin):
+    """{table stem: rows} of the main study on the main packing: Protocol 1, Protocol 2 (both pairs), tau = 0."""
+    amp = PAIRS["i"]
+    dry_mean, p0 = loads(thr[seed], margin, amp)
+    out = {"dry": rows_for(preset, thr, "dry_cyclic.toml", seed, dry_mean, amp, FREQS, "dry")}
+    for name, a in PAIRS.items():
+        _, p0a = loads(thr[seed], margin, a)
+        out["wet_" + name] = rows_for(preset, thr, "wet_cyclic.toml", seed, p0a, a, FREQS, "wet_" + name)
+    tau0 = {"load.tau_over_sigma0": 0.0}
+    out["tau0"] = (rows_for(preset, thr, "wet_cyclic.toml", seed, p0, amp, TAU0_FREQS, "tau0_wet", tau0)
+                   + rows_for(preset, thr, "dry_cyclic.toml", seed, dry_mean, amp, TAU0_FREQS, "tau0_dry", tau0))
+    return out
+
+
+def replicate_rows(preset, thr, packs, n_rep, margin):
+    """The draws at REPLICATE_FREQS (dry, wet pair i): the other packings, and replicates of the main one."""
+    amp, main_seed, reps = PAIRS["i"], packs[0], []
+    for seed in packs[1:]:
+        dm, pp = loads(thr[seed], margin, amp)
+        reps += rows_for(preset, thr, "dry_cyclic.toml", seed, dm, amp, REPLICATE_FREQS, "dry")
+        reps += rows_for(preset, thr, "wet_cyclic.toml", seed, pp, amp, REPLICATE_FREQS, "wet_i")
+    dry_mean, p0 = loads(thr[main_seed], margin, amp)
+    for k in range(1, n_rep + 1):
+        reps += rows_for(preset, thr, "dry_cyclic.toml", main_seed, dry_mean, amp, REPLICATE_FREQS, "dry", replicate=k)
+        reps += rows_for(preset, thr, "wet_cyclic.toml", main_seed, p0, amp, REPLICATE_FREQS, "wet_i", replicate=k)
+    return reps
+
+
+def start_rows(preset, thr, seed, margin):
+    """The start procedures compared (docs/choices.md, "start from rest"): the first sweeps' ramp into the
+    cycle against the study's rows (start from rest), the first-cycle creep at START_FREQS, and at small the
+    modes at START_MODE_FREQS over 5 draws of each start (perturbed on the shared start: "cycle")."""
+    amp = PAIRS["i"]
+    dry_mean, p0 = loads(thr[seed], margin, amp)
+    ramp = {"start.kind": "ramp"}
+    rows = rows_for(preset, thr, "dry_cyclic.toml", seed, dry_mean, amp, START_FREQS, "ramp_dry", ramp) + \
+        rows_for(preset, thr, "wet_cyclic.toml", seed, p0, amp, START_FREQS, "ramp_wet_i", ramp)
+    if preset != "paper":
+        for k in range(0, 5):
+            for extra, tag in ((ramp, "ramp_dry"), ({}, "dry")):
+                rows += rows_for(preset, thr, "dry_cyclic.toml", seed, dry_mean, amp, START_MODE_FREQS, tag,
+                                 dict(extra, **{"start.perturbation_over_vstar": 1e-6}), replicate=k)
+    for r in rows:
+        r.setdefault("start.kind", "rest")
+        r.setdefault("start.perturbation_over_vstar", 1e-6)
+        r.setdefault("start.perturb", "cycle")
+    return rows
+
+
+def criterion_rows(preset, thr, seed, margin):
+    """Which threshold sets the loads (docs/choices.md): the trough / peak ``margin`` from the first slip
+    instead of continuous sliding, at a frequency of the paper's non-failure window and one of Mode III."""
+    fd, fp = loads({"dry": thr[seed]["first_dry"], "wet": thr[seed]["first_wet"]}, margin, PAIRS["i"])
+    return (rows_for(preset, thr, "dry_cyclic.toml", seed, fd, PAIRS["i"], (100, 1000), "firstslip_dry") +
+            rows_for(preset, thr, "wet_cyclic.toml", seed, fp, PAIRS["i"], (100, 1000), "firstslip_wet_i"))
+
+
+def dt_rows(preset, thr, seed, margin):
+    """The time-step check (docs/performance.md): dry rows of the study at other numerics.dt_over_tcrit, with
+    replicates; the 0.15 rows are the study's own (dry and replicates tables)."""
+    amp = PAIRS["i"]
+    dry_mean, _ = loads(thr[seed], margin, amp)
+    rows = []
+    for f, n in DT_CHECK_DRAWS.items():
+        for k in range(n):
+            for row in rows_for(preset, thr, "dry_cyclic.toml", seed, dry_mean, amp, (f,), "dt", replicate=k):
+                for dt in DT_CHECK:
+                    r = dict(row, **{"numerics.dt_over_tcrit": dt})
+                    r["description"] = "dt%g_s%d_r%d_f%g" % (dt, seed, k, f)
+                    load_params([os.path.join(ROOT, c) for c in r["config"].split(",")],
+                                {key: v for key, v in r.items() if key not in ("description", "config")})
+                    rows.append(r)
+    return rows
+
+
 def main(argv):
-    _, over = parse_overrides(argv)
-    preset = over.get("preset", "small")
-    margin = float(over.get("margin", 0.02))
-    packs = [int(s) for s in str(over.get("packings", "1,2,3")).split(",")]
-    n_rep = int(over.get("replicates", 2))
+    try:
+        o = parse_options(argv, OPTIONS, "make_sweeps.py")
+    except OptionError as e:
+        sys.exit(str(e))
+    preset, margin, packs, n_rep = o.preset, o.margin, o.packings, o.replicates
     thr, missing = thresholds(preset)
     thr = {seed: v for (seed, prep), v in thr.items() if prep == PREP and "dry" in v and "wet" in v}
     lacking = [s for s in packs if s not in thr]
     if lacking:
         sys.exit("no dry and wet continuous-sliding thresholds for packings %s of preset %s (%s): run "
                  "configs/sweeps/%s_thresholds.table first" % (lacking, preset, "; ".join(missing) or "not in the table", preset))
-    out = os.path.join(ROOT, "configs", "sweeps")
     main_seed = packs[0]
-
-    def rows_for(proto, seed, mean, amp, freqs, tag, extra=None, replicate=0):
-        extra = dict(extra or {})
-        base = {"forcing.mean_over_sigma0": mean, "forcing.amplitude_over_sigma0": amp, "layer.seed": seed,
-                "start.replicate": replicate,
-                "forcing.failure_threshold_over_sigma0": round(thr[seed]["wet" if "wet" in proto else "dry"], 4)}
-        base.update(extra)
-        rows = []
-        for f in freqs:
-            try:
-                r = dict(base, **duration_keys(preset, f, proto, base))
-            except ConfigError as e:
-                sys.exit("packing %d, %s at %g Hz: %s" % (seed, tag, f, e))
-            r.update(description="%s_s%d_r%d_f%g" % (tag, seed, replicate, f), config="configs/%s,%s" % (proto, PREP),
-                     preset=preset)
-            rows.append(r)
-        return rows
-
-    amp = PAIRS["i"]
-    dry_mean, p0 = loads(thr[main_seed], margin, amp)
     head = "packing seed %d (%s), margin %g sigma0, thresholds (continuous sliding) dry %.4f wet %.4f" % (
         main_seed, PREP, margin, thr[main_seed]["dry"], thr[main_seed]["wet"])
-    write(os.path.join(out, preset + "_dry.table"), rows_for("dry_cyclic.toml", main_seed, dry_mean, amp, FREQS, "dry"), head)
-    for name, a in PAIRS.items():
-        _, p0a = loads(thr[main_seed], margin, a)
-        write(os.path.join(out, "%s_wet_%s.table" % (preset, name)),
-              rows_for("wet_cyclic.toml", main_seed, p0a, a, FREQS, "wet_" + name), head)
-    write(os.path.join(out, preset + "_tau0.table"),
-          rows_for("wet_cyclic.toml", main_seed, p0, amp, TAU0_FREQS, "tau0_wet", {"load.tau_over_sigma0": 0.0})
-          + rows_for("dry_cyclic.toml", main_seed, dry_mean, amp, TAU0_FREQS, "tau0_dry", {"load.tau_over_sigma0": 0.0}), head)
-    inj = [dict(description="injection_s%d" % s, config="configs/wet_injection.toml,%s" % PREP, preset=preset,
-                **{"layer.seed": s}) for s in packs]
-    write(os.path.join(out, preset + "_injection.table"), inj, "constant-rate injection, one per packing used")
-    reps = []
-    for seed in packs[1:]:
-        dm, pp = loads(thr[seed], margin, amp)
-        reps += rows_for("dry_cyclic.toml", seed, dm, amp, REPLICATE_FREQS, "dry")
-        reps += rows_for("wet_cyclic.toml", seed, pp, amp, REPLICATE_FREQS, "wet_i")
-    for k in range(1, n_rep + 1):
-        reps += rows_for("dry_cyclic.toml", main_seed, dry_mean, amp, REPLICATE_FREQS, "dry", replicate=k)
-        reps += rows_for("wet_cyclic.toml", main_seed, p0, amp, REPLICATE_FREQS, "wet_i", replicate=k)
-    write(os.path.join(out, preset + "_replicates.table"), reps,
-          "other packings %s (own thresholds) and replicates 1-%d of packing %d" % (packs[1:], n_rep, main_seed))
-    # the start procedures compared (docs/choices.md, "start from rest"): the first sweeps' ramp into the
-    # cycle against the rows above (start from rest); the first-cycle creep at 30-200 Hz, and the modes at a
-    # low and a high frequency over 5 draws of each start (small preset only: cheap)
-    ramp = {"start.kind": "ramp"}
-    cmp_rows = rows_for("dry_cyclic.toml", main_seed, dry_mean, amp, START_FREQS, "ramp_dry", ramp) + \
-        rows_for("wet_cyclic.toml", main_seed, p0, amp, START_FREQS, "ramp_wet_i", ramp)
-    if preset != "paper":
-        for k in range(0, 5):
-            for extra, tag in ((ramp, "ramp_dry"), ({}, "dry")):
-                cmp_rows += rows_for("dry_cyclic.toml", main_seed, dry_mean, amp, START_MODE_FREQS, tag,
-                                     dict(extra, **{"start.perturbation_over_vstar": 1e-6}), replicate=k)
-    for r in cmp_rows:       # their replicates were perturbed on the shared start (docs/choices.md "replicates")
-        r.setdefault("start.kind", "rest")
-        r.setdefault("start.perturbation_over_vstar", 1e-6)
-        r.setdefault("start.perturb", "cycle")
-    write(os.path.join(out, preset + "_startcompare.table"), cmp_rows,
-          "start.kind ramp (the first sweeps) against rest, packing %d" % main_seed)
-    # which threshold sets the loads (docs/choices.md): the same rows with the trough / peak 'margin' from the
-    # first slip instead of continuous sliding, at a frequency of the paper's non-failure window and one of Mode III
-    first = {"dry": thr[main_seed]["first_dry"], "wet": thr[main_seed]["first_wet"]}
-    fd, fp = loads(first, margin, amp)
-    crit = rows_for("dry_cyclic.toml", main_seed, fd, amp, (100, 1000), "firstslip_dry") + \
-        rows_for("wet_cyclic.toml", main_seed, fp, amp, (100, 1000), "firstslip_wet_i")
-    write(os.path.join(out, preset + "_loadcriterion.table"), crit,
-          "loads from the first slip (dry %.4f, wet %.4f) instead of continuous sliding, packing %d"
-          % (first["dry"], first["wet"], main_seed))
+    tables = {stem: (rows, head) for stem, rows in protocol_tables(preset, thr, main_seed, margin).items()}
+    tables["injection"] = ([dict(description="injection_s%d" % s, config="configs/wet_injection.toml,%s" % PREP,
+                                 preset=preset, **{"layer.seed": s}) for s in packs],
+                           "constant-rate injection, one per packing used")
+    tables["replicates"] = (replicate_rows(preset, thr, packs, n_rep, margin),
+                            "other packings %s (own thresholds) and replicates 1-%d of packing %d" % (packs[1:], n_rep, main_seed))
+    tables["startcompare"] = (start_rows(preset, thr, main_seed, margin),
+                              "start.kind ramp (the first sweeps) against rest, packing %d" % main_seed)
+    first = thr[main_seed]
+    tables["loadcriterion"] = (criterion_rows(preset, thr, main_seed, margin),
+                               "loads from the first slip (dry %.4f, wet %.4f) instead of continuous sliding, packing %d"
+                               % (first["first_dry"], first["first_wet"], main_seed))
+    tables["dtcheck"] = (dt_rows(preset, thr, main_seed, margin),
+                         "the dry study rows at dt/t_crit %s (the study: 0.15), packing %d" % (DT_CHECK, main_seed))
+    out = os.path.join(ROOT, "configs", "sweeps")
+    for stem, (rows, header) in tables.items():          # every row validated above: nothing half-written
+        write(os.path.join(out, "%s_%s.table" % (preset, stem)), rows, header)
     for seed in packs:
         print("packing %d: thresholds dry %.4f wet %.4f -> dry mean %.4f, wet P0 %.4f (pair i)"
-              % ((seed, thr[seed]["dry"], thr[seed]["wet"]) + loads(thr[seed], margin, amp)))
+              % ((seed, thr[seed]["dry"], thr[seed]["wet"]) + loads(thr[seed], margin, PAIRS["i"])))
 
 
 if __name__ == "__main__":

@@ -8,8 +8,8 @@ import json
 import os
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0])))
-sys.path.insert(0, ROOT)
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import ROOT  # noqa: E402
 
 from configs.cli import resolve            # noqa: E402
 from configs.params import ConfigError     # noqa: E402
@@ -19,7 +19,7 @@ try:
 except ConfigError as e:
     sys.exit("config error: %s" % e)
 from engines import packing                # noqa: E402
-ids, meta, path = packing.ensure_packing(p, ROOT)
+layer, meta, path = packing.ensure_packing(p, ROOT)
 print(json.dumps({k: meta[k] for k in ("phi0", "h0", "n_gouge", "n_contacts", "unbalanced",
                                          "reaction_sigma_over_sigma0", "reaction_tau_over_sigma0",
                                          "wall_seconds")}, indent=1))

@@ -18,8 +18,8 @@ Cost: ~0.1 ms per DEM step at preset small (~250 grains), ~1.1 ms at paper (~230
 import os
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0])))
-sys.path.insert(0, ROOT)
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import ROOT  # noqa: E402
 
 from catalog import records                # noqa: E402
 from catalog.naming import run_name         # noqa: E402
@@ -41,7 +41,7 @@ def main():
     try:
         if flags.get("interactive"):
             runner.build_run(p, ROOT)
-            print("scene ready: O.step() / O.run(); session objects in _gouge (p, ids, recorder, fluid)")
+            print("scene ready: O.step() / O.run(); session objects in _gouge (p, layer, recorder, fluid)")
             return None
         runner.run(p, ROOT)
     except runner.RunComplete as e:          # a rerun sweep skips what is done

@@ -1,6 +1,6 @@
 """Write a SLURM job-array script that runs the unfinished jobs of one yade-batch table, one task per line.
 
-Usage: /usr/bin/python3 yade_scripts/slurm_array.py configs/sweeps/paper_dry.table [--time 02:00:00] > job.sbatch
+Usage: /usr/bin/python3 yade_scripts/slurm_array.py configs/sweeps/paper_dry.table [time=02:00:00] > job.sbatch
        sbatch job.sbatch
 Each task runs what yade-batch would: YADE_BATCH=<table>:<line> yade -n -x yade_scripts/run.py, so a
 recorded or complete run is skipped, and a killed, preempted or requeued one resumes from its checkpoint
@@ -10,13 +10,14 @@ The log folder is created here, at submission, because SLURM opens --output befo
 No YADE is started.
 """
 import os
-import re
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0] if sys.argv[0].endswith(".py") else __file__)))
-sys.path.insert(0, ROOT)
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import ROOT, Option, OptionError, parse_options, slurm_time  # noqa: E402
 
 from catalog.study import TODO, entries  # noqa: E402
+
+OPTIONS = (Option("time", slurm_time, "12:00:00", "SLURM time limit of each task"),)
 
 TEMPLATE = """#!/bin/bash
 #SBATCH --job-name=gouge-{name}
@@ -33,18 +34,16 @@ YADE_BATCH={table}:$SLURM_ARRAY_TASK_ID exec yade -j1 -n -x yade_scripts/run.py
 
 
 def main(argv):
-    if not argv or not argv[0].endswith(".table"):
+    try:
+        o = parse_options(argv, OPTIONS, "slurm_array.py", tables=True)
+    except OptionError as e:
+        sys.exit(str(e))
+    if len(o.tables) != 1:
         sys.exit(__doc__)
-    table = os.path.abspath(argv[0])
-    time_limit = "12:00:00"
-    if "--time" in argv:
-        i = argv.index("--time")
-        if i + 1 >= len(argv) or not re.fullmatch(r"(\d+-)?\d+(:\d\d){0,2}", argv[i + 1]):
-            sys.exit("--time needs a SLURM time such as 02:00:00 or 1-00:00:00")
-        time_limit = argv[i + 1]
+    table, time_limit = o.tables[0], o.time
     todo = [str(e.line) for e in entries([table], ROOT) if e.status in TODO]
     if not todo:
-        sys.exit("no job of %s is left to run (see yade_scripts/sweep_status.py %s)" % (table, argv[0]))
+        sys.exit("no job of %s is left to run (see yade_scripts/sweep_status.py %s)" % (table, os.path.relpath(table, ROOT)))
     logs = os.path.join(ROOT, "runs", "logs")
     os.makedirs(logs, exist_ok=True)
     sys.stdout.write(TEMPLATE.format(name=os.path.splitext(os.path.basename(table))[0], lines=",".join(todo),

@@ -12,13 +12,13 @@ import json
 import os
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0])))
-sys.path.insert(0, ROOT)
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import ROOT  # noqa: E402
 
 from analysis.stability import violations      # noqa: E402
 from configs import ConfigError, load_params   # noqa: E402
 from engines import runner                     # noqa: E402
-from engines.runfile import read_run           # noqa: E402
+from catalog.runfile import read_run           # noqa: E402
 
 OUT = os.path.join(ROOT, "runs", "stability")
 WET = ("wet_cyclic.toml", {"preset": "small", "forcing.frequency": 100.0, "forcing.cycles": 3.0,

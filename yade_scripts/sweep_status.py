@@ -11,14 +11,20 @@ No YADE is started.
 import os
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0] if sys.argv[0].endswith(".py") else __file__)))
-sys.path.insert(0, ROOT)
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import ROOT, Option, OptionError, parse_options, preset  # noqa: E402
 
-from catalog.study import TODO, entries, tables_from_argv  # noqa: E402
+from catalog.study import TODO, entries, tables_of  # noqa: E402
+
+OPTIONS = (Option("preset", preset, None, "every table of this preset's study (repeatable)", repeat=True),)
 
 
 def main(argv):
-    tables = tables_from_argv(argv, ROOT)
+    try:
+        o = parse_options(argv, OPTIONS, "sweep_status.py", tables=True)
+    except OptionError as e:
+        sys.exit(str(e))
+    tables = tables_of(o.tables, o.preset, ROOT)
     if not tables:
         sys.exit(__doc__)
     total = {}

@@ -72,7 +72,7 @@ a configs/dry_cyclic.toml tiny 1 1 20 0 0 $WORK/runs $WORK/packings
 b configs/dry_cyclic.toml tiny 1 12 20 0 0 $WORK/runs $WORK/packings
 c configs/dry_cyclic.toml tiny 10 2 20 0 0 $WORK/runs $WORK/packings
 TAB
-/usr/bin/python3 yade_scripts/slurm_array.py "$TABLE" --time 00:30:00 > "$WORK/job.sbatch"
+/usr/bin/python3 yade_scripts/slurm_array.py "$TABLE" time=00:30:00 > "$WORK/job.sbatch"
 head -1 "$WORK/job.sbatch" | grep -q '^#!/bin/bash' || { echo "FAIL: not a script"; exit 1; }
 JOB=$(sbatch --parsable "$WORK/job.sbatch")
 echo "submitted array $JOB"

@@ -19,7 +19,9 @@ import subprocess
 import h5py
 import numpy as np
 
-__all__ = ["RunFile", "RunFileError", "git_commit", "read_run"]
+from bootstrap import ROOT as REPO
+
+__all__ = ["RunFile", "RunFileError", "git_commit", "read_run", "read_status"]
 
 JSON_ATTRS = ("config", "engines", "sources")   # attributes stored as JSON text
 MIN_FREE = 10e6                                  # bytes a flush needs free (a flush writes far less)
@@ -27,7 +29,6 @@ MIN_FREE = 10e6                                  # bytes a flush needs free (a f
 
 class RunFileError(OSError):
     """A run file is unreadable or damaged (the message names the path)."""
-REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 def git_commit():
@@ -122,6 +123,15 @@ class RunFile:
 
     def finish(self, status="complete", **attrs):
         self.set_attrs(status=status, **attrs)
+
+
+def read_status(path):
+    """The run file's ``status`` attribute ("running" until finished); RunFileError if it is unreadable."""
+    try:
+        with h5py.File(path, "r") as f:
+            return str(f.attrs.get("status", "running"))
+    except OSError as e:
+        raise RunFileError("run file %s is unreadable (%s)" % (path, e)) from None
 
 
 def read_run(path):

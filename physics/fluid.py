@@ -1,0 +1,35 @@
+"""The pore fluid's diffusivity and the stability bounds of its coupling to the grains (paper Eqs. 6-8;
+docs/stability.md). SI units."""
+import math
+
+__all__ = ["PHI_REF", "CN_MAX_DIFFUSION_NUMBER", "diffusivity", "explicit_step_limit", "max_coupling_time"]
+
+from physics.paper import PHI0 as PHI_REF     # Table 1's initial porosity: the bounds below are estimated at it
+CN_MAX_DIFFUSION_NUMBER = 2.0   # D dt_f / dx^2 above which CN coupled to the grains blew up (docs/stability.md)
+
+
+def diffusivity(k, beta, eta, phi=PHI_REF):
+    """Pressure diffusivity D = k / (beta phi eta) [m2/s] of Eq. 6 (~54 m2/s for Table 1); inf at beta = 0."""
+    return k / (beta * phi * eta) if beta > 0 else math.inf
+
+
+def explicit_step_limit(dx, D):
+    """Largest stable fluid step [s] of the explicit 2D scheme on a grid of spacing dx: dx^2 / (4 D)."""
+    return dx ** 2 / (4.0 * D)
+
+
+def max_coupling_time(d, dx, beta, m, phi=PHI_REF):
+    """Longest stable interval [s] between fluid updates of the staggered grain-fluid coupling.
+
+    The pore fluid holds each grain with an undrained spring: moving a grain of area A = pi d^2/4 by delta
+    across a grid cell of size dx changes the cell's porosity by A delta/dx^2, the pressure by that over
+    beta phi (1 - phi) (Eq. 6), and the drag (Eq. 8, V = A D, D = pi d / 4 for a row of mean grains) by
+    V/(1 - phi) dP/dx, so k_f = D A^2 / ((1 - phi)^2 beta phi dx^4). Held constant over the interval T
+    (explicit staggering), such a spring is stable for omega T <= 2, omega = sqrt(k_f/m). Returns 0 at
+    beta = 0, which has no finite spring (only coupling every step, measured stable, is allowed)."""
+    if beta == 0:
+        return 0.0
+    area = math.pi * d ** 2 / 4
+    thickness = math.pi * d / 4
+    k_f = thickness * area ** 2 / ((1 - phi) ** 2 * beta * phi * dx ** 4)
+    return 2.0 / math.sqrt(k_f / m)
