@@ -33,7 +33,7 @@ def timed_steps(n):
 def bare(p, n):
     layer, _, _ = packing.ensure_packing(p, ROOT, log=lambda *a: None)
     tau = p.load.tau_over_sigma0 * p.load.sigma0
-    O.engines = scene.base_engines() + [
+    O.engines = scene.base_engines(p) + [
         w.ForceEngine(ids=[layer.top_clump], force=(tau * layer.wall_area, -p.load.sigma0 * layer.wall_area, 0)),
         w.NewtonIntegrator(damping=0)]
     for e in O.engines:

@@ -29,6 +29,7 @@ PREP_KINDS = ("compaction", "granfrix")         # engines/packing.py PREPARATION
 WALL_KINDS = ("uniform", "alternating")         # engines/geometry.py LAYOUTS
 WALL_MASSES = ("sum", "mean_per_grain")
 RESTITUTION_MATCHES = ("coefficient", "rebound")
+CONTACT_LAWS = ("linear_viscoelastic",)         # engines/scene.py CONTACT_LAWS
 WALL_SPREADINGS = ("rows", "centre")            # engines/pore_fluid.py
 MIN_STEPS_PER_PERIOD = 50       # a forcing period resolved by fewer DEM steps is refused (make_sweeps asks 60)
 MAX_DT_OVER_TCRIT = contact.MAX_DT_OVER_TCRIT
@@ -79,6 +80,7 @@ RANGES = {
     "grains.restitution": in_range(0, 1, closed_lo=False, closed_hi=True),
     "grains.ks_over_kn": nonneg(),
     "grains.restitution_match": one_of(RESTITUTION_MATCHES),
+    "grains.contact_law": one_of(CONTACT_LAWS),
     "layer.h_over_d": at_least(4),
     "layer.l_over_h": positive(),
     "layer.seed": nonneg(),

@@ -20,6 +20,7 @@ import os
 import time
 
 
+from catalog import naming
 from engines import geometry, scene
 from engines.observables import gouge_unbalanced, layer_state, top_reaction
 from engines.yade_env import O, VERSION, wrapper as w
@@ -32,7 +33,8 @@ CHECK_EVERY = 500   # steps between equilibrium checks (a check costs one unbala
 
 def packing_key(p):
     """Hash of every parameter the packing depends on."""
-    items = sorted((k, v) for k, v in p.flat.items() if k.startswith(KEY_SECTIONS))
+    items = sorted((k, v) for k, v in p.flat.items() if k.startswith(KEY_SECTIONS)
+                   and not (k in naming.LATE_DEFAULTS and v == naming.LATE_DEFAULTS[k]))   # keys added later
     items.append(("yade", VERSION))
     return hashlib.sha1(json.dumps(items).encode()).hexdigest()[:10]
 

@@ -6,8 +6,10 @@ DOFs blocked; the top wall is one clump with ``blockedDOFs='zXYZ'`` (free in x a
 mass = sum of its grains. The cell is periodic in x (length L), and in y and z by YADE's construction:
 its y size leaves an empty gap so the walls never meet across it, its z size exceeds 2 d_max.
 
-Contacts: linear spring-dashpot with Coulomb friction, ``ViscElMat`` +
-``Ip2_ViscElMat_ViscElMat_ViscElPhys`` + ``Law2_ScGeom_ViscElPhys_Basic`` (docs/contact_law.md).
+Contacts: ``grains.contact_law`` from :data:`CONTACT_LAWS`; the one law so far is the linear
+spring-dashpot with Coulomb friction, ``ViscElMat`` + ``Ip2_ViscElMat_ViscElMat_ViscElPhys`` +
+``Law2_ScGeom_ViscElPhys_Basic`` (docs/contact_law.md). Adding a law: its scales in physics/contact.py,
+an entry here, its name in configs/params.py CONTACT_LAWS, a test.
 
 Engines (:func:`install_engines`): only what the scene needs. The normal load is a C++
 ``InterpolatingDirectedForceEngine`` reading a precomputed sigma_n(t) table (no Python on the hot path);
@@ -54,12 +56,30 @@ class BuiltLayer:
         return cls(**{k: d[k] for k in cls.FIELDS})
 
 
-def contact_material(p, friction=True):
+def _viscoelastic_material(p, mu):
     """ViscElMat whose pair values (YADE combines a1*a2/(a1+a2)) are kn = E d, ks, cn of the config."""
     g = p.grains
-    mu = g.mu_g if friction else 0.0
     return w.ViscElMat(kn=2 * p.kn, ks=2 * g.ks_over_kn * p.kn, cn=2 * p.cn, cs=0.0,
                        frictionAngle=math.atan(mu), density=g.rho_s, label="grains")
+
+
+class ContactLaw:
+    """A contact law: its material (from Params and the friction coefficient) and its YADE functors."""
+
+    def __init__(self, material, ip2, law2):
+        self.material, self.ip2, self.law2 = material, ip2, law2
+
+
+# grains.contact_law -> law (configs/params.py CONTACT_LAWS names them; physics/contact.py their scales)
+CONTACT_LAWS = {
+    "linear_viscoelastic": ContactLaw(_viscoelastic_material, lambda: [w.Ip2_ViscElMat_ViscElMat_ViscElPhys()],
+                                      lambda: [w.Law2_ScGeom_ViscElPhys_Basic()]),
+}
+
+
+def contact_material(p, friction=True):
+    """The material of the config's contact law, with friction mu_g (or none)."""
+    return CONTACT_LAWS[p.grains.contact_law].material(p, p.grains.mu_g if friction else 0.0)
 
 
 def set_friction(mu):
@@ -104,13 +124,13 @@ def create_bodies(p, lay, friction=False):
                     wall_area_half=lay.wall_area_half, cell_height=lay.cell_height)
 
 
-def base_engines():
-    """Stock engines every scene has, in YADE's order (reset, collide, contact law)."""
+def base_engines(p):
+    """Stock engines every scene has, in YADE's order (reset, collide, the config's contact law)."""
+    law = CONTACT_LAWS[p.grains.contact_law]
     return [
         w.ForceResetter(),
         w.InsertionSortCollider([w.Bo1_Sphere_Aabb()], label="collider"),
-        w.InteractionLoop([w.Ig2_Sphere_Sphere_ScGeom()], [w.Ip2_ViscElMat_ViscElMat_ViscElPhys()],
-                          [w.Law2_ScGeom_ViscElPhys_Basic()], label="contacts"),
+        w.InteractionLoop([w.Ig2_Sphere_Sphere_ScGeom()], law.ip2(), law.law2(), label="contacts"),
     ]
 
 
@@ -137,7 +157,7 @@ def install_engines(p, layer, extra=(), t_start=None, damping=0.0, loads=None, f
     loads: the wall-load engines; None = those of the protocol (:func:`wall_load_engines`).
     first: engines that must run at a step boundary (before ForceResetter), e.g. the checkpoint."""
     t_start = O.time if t_start is None else t_start
-    eng = list(first) + base_engines()
+    eng = list(first) + base_engines(p)
     eng += wall_load_engines(p, layer, t_start) if loads is None else list(loads)
     eng.append(w.NewtonIntegrator(damping=damping, label="newton"))
     eng += list(extra)

@@ -80,7 +80,7 @@ def test_measured_restitution_of_a_binary_collision():
     v0 = 1e-3 * p.vstar
     O.bodies[a].state.vel = (v0, 0, 0)
     O.bodies[b].state.vel = (-v0, 0, 0)
-    O.engines = scene.base_engines() + [w.NewtonIntegrator(damping=0)]
+    O.engines = scene.base_engines(p) + [w.NewtonIntegrator(damping=0)]
     O.dt = p.dt
     O.run(int(20 * p.t0 / p.dt), True)
     e = (O.bodies[b].state.vel[0] - O.bodies[a].state.vel[0]) / (2 * v0)
@@ -114,3 +114,11 @@ def test_prepared_packing_holds_sigma_and_tau(tiny_packing):
     assert meta["reaction_tau_over_sigma0"] == pytest.approx(p.load.tau_over_sigma0, rel=0.02)
     assert 0.12 < meta["phi0"] < 0.25
     assert meta["unbalanced"] < p.prep.unbalanced_tol
+
+
+def test_every_configured_contact_law_has_a_scene_entry_and_others_are_refused():
+    from configs import ConfigError
+    from configs.params import CONTACT_LAWS
+    assert set(CONTACT_LAWS) == set(scene.CONTACT_LAWS)
+    with pytest.raises(ConfigError, match="grains.contact_law"):
+        tiny_params(grains__contact_law="hertz")
