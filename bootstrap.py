@@ -21,7 +21,7 @@ from configs.params import DEFAULT_PRESET, PRESETS
 
 ROOT = os.path.dirname(os.path.abspath(__file__))
 
-__all__ = ["ROOT", "Option", "OptionError", "parse_options", "usage", "preset", "integers", "flag",
+__all__ = ["ROOT", "Option", "OptionError", "parse_options", "driver_options", "usage", "preset", "integers", "flag",
            "slurm_time", "DEFAULT_PRESET", "PRESET"]
 
 
@@ -99,6 +99,14 @@ def parse_options(argv, options, script, tables=False, passthrough=False):
         if o.repeat and not values[o.name] and o.default is not None:
             values[o.name] = list(o.default)
     return types.SimpleNamespace(tables=out_tables, rest=rest, **values)
+
+
+def driver_options(argv, options, script, **kw):
+    """:func:`parse_options`, or exit with its one-line message (status 1) before anything runs."""
+    try:
+        return parse_options(argv, options, script, **kw)
+    except OptionError as e:
+        raise SystemExit(str(e)) from None
 
 
 def usage(script, doc, options):

@@ -12,7 +12,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
-from bootstrap import ROOT, Option, OptionError, integers, parse_options  # noqa: E402
+from bootstrap import ROOT, Option, integers, driver_options  # noqa: E402
 
 OUT = os.path.join(ROOT, "benchmarks", "out")
 OPTIONS = (Option("heights", lambda t: [float(x) for x in t.split(",")], [8, 16, 32, 48, 64], "layer heights h/d"),
@@ -31,10 +31,7 @@ def point(h, threads):
 
 
 def main(argv):
-    try:
-        o = parse_options(argv, OPTIONS, "scaling.py")
-    except OptionError as e:
-        sys.exit(str(e))
+    o = driver_options(argv, OPTIONS, "scaling.py")
     heights, threads = o.heights, o.threads
     rows = [point(h, t) for t in threads for h in heights]
     with open(os.path.join(OUT, "scaling.json"), "w") as f:

@@ -19,7 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402,F401
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))   # the repository (bootstrap.py)
-from bootstrap import PRESET, ROOT, OptionError, parse_options  # noqa: E402,F401
+from bootstrap import PRESET, ROOT, driver_options  # noqa: E402
 
 from analysis.study import summarize as _summarize  # noqa: E402
 from catalog import records  # noqa: E402
@@ -163,7 +163,4 @@ def save(fig, name):
 
 def figure_options(argv, name, extra=()):
     """A figure script's options (preset=, plus ``extra`` Options), or a one-line exit naming the bad one."""
-    try:
-        return parse_options(argv, (PRESET,) + tuple(extra), name)
-    except OptionError as e:
-        sys.exit(str(e))
+    return driver_options(argv, (PRESET,) + tuple(extra), name)

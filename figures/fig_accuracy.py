@@ -15,7 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
-from bootstrap import Option, OptionError, parse_options  # noqa: E402
+from bootstrap import Option, driver_options  # noqa: E402
 
 OPTIONS = (Option("summary", str, "runs/accuracy/summary.json", "accuracy study summary (JSON)"),
            Option("out", str, "docs/img/accuracy.png", "PNG to write"))
@@ -51,8 +51,5 @@ def main(summary, out):
 
 
 if __name__ == "__main__":
-    try:
-        o = parse_options(sys.argv[1:], OPTIONS, "fig_accuracy.py")
-    except OptionError as e:
-        sys.exit(str(e))
+    o = driver_options(sys.argv[1:], OPTIONS, "fig_accuracy.py")
     main(o.summary, o.out)

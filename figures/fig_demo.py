@@ -12,7 +12,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
-from bootstrap import Option, OptionError, parse_options  # noqa: E402
+from bootstrap import Option, driver_options  # noqa: E402
 from catalog.runfile import read_run  # noqa: E402
 
 OPTIONS = (Option("run", str, None, "run file to draw"), Option("out", str, None, "PNG to write"))
@@ -42,10 +42,7 @@ def main(run_path, out_path):
 
 
 if __name__ == "__main__":
-    try:
-        o = parse_options(sys.argv[1:], OPTIONS, "fig_demo.py")
-    except OptionError as e:
-        sys.exit(str(e))
+    o = driver_options(sys.argv[1:], OPTIONS, "fig_demo.py")
     if not (o.run and o.out):
         sys.exit(__doc__)
     main(o.run, o.out)

@@ -110,3 +110,19 @@ def test_range_helpers_say_what_they_check():
     assert (pred(0.1), pred(0.5)) == (True, False) and text == "in [0.1, 0.5)"
     assert positive("Pa")[1] == "> 0 Pa" and not positive()[0](0)
     assert one_of(("a", "b"))[0]("b") and one_of(("a", "b"))[1] == "one of ('a', 'b')"
+
+
+def test_driver_options_are_declared_validated_and_named_in_one_line():
+    from bootstrap import PRESET, Option, OptionError, integers, parse_options
+    opts = (PRESET, Option("packings", integers, [1, 2, 3], "seeds"), Option("margin", float, 0.02, "sigma0"))
+    o = parse_options(["packings=4,5", "preset=paper"], opts, "x.py")
+    assert (o.preset, o.packings, o.margin) == ("paper", [4, 5], 0.02)
+    for argv, said in ((["margin=big"], "x.py: margin = 'big'"), (["preset=huge"], "unknown preset"),
+                       (["packing=1"], "unknown argument 'packing=1'"), (["a.table"], "unknown argument 'a.table'")):
+        with pytest.raises(OptionError, match=said):
+            parse_options(argv, opts, "x.py")
+    o = parse_options(["configs/x.toml", "grains.d=0.02", "t.table", "preset=small"], opts, "x.py", tables=True,
+                      passthrough=True)
+    assert o.rest == ["configs/x.toml", "grains.d=0.02"] and o.tables[0].endswith("t.table")
+    rep = parse_options(["preset=paper", "preset=small"], (Option("preset", str, None, "", repeat=True),), "s.py")
+    assert rep.preset == ["paper", "small"]

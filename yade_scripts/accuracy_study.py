@@ -18,7 +18,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
-from bootstrap import ROOT, PRESET, Option, OptionError, parse_options  # noqa: E402
+from bootstrap import ROOT, PRESET, Option, driver_options  # noqa: E402
 
 from analysis import accuracy                  # noqa: E402
 from configs import ConfigError, load_params  # noqa: E402
@@ -59,10 +59,7 @@ def cases(dry10, dry1k, wet1k):
 
 
 def main(argv):
-    try:
-        o = parse_options(argv, OPTIONS, "accuracy_study.py")
-    except OptionError as e:
-        sys.exit(str(e))
+    o = driver_options(argv, OPTIONS, "accuracy_study.py")
     preset, cycles = o.preset, o.cycles
     out_dir = os.path.join(ROOT, "runs", "accuracy")
     common = {"preset": preset, "forcing.cycles": cycles, "output.dir": out_dir, "output.overwrite": True,

@@ -11,7 +11,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
-from bootstrap import ROOT, Option, OptionError, flag, parse_options, preset  # noqa: E402
+from bootstrap import ROOT, Option, flag, driver_options, preset  # noqa: E402
 
 from analysis.study import summarize  # noqa: E402
 from catalog import records  # noqa: E402
@@ -33,10 +33,7 @@ def collect(entry):
 
 
 def main(argv):
-    try:
-        o = parse_options(argv, OPTIONS, "collect_results.py", tables=True)
-    except OptionError as e:
-        sys.exit(str(e))
+    o = driver_options(argv, OPTIONS, "collect_results.py", tables=True)
     tables = tables_of(o.tables, o.preset, ROOT)
     if not tables:
         sys.exit(__doc__)

@@ -24,7 +24,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
-from bootstrap import ROOT, Option, OptionError, integers, parse_options, preset  # noqa: E402
+from bootstrap import ROOT, Option, integers, driver_options, preset  # noqa: E402
 
 from analysis.thresholds import thresholds_of  # noqa: E402
 from catalog import records  # noqa: E402
@@ -203,10 +203,7 @@ def dt_rows(preset, thr, seed, margin):
 
 
 def main(argv):
-    try:
-        o = parse_options(argv, OPTIONS, "make_sweeps.py")
-    except OptionError as e:
-        sys.exit(str(e))
+    o = driver_options(argv, OPTIONS, "make_sweeps.py")
     preset, margin, packs, n_rep = o.preset, o.margin, o.packings, o.replicates
     thr, missing = thresholds(preset)
     thr = {seed: v for (seed, prep), v in thr.items() if prep == PREP and "dry" in v and "wet" in v}

@@ -13,7 +13,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
-from bootstrap import ROOT, Option, OptionError, parse_options, slurm_time  # noqa: E402
+from bootstrap import ROOT, Option, driver_options, slurm_time  # noqa: E402
 
 from catalog.study import TODO, entries  # noqa: E402
 
@@ -34,10 +34,7 @@ YADE_BATCH={table}:$SLURM_ARRAY_TASK_ID exec yade -j1 -n -x yade_scripts/run.py
 
 
 def main(argv):
-    try:
-        o = parse_options(argv, OPTIONS, "slurm_array.py", tables=True)
-    except OptionError as e:
-        sys.exit(str(e))
+    o = driver_options(argv, OPTIONS, "slurm_array.py", tables=True)
     if len(o.tables) != 1:
         sys.exit(__doc__)
     table, time_limit = o.tables[0], o.time

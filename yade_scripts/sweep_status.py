@@ -12,7 +12,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
-from bootstrap import ROOT, Option, OptionError, parse_options, preset  # noqa: E402
+from bootstrap import ROOT, Option, driver_options, preset  # noqa: E402
 
 from catalog.study import TODO, entries, tables_of  # noqa: E402
 
@@ -20,10 +20,7 @@ OPTIONS = (Option("preset", preset, None, "every table of this preset's study (r
 
 
 def main(argv):
-    try:
-        o = parse_options(argv, OPTIONS, "sweep_status.py", tables=True)
-    except OptionError as e:
-        sys.exit(str(e))
+    o = driver_options(argv, OPTIONS, "sweep_status.py", tables=True)
     tables = tables_of(o.tables, o.preset, ROOT)
     if not tables:
         sys.exit(__doc__)
