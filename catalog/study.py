@@ -21,9 +21,13 @@ from catalog import records
 from catalog.naming import run_name, run_path
 from catalog.status import run_status
 
-__all__ = ["Entry", "table_lines", "read_row", "entries", "TODO", "study_tables", "tables_from_argv"]
+__all__ = ["Entry", "table_lines", "read_row", "entries", "TODO", "study_tables", "tables_of", "STEP_MS"]
 
 TODO = ("dead", "failed", "missing", "unreadable", "damaged record")   # what a sweep should (re)run
+# ms per DEM step of one job with another on the second core (docs/performance.md, "Measured on the study's
+# own runs": 1.5-2.3 ms at paper, ~0.1 at small); the status tools' cost estimates only
+STEP_MS = {"paper": 1.5, "small": 0.1, "tiny": 0.1}
+HOLD_T0 = 4000.0   # t0 a hold to rest takes after its ramp, plus its window (measured 1834-2554 + 1000, docs/performance.md)
 
 
 def table_lines(path):
@@ -69,7 +73,7 @@ class Entry:
     """One job of a study table: its Params, run name, run file, record and status."""
 
     def __init__(self, table, line, row, p, root, results_dir):
-        self.table, self.line, self.row, self.p = table, line, row, p
+        self.table, self.line, self.row, self.p, self.root = table, line, row, p, root
         self.description = row.get("description", "l%d" % line)
         self.name = run_name(p)
         self.run_file = run_path(p, root)
@@ -94,6 +98,20 @@ class Entry:
         if self.status == "complete":
             return self.run_file
         return None
+
+    def max_steps(self, starts_made=None):
+        """DEM steps of the run if it never stops early (a failing cyclic run stops sooner, docs/analysis.md),
+        plus its start from rest if that is not made yet nor in ``starts_made`` (names, updated here)."""
+        p, starts_made = self.p, set() if starts_made is None else starts_made
+        steps = (p.ramp_time + p.duration) / p.dt
+        if p.from_rest:
+            from configs.starts import hold_params
+            hp = hold_params(p)
+            hold = run_name(hp)
+            if hold not in starts_made and not os.path.exists(run_path(hp, self.root)[:-3] + ".state"):
+                steps += (p.forcing.ramp_t0 + HOLD_T0) * p.t0 / p.dt
+                starts_made.add(hold)
+        return steps
 
 
 def entries(tables, root, results_dir=None):

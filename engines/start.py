@@ -28,30 +28,15 @@ import numpy as np
 
 from catalog.naming import run_path
 from catalog.status import run_status
-from configs.params import Params
+from configs.starts import hold_params
 from engines import forcing
 from engines.yade_env import O
 
-__all__ = ["StartError", "hold_params", "ensure_start", "perturb"]
+__all__ = ["StartError", "hold_params", "ensure_start", "perturb"]   # hold_params: configs/starts.py
 
 
 class StartError(RuntimeError):
     """The start from rest could not be made (names the key to change)."""
-
-
-def hold_params(p):
-    """Params of the hold run that makes the start state of cyclic Params p."""
-    flat = dict(p.flat)
-    flat.update({
-        "forcing.kind": forcing.hold_kind(p.forcing.kind), "forcing.frequency": 1.0,
-        "forcing.amplitude_over_sigma0": 0.0, "forcing.cycles": 1.0, "forcing.duration": 0.0,
-        "forcing.failure_threshold_over_sigma0": 0.0, "forcing.rate_over_sigma0": 0.0,
-        "forcing.ramp_stop_over_sigma0": 0.0, "failure.stop_after_t0": 0.0, "output.name": "", "output.overwrite": False, "output.profile_every": 0,
-        "output.dir": os.path.join(p.output.packing_dir, "starts"),
-    })
-    if p.start.perturb != "hold":           # one start shared by every replicate
-        flat.update({"start.replicate": 0, "start.perturbation_over_vstar": 0.0})
-    return Params(flat, p.preset, p.sources)
 
 
 def _state_dir(path):

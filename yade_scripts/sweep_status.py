@@ -5,7 +5,8 @@ Usage: /usr/bin/python3 yade_scripts/sweep_status.py configs/sweeps/paper_dry.ta
        /usr/bin/python3 yade_scripts/sweep_status.py preset=paper        # every table of the study
 Prints one line per job (table line, description, status, run name) and per table the yade-batch
 command for the jobs left (dead, failed, missing: a dead run resumes from its checkpoint or starts
-again; live ones are never listed), and the collect command for complete runs without a record.
+again; live ones are never listed) with the worst-case CPU time of the jobs left, and the collect command
+for complete runs without a record.
 No YADE is started.
 """
 import os
@@ -14,7 +15,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import ROOT, Option, driver_options, preset  # noqa: E402
 
-from catalog.study import TODO, entries, tables_of  # noqa: E402
+from catalog.study import STEP_MS, TODO, entries, tables_of  # noqa: E402
 
 OPTIONS = (Option("preset", preset, None, "every table of this preset's study (repeatable)", repeat=True),)
 
@@ -24,7 +25,7 @@ def main(argv):
     tables = tables_of(o.tables, o.preset, ROOT)
     if not tables:
         sys.exit(__doc__)
-    total = {}
+    total, starts, left_h = {}, set(), 0.0
     for table in tables:
         rows = entries([table], ROOT)
         for e in rows:
@@ -38,12 +39,17 @@ def main(argv):
         print("%s: %d/%d recorded, %d complete to collect, %d running, %d to run"
               % (rel, done, len(rows), sum(e.status == "complete" for e in rows),
                  sum(e.status == "running" for e in rows), len(todo)))
+        cost = sum(e.max_steps(starts) * STEP_MS.get(e.p.preset, 0.1) / 3.6e6 for e in rows if e.status in TODO)
+        left_h += cost
         if todo:
+            print("  at most %.1f CPU-h left (%g ms/step, no early stop; shared starts counted once)"
+                  % (cost, STEP_MS.get(rows[0].p.preset, 0.1)))
             print("  run: yade-batch -j 2 --lines %s --log 'runs/logs/%s.%%.log' %s yade_scripts/run.py"
                   % (",".join(todo), os.path.splitext(os.path.basename(table))[0], rel))
         if any(e.status == "complete" for e in rows):
             print("  collect: /usr/bin/python3 yade_scripts/collect_results.py %s" % rel)
     print("all: " + ", ".join("%s %d" % kv for kv in sorted(total.items())))
+    print("at most %.1f CPU-h left (catalog/study.py STEP_MS; a failing cyclic run stops earlier)" % left_h)
 
 
 if __name__ == "__main__":

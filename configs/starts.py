@@ -1,0 +1,27 @@
+"""The config of a cyclic run's start from rest (engines/start.py makes and loads it; no YADE here).
+
+The hold is a run of its own: the cycle's protocol with the forcing held at its mean (forcing kind
+hold_sigma / hold_pressure), no cycle keys, its run file under ``<packing_dir>/starts/``; a replicate
+perturbed before the hold (``start.perturb = "hold"``) has a hold of its own.
+"""
+import os
+
+from configs.params import Params
+from engines import forcing
+
+__all__ = ["hold_params"]
+
+
+def hold_params(p):
+    """Params of the hold run that makes the start state of cyclic Params p."""
+    flat = dict(p.flat)
+    flat.update({
+        "forcing.kind": forcing.hold_kind(p.forcing.kind), "forcing.frequency": 1.0,
+        "forcing.amplitude_over_sigma0": 0.0, "forcing.cycles": 1.0, "forcing.duration": 0.0,
+        "forcing.failure_threshold_over_sigma0": 0.0, "forcing.rate_over_sigma0": 0.0,
+        "forcing.ramp_stop_over_sigma0": 0.0, "failure.stop_after_t0": 0.0, "output.name": "", "output.overwrite": False, "output.profile_every": 0,
+        "output.dir": os.path.join(p.output.packing_dir, "starts"),
+    })
+    if p.start.perturb != "hold":           # one start shared by every replicate
+        flat.update({"start.replicate": 0, "start.perturbation_over_vstar": 0.0})
+    return Params(flat, p.preset, p.sources)
