@@ -29,7 +29,6 @@ import numpy as np
 from catalog.naming import run_path
 from catalog.status import run_status
 from configs.starts import hold_params
-from engines import forcing
 from engines.yade_env import O
 
 __all__ = ["StartError", "hold_params", "ensure_start", "perturb"]   # hold_params: configs/starts.py
