@@ -19,7 +19,8 @@ from bootstrap import Option  # noqa: E402 (common put the repository on sys.pat
 MODES = ("non-failure", "I", "II", "III")
 FIELDS = ("protocol", "pair", "loads", "mean", "frequency", "dt", "packing", "replicate", "perturb", "start", "tau0",
           "mode", "onset_t0",
-          "onset_cycles", "vmax", "first_cycle_vmax", "phi0", "phi_f", "cycles", "record")
+          "onset_cycles", "vmax", "vmax_rate", "first_cycle_vmax", "phi0", "phi_f", "cycles", "record")
+THRESHOLD_FACTORS = (0.5, 1.0, 2.0, 5.0)   # failure.velocity_over_vstar x these: does a mode hinge on it?
 
 
 def wilson(k, n, z=1.96):
@@ -48,7 +49,8 @@ def rows(preset):
                         replicate=c.get("start.replicate", 0), start=c.get("start.kind", "rest"),
                         dt=c["numerics.dt_over_tcrit"], perturb=_perturbed_at(c),
                         tau0=c["load.tau_over_sigma0"] == 0, mode=m["mode"], onset_t0=m.get("t_fail_t0"),
-                        onset_cycles=m.get("t_fail_cycles"), vmax=m["vmax"], first_cycle_vmax=m.get("first_cycle_vmax"),
+                        onset_cycles=m.get("t_fail_cycles"), vmax=m["vmax"], vmax_rate=m.get("vmax_rate", float("nan")),
+                        v_th=c["failure.velocity_over_vstar"], first_cycle_vmax=m.get("first_cycle_vmax"),
                         phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"),
                         record=os.path.relpath(path, ROOT), seconds=m.get("seconds"),
                         start_state=a.get("start_state", ""), hold_seconds=a.get("hold_seconds", float("nan"))))
@@ -100,6 +102,27 @@ def main(preset, out=None):
                                                                 key[4], key[5], key[6], n, " | ".join(cells)))
 
 
+def threshold_sensitivity(rs):
+    """Per protocol and frequency: the fraction of draws whose windowed slip rate ever exceeds the failure
+    threshold times each THRESHOLD_FACTORS (failure = the windowed net slip rate above it, docs/analysis.md)."""
+    groups = {}
+    for r in rs:
+        if r["start"] == "rest" and r["perturb"] != "cycle" and r["loads"] == "sliding":
+            groups.setdefault((r["protocol"], r["pair"], r["tau0"], r["frequency"], r["dt"]), []).append(r)
+    print("\nfailure against the velocity threshold, start from rest, loads from continuous sliding (draws failing;"
+          " range of the max windowed net slip rate / V*):\n")
+    print("| protocol | pair | tau = 0 | f [Hz] | dt/t_crit | draws | " + " | ".join("x%g" % k for k in THRESHOLD_FACTORS)
+          + " | max rate / V* |")
+    print("|---|---|---|---|---|---|" + "---|" * len(THRESHOLD_FACTORS) + "---|")
+    for key in sorted(groups):
+        g = groups[key]
+        rates = [r["vmax_rate"] for r in g]
+        cells = ["%d/%d" % (sum(v > k * r["v_th"] for v, r in zip(rates, g)), len(g)) for k in THRESHOLD_FACTORS]
+        print("| %s | %s | %s | %g | %g | %d | %s | %.2g-%.2g |" % (key[0], key[1] or "-", "yes" if key[2] else "no",
+              key[3], key[4], len(g), " | ".join(cells), min(rates), max(rates)))
+
+
 if __name__ == "__main__":
     o = figure_options(sys.argv[1:], "regimes.py", [Option("out", str, None, "CSV path (default results/<preset>/regimes.csv)")])
     main(o.preset, o.out)
+    threshold_sensitivity(rows(o.preset))
