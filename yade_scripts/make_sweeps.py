@@ -24,7 +24,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
-from bootstrap import ROOT, Option, integers, driver_options, preset  # noqa: E402
+from bootstrap import PRESET, ROOT, Option, driver_options, integers  # noqa: E402
 
 from analysis.thresholds import thresholds_of  # noqa: E402
 from catalog import records  # noqa: E402
@@ -42,7 +42,7 @@ DT_CHECK_DRAWS = {1000: 3, 10: 1}        # Hz: draws per step (replicates 0..n-1
 HIGH_F_T0 = 1.0e5                                                        # t0 of the runs from 500 Hz
 STEPS_PER_PERIOD = 60                                                    # > the refused 50 (configs/params.py)
 PREP = "configs/prep/granfrix.toml"                                      # the default preparation
-OPTIONS = (Option("preset", preset, "small", "preset of configs/presets.toml"),
+OPTIONS = (PRESET,
            Option("packings", integers, [1, 2, 3], "packing seeds; the first is the main one"),
            Option("replicates", int, 2, "perturbed draws of the main packing (start.replicate 1..n)"),
            Option("margin", float, 0.02, "sigma0 between the peak load and the packing's threshold"))
