@@ -27,7 +27,7 @@ TODO = ("dead", "failed", "missing", "unreadable", "damaged record")   # what a 
 # ms per DEM step of one job with another on the second core (docs/performance.md, "Measured on the study's
 # own runs": 1.5-2.3 ms at paper, ~0.1 at small); the status tools' cost estimates only
 STEP_MS = {"paper": 1.5, "small": 0.1, "tiny": 0.1}
-HOLD_T0 = 4000.0   # t0 a hold to rest takes after its ramp, plus its window (measured 1834-2554 + 1000, docs/performance.md)
+HOLD_T0 = 4000.0   # t0 a hold to rest takes after its ramp (measured 1834-4070 t0 at paper, docs/performance.md)
 
 
 def table_lines(path):
@@ -105,10 +105,10 @@ class Entry:
         p, starts_made = self.p, set() if starts_made is None else starts_made
         steps = (p.ramp_time + p.duration) / p.dt
         if p.from_rest:
-            from configs.starts import hold_params
+            from configs.starts import hold_params, state_dir
             hp = hold_params(p)
             hold = run_name(hp)
-            if hold not in starts_made and not os.path.exists(run_path(hp, self.root)[:-3] + ".state"):
+            if hold not in starts_made and not os.path.exists(state_dir(run_path(hp, self.root))):
                 steps += (p.forcing.ramp_t0 + HOLD_T0) * p.t0 / p.dt
                 starts_made.add(hold)
         return steps

@@ -9,7 +9,12 @@ import os
 from configs.params import Params
 from engines import forcing
 
-__all__ = ["hold_params"]
+__all__ = ["hold_params", "state_dir"]
+
+
+def state_dir(hold_run_file):
+    """Folder of the saved start state beside the hold's run file (<hold>.state/)."""
+    return hold_run_file[:-3] + ".state"
 
 
 def hold_params(p):

@@ -28,7 +28,7 @@ import numpy as np
 
 from catalog.naming import run_path
 from catalog.status import run_status
-from configs.starts import hold_params
+from configs.starts import hold_params, state_dir
 from engines.yade_env import O
 
 __all__ = ["StartError", "hold_params", "ensure_start", "perturb"]   # hold_params: configs/starts.py
@@ -36,10 +36,6 @@ __all__ = ["StartError", "hold_params", "ensure_start", "perturb"]   # hold_para
 
 class StartError(RuntimeError):
     """The start from rest could not be made (names the key to change)."""
-
-
-def _state_dir(path):
-    return path[:-3] + ".state"
 
 
 def _save_state(folder, session, hold_path):
@@ -70,7 +66,7 @@ def ensure_start(p, root, log=print):
     from engines import runner          # runner imports this module
     hp = hold_params(p)
     path = run_path(hp, root)
-    folder = _state_dir(path)
+    folder = state_dir(path)
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with open(path + ".startlock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
