@@ -70,3 +70,17 @@ def test_make_all_fails_when_a_figure_cannot_be_drawn(figure_study, monkeypatch,
                          text=True, env=dict(os.environ))
     assert out.returncode == 1 and "fig9_shear: not drawn" in out.stdout
     assert not (tmp_path / "fig9_shear_tiny.png").exists()
+
+
+def test_dt_check_matches_equal_statistics_and_refuses_a_shifted_onset(monkeypatch):
+    monkeypatch.syspath_prepend(FIG_DIR)
+    import dt_check
+
+    def group(onsets, mode="I"):
+        return [dict(mode=mode, onset_t0=o, vmax_rate=6e-4 + 1e-6 * i, phi_f=0.181) for i, o in enumerate(onsets)]
+    ref = group([350.0, 370.0, 360.0])
+    assert dt_check.matches(ref, group([355.0, 365.0]))[0]
+    ok, why = dt_check.matches(ref, group([900.0, 950.0]))
+    assert not ok and "onset" in why[0]
+    ok, why = dt_check.matches(ref + ref, group([355.0, 365.0, 360.0, 362.0], mode="non-failure") * 2)
+    assert not ok and any("P(I)" in w for w in why)
