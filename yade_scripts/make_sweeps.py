@@ -12,7 +12,9 @@ P0 + dP = 1 - sigma'_slide(wet) - margin. Every row names its packing (layer.see
 Frequencies: the paper's 0.5 Hz - 10 kHz (Sec. 2.2). Durations (docs/choices.md, "durations"): 4 cycles
 up to 10 Hz (the stop rule ends a failing run 2 cycles after its onset), 10 cycles at 30-200 Hz, and
 ``HIGH_F_T0`` = 1e5 t0 from 500 Hz (Mode III appears "after many cycles", Fig. 3D). Rows whose period
-would be under ``STEPS_PER_PERIOD`` DEM steps get a smaller numerics.dt_over_tcrit.
+would be under ``STEPS_PER_PERIOD`` DEM steps get a smaller numerics.dt_over_tcrit; rows up to ``LOW_F_HZ``
+run at ``LOW_F_DT`` = 0.3 t_crit (docs/choices.md, "time step": the dt check found its outcome statistics
+those of 0.075 t_crit).
 Replicates: at ``REPLICATE_FREQS`` (dry and wet pair i) the other packings of ``packings=`` and
 ``replicates=`` perturbed draws of the main packing (start.replicate, engines/start.py).
 
@@ -37,8 +39,9 @@ TAU0_FREQS = (1, 10, 100, 1000, 10000)                                   # paper
 REPLICATE_FREQS = (1, 10, 100, 1000)                                     # issue: >= 5 draws each
 START_FREQS = (30, 100, 200)                                             # first-cycle creep, ramp vs rest
 START_MODE_FREQS = (1, 1000)                                             # modes of both starts over replicates
-DT_CHECK = (0.075, 0.3)                  # dt/t_crit against the study's 0.15 (issue: 0.3, 0.15, 0.075 t_crit)
+DT_CHECK = (0.075, 0.15, 0.3)            # dt/t_crit of the time-step check (issue: 0.3, 0.15, 0.075 t_crit)
 DT_CHECK_DRAWS = {1000: 3, 10: 1}        # Hz: draws per step (replicates 0..n-1): a >= 500 Hz and a low-f failing case
+LOW_F_HZ, LOW_F_DT = 10, 0.3             # rows up to 10 Hz run at 0.3 t_crit (docs/choices.md, "time step")
 HIGH_F_T0 = 1.0e5                                                        # t0 of the runs from 500 Hz
 STEPS_PER_PERIOD = 60                                                    # > the refused 50 (configs/params.py)
 PREP = "configs/prep/granfrix.toml"                                      # the default preparation
@@ -80,7 +83,7 @@ def duration_keys(preset, f, proto, extra):
     else:
         keys["forcing.cycles"] = round(HIGH_F_T0 * p.t0 * f * p.time_scale, 1)
     steps = 1.0 / (f * p.time_scale) / p.dt
-    keys["numerics.dt_over_tcrit"] = p.numerics.dt_over_tcrit
+    keys["numerics.dt_over_tcrit"] = LOW_F_DT if f <= LOW_F_HZ else p.numerics.dt_over_tcrit
     if steps < STEPS_PER_PERIOD:
         keys["numerics.dt_over_tcrit"] = round(p.numerics.dt_over_tcrit * steps / STEPS_PER_PERIOD, 4)
     load_params([os.path.join(ROOT, "configs", proto), os.path.join(ROOT, PREP)], dict(keys, preset=preset, **extra))
@@ -185,15 +188,15 @@ def criterion_rows(preset, thr, seed, margin):
 
 
 def dt_rows(preset, thr, seed, margin):
-    """The time-step check (docs/performance.md): dry rows of the study at other numerics.dt_over_tcrit, with
-    replicates; the 0.15 rows are the study's own (dry and replicates tables)."""
+    """The time-step check (docs/choices.md, "time step"): dry rows of the study at the DT_CHECK steps other
+    than the study's own for that frequency (those are rows of the dry and replicates tables), with replicates."""
     amp = PAIRS["i"]
     dry_mean, _ = loads(thr[seed], margin, amp)
     rows = []
     for f, n in DT_CHECK_DRAWS.items():
         for k in range(n):
             for row in rows_for(preset, thr, "dry_cyclic.toml", seed, dry_mean, amp, (f,), "dt", replicate=k):
-                for dt in DT_CHECK:
+                for dt in (d for d in DT_CHECK if d != row["numerics.dt_over_tcrit"]):
                     r = dict(row, **{"numerics.dt_over_tcrit": dt})
                     r["description"] = "dt%g_s%d_r%d_f%g" % (dt, seed, k, f)
                     load_params([os.path.join(ROOT, c) for c in r["config"].split(",")],
@@ -227,7 +230,7 @@ def main(argv):
                                "loads from the first slip (dry %.4f, wet %.4f) instead of continuous sliding, packing %d"
                                % (first["first_dry"], first["first_wet"], main_seed))
     tables["dtcheck"] = (dt_rows(preset, thr, main_seed, margin),
-                         "the dry study rows at dt/t_crit %s (the study: 0.15), packing %d" % (DT_CHECK, main_seed))
+                         "the dry study rows at the dt/t_crit of %s they do not use, packing %d" % (DT_CHECK, main_seed))
     out = os.path.join(ROOT, "configs", "sweeps")
     for stem, (rows, header) in tables.items():          # every row validated above: nothing half-written
         write(os.path.join(out, "%s_%s.table" % (preset, stem)), rows, header)
