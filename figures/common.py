@@ -52,17 +52,20 @@ def tables(preset, replicates=False):
 
 
 def index(preset, replicates=False):
-    """[(path, config)] of every job of the study with a record or a complete run file; unreadable
-    records raise Missing naming the path."""
-    out, seen = [], set()
+    """[(path, config)] of every job of the study with a record or a complete run file (config: the
+    resolved keys, ``preset``, and ``study_tables``: the tables that name the run); unreadable records
+    raise Missing naming the path."""
+    out, by_src = [], {}
     for e in entries(tables(preset, replicates), ROOT, os.environ.get("GOUGE_RESULTS")):
         if e.status == "damaged record":
             raise Missing("unreadable: " + e.error)
         src = e.source()
-        if src is not None and src not in seen:          # a run named by two tables counts once
-            seen.add(src)
-            cfg = dict(e.p.flat, preset=e.p.preset)
-            out.append((src, cfg))
+        if src is None:
+            continue
+        if src not in by_src:                            # a run named by two tables counts once
+            by_src[src] = dict(e.p.flat, preset=e.p.preset, study_tables=[])
+            out.append((src, by_src[src]))
+        by_src[src]["study_tables"].append(os.path.basename(e.table))
     return out
 
 

@@ -45,7 +45,7 @@ def rows(preset):
         pair = "" if kind != "cyclic_pressure" else next((k for k, v in WET_PAIRS.items() if abs(v - amp) < 1e-9), "%g" % amp)
         out.append(dict(protocol="dry" if kind == "cyclic_sigma" else ("wet" if kind == "cyclic_pressure" else kind),
                         pair=pair, mean=c["forcing.mean_over_sigma0"],
-                        loads="first slip" if "loadcriterion" in str(a.get("study_table", "")) else "sliding", frequency=c["forcing.frequency"], packing=c["layer.seed"],
+                        loads=_loads(c), frequency=c["forcing.frequency"], packing=c["layer.seed"],
                         replicate=c.get("start.replicate", 0), start=c.get("start.kind", "rest"),
                         dt=c["numerics.dt_over_tcrit"], perturb=_perturbed_at(c),
                         tau0=c["load.tau_over_sigma0"] == 0, mode=m["mode"], onset_t0=m.get("t_fail_t0"),
@@ -56,6 +56,13 @@ def rows(preset):
                         start_state=a.get("start_state", ""), hold_seconds=a.get("hold_seconds", float("nan"))))
     return sorted(out, key=lambda r: (r["protocol"], r["pair"], r["tau0"], r["start"], r["frequency"], r["dt"],
                                       r["packing"], r["replicate"]))
+
+
+def _loads(c):
+    """Which threshold set the run's loads: "first slip" when only the load-criterion table names it
+    (where a packing's two thresholds coincide, the study's row and that table's are one run)."""
+    named = c.get("study_tables", [])
+    return "first slip" if named and all("_loadcriterion" in t for t in named) else "sliding"
 
 
 def _perturbed_at(c):
