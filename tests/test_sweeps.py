@@ -80,3 +80,15 @@ def test_a_run_killed_without_checkpoint_starts_again_by_itself(work_dir, tiny_p
     out = _run(table, 2)
     assert out.returncode == 0 and "starting it again" in out.stdout
     assert read_run(path)[0]["status"] == "complete"
+
+
+def test_run_study_runs_what_is_left_within_its_budget(work_dir, tiny_packing):
+    table = _table(work_dir, "study", [("a", 0.25, 1), ("b", 0.25, 2)])
+    cmd = [sys.executable, "yade_scripts/run_study.py", table]
+    plan = subprocess.run(cmd + ["plan=1", "hours=0"], cwd=ROOT, env=ENV, capture_output=True, text=True)
+    assert plan.returncode == 0 and plan.stdout.count("over the budget") == 2 and "2 jobs" in plan.stdout
+    out = subprocess.run(cmd + ["jobs=2", "hours=1"], cwd=ROOT, env=ENV, capture_output=True, text=True)
+    assert "2 jobs ran (0 failed)" in out.stdout, out.stdout + out.stderr
+    assert {e.status for e in entries([table], ROOT)} == {"complete"}      # both, sharing one start
+    bad = subprocess.run(cmd + ["order=newest"], cwd=ROOT, env=ENV, capture_output=True, text=True)
+    assert bad.returncode != 0 and "order = 'newest'" in bad.stderr

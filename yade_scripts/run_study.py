@@ -1,0 +1,105 @@
+"""Run what is left of a study, across its tables, a few jobs at a time, within a wall-clock budget.
+
+Usage: /usr/bin/python3 yade_scripts/run_study.py preset=paper [jobs=2] [hours=2.5] [order=cost] [plan=1]
+       /usr/bin/python3 yade_scripts/run_study.py configs/sweeps/paper_dry.table configs/sweeps/paper_tau0.table
+The jobs are the dead, failed and missing lines of the tables (catalog/study.py TODO), each run as
+yade-batch would run it (``YADE_BATCH=<table>:<line> yade -n -x yade_scripts/run.py``, one OpenMP thread,
+log in runs/logs/<table>.<line>.log), so a recorded or complete run is skipped and a dead one resumes.
+A job is started only if its worst case (no early stop: ``Entry.max_steps`` x catalog.study.STEP_MS) ends
+within ``hours`` of the start, so a session's runs finish inside it; two jobs that need the same start
+from rest that is not made yet never run at once (one would wait on the other's lock). ``order=cost``
+starts the cheapest first, ``order=table`` keeps the tables' order. ``plan=1`` prints the jobs and exits.
+Needs no YADE itself; collect the records afterwards (yade_scripts/collect_results.py).
+"""
+import os
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import ROOT, Option, driver_options, flag, preset  # noqa: E402
+from catalog.naming import run_path  # noqa: E402
+from catalog.study import STEP_MS, TODO, entries, tables_of  # noqa: E402
+from configs.starts import hold_params, state_dir  # noqa: E402
+
+
+def _order(text):
+    if text not in ("cost", "table"):
+        raise ValueError("expected cost or table")
+    return text
+
+
+OPTIONS = (Option("preset", preset, None, "every table of this preset's study (repeatable)", repeat=True),
+           Option("jobs", int, 2, "jobs at once (one core each)"),
+           Option("hours", float, 2.5, "wall-clock budget: a job starts only if its worst case ends within it"),
+           Option("order", _order, "cost", "cost: cheapest first; table: the tables' order"),
+           Option("plan", flag, False, "print the jobs that would run, and exit"))
+
+
+def jobs_left(tables):
+    """[(entry, worst-case hours, its start's state folder or None)] of the lines left to run."""
+    out, starts = [], set()
+    for e in entries(tables, ROOT):
+        if e.status in TODO:
+            hours = e.max_steps(starts) * STEP_MS.get(e.p.preset, 0.1) / 3.6e6
+            out.append((e, hours, state_dir(run_path(hold_params(e.p), ROOT)) if e.p.from_rest else None))
+    return out
+
+
+def _unmade(start):
+    return start is not None and not os.path.exists(start)
+
+
+def launch(e):
+    stem = os.path.splitext(os.path.basename(e.table))[0]
+    log = os.path.join(ROOT, "runs", "logs", "%s.%d.log" % (stem, e.line))
+    os.makedirs(os.path.dirname(log), exist_ok=True)
+    env = dict(os.environ, YADE_BATCH="%s:%d" % (e.table, e.line), OMP_NUM_THREADS="1", DISPLAY="")
+    with open(log, "w") as f:
+        return subprocess.Popen(["yade", "-n", "-x", os.path.join(ROOT, "yade_scripts", "run.py")], cwd=ROOT,
+                                env=env, stdout=f, stderr=subprocess.STDOUT)
+
+
+def main(argv):
+    o = driver_options(argv, OPTIONS, "run_study.py", tables=True)
+    tables = tables_of(o.tables, o.preset, ROOT)
+    if not tables:
+        sys.exit(__doc__)
+    todo = jobs_left(tables)
+    if o.order == "cost":
+        todo.sort(key=lambda j: j[1])
+    if o.plan:
+        for e, h, _ in todo:
+            print("%-28s %4d %-26s at most %5.2f h%s" % (os.path.basename(e.table), e.line, e.description, h,
+                                                          "" if h <= o.hours else "  (over the budget: not started)"))
+        print("%d jobs, at most %.1f CPU-h" % (len(todo), sum(h for _, h, _ in todo)))
+        return
+    t_end = time.time() + o.hours * 3600
+    running, done = {}, []
+    while todo or running:
+        for p in [p for p in running if p.poll() is not None]:
+            e, _ = running.pop(p)
+            done.append((e, p.returncode))
+            print("%s done: %s:%d (%s), exit %d" % (time.strftime("%H:%M"), os.path.basename(e.table), e.line,
+                                                    e.description, p.returncode), flush=True)
+        busy = {start for _, start in running.values() if _unmade(start)}   # a start being made
+        while len(running) < o.jobs:
+            left_h = (t_end - time.time()) / 3600
+            pick = next((j for j in todo if j[1] <= left_h and not (_unmade(j[2]) and j[2] in busy)), None)
+            if pick is None:
+                break
+            todo.remove(pick)
+            e, h, start = pick
+            running[launch(e)] = (e, start)
+            busy.add(start)
+            print("%s start: %s:%d (%s), at most %.2f h" % (time.strftime("%H:%M"), os.path.basename(e.table),
+                                                           e.line, e.description, h), flush=True)
+        if not running:
+            break
+        time.sleep(5)
+    print("%d jobs ran (%d failed); %d not started (over the budget): yade_scripts/sweep_status.py says what "
+          "is left" % (len(done), sum(rc != 0 for _, rc in done), len(todo)))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
