@@ -21,7 +21,7 @@ from configs.params import DEFAULT_PRESET, PRESETS
 
 ROOT = os.path.dirname(os.path.abspath(__file__))
 
-__all__ = ["ROOT", "Option", "OptionError", "parse_options", "driver_options", "usage", "preset", "integers", "flag",
+__all__ = ["ROOT", "Option", "OptionError", "parse_options", "driver_options", "preset", "integers", "flag",
            "slurm_time", "DEFAULT_PRESET", "PRESET"]
 
 
@@ -107,10 +107,3 @@ def driver_options(argv, options, script, **kw):
         return parse_options(argv, options, script, **kw)
     except OptionError as e:
         raise SystemExit(str(e)) from None
-
-
-def usage(script, doc, options):
-    """The driver's docstring and its options, for a bare or malformed command line."""
-    lines = [doc.strip(), "", "Options of %s:" % script]
-    lines += ["  %s=%s  %s" % (o.name, "" if o.default is None else o.default, o.help) for o in options]
-    return "\n".join(lines)
