@@ -29,8 +29,9 @@ def _stats(values):
 
 
 def matches(ref, other):
-    """(True/False, reasons) of group `other` against the smallest-dt group `ref` (lists of regime rows)."""
-    reasons = []
+    """(True/False, reasons) of group `other` against the smallest-dt group `ref` (lists of regime rows);
+    with one draw in each group only the modes are compared (reasons then says so, and True stays True)."""
+    reasons, compared = [], 0
     for mode in MODES:
         a = wilson(sum(r["mode"] == mode for r in ref), len(ref))
         b = wilson(sum(r["mode"] == mode for r in other), len(other))
@@ -43,10 +44,14 @@ def matches(ref, other):
         spread = [s for s in (sa, sb) if s == s]
         if not spread:
             continue
+        compared += 1
         se = math.sqrt(sum(s * s for s in spread) / len(spread)) * math.sqrt(1.0 / na + 1.0 / nb)
         if abs(ma - mb) > 2 * se:
             reasons.append("%s %.3g vs %.3g (2 s.e. %.2g)" % (label, mb, ma, 2 * se))
-    return not reasons, reasons
+    ok = not reasons
+    if not compared:
+        reasons.append("modes only: one draw each")
+    return ok, reasons
 
 
 def main(preset):
@@ -76,7 +81,8 @@ def main(preset):
             if ok and dt > verdict:
                 verdict = dt
             print("| %g | %d | %s | %s | %s |" % (dt, len(g), modes, " | ".join(cells),
-                                                 "reference" if dt == dts[0] else ("yes" if ok else "no: " + "; ".join(why))))
+                                                 "reference" if dt == dts[0] else
+                                                 ("yes" if ok else "no") + (": " + "; ".join(why) if why else "")))
         print("largest matching dt: %g t_crit" % verdict)
     if not found:
         print("no protocol and frequency of preset %s ran at more than one dt" % preset)
