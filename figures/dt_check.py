@@ -2,7 +2,7 @@
 
 Reads the study's cyclic runs (records or complete run files, every table of the preset: the study's
 0.15 t_crit rows, configs/sweeps/<preset>_dtcheck.table at 0.075 and 0.3, and the replicates) and, per
-protocol and frequency where more than one dt ran, prints per dt: the draws, their modes, and mean ±
+protocol, frequency and packing where more than one dt ran, prints per dt (the draws: replicates): the draws, their modes, and mean ±
 standard deviation of the onset [t0], the max windowed slip rate [V*] and phi_f. A dt *matches* the
 smallest one when every mode's Wilson 95 % interval overlaps the smallest dt's and the means of onset,
 max rate and phi_f lie within the smallest dt's mean ± 2 standard errors of the pair (at least one draw
@@ -58,14 +58,16 @@ def main(preset):
     groups = {}
     for r in rows(preset):
         if r["start"] == "rest" and r["loads"] == "sliding" and r["perturb"] != "cycle":
-            groups.setdefault((r["protocol"], r["pair"], r["tau0"], r["frequency"]), {}).setdefault(r["dt"], []).append(r)
+            key = (r["protocol"], r["pair"], r["tau0"], r["frequency"], r["packing"])    # draws of one packing
+            groups.setdefault(key, {}).setdefault(r["dt"], []).append(r)
     found = False
     for key in sorted(groups):
         by_dt = groups[key]
         if len(by_dt) < 2:
             continue
         found = True
-        print("\n%s%s, f = %g Hz%s" % (key[0], " (%s)" % key[1] if key[1] else "", key[3], ", tau = 0" if key[2] else ""))
+        print("\n%s%s, f = %g Hz%s, packing %d" % (key[0], " (%s)" % key[1] if key[1] else "", key[3],
+                                                 ", tau = 0" if key[2] else "", key[4]))
         print("| dt/t_crit | draws | modes | " + " | ".join(label for _, label in QUANTITIES) + " | matches the smallest |")
         print("|---|---|---|" + "---|" * len(QUANTITIES) + "---|")
         dts = sorted(by_dt)
