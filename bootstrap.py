@@ -5,7 +5,7 @@ importable under ``yade -x`` (which puts neither the script's folder nor the rep
 under ``/usr/bin/python3``, then takes its options from here::
 
     import os, sys; sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))
-    from bootstrap import ROOT, Option, parse_options   # noqa: E402
+    from bootstrap import ROOT, Option, driver_options   # noqa: E402
 
 Command lines are ``key=value`` words, like config keys: a driver declares its options (name, parser,
 default, help), and :func:`parse_options` validates them before anything runs, refusing an unknown or

@@ -21,12 +21,17 @@ from catalog import records
 from catalog.naming import run_name, run_path
 from catalog.status import run_status
 
-__all__ = ["Entry", "table_lines", "read_row", "entries", "TODO", "study_tables", "tables_of", "STEP_MS"]
+__all__ = ["Entry", "table_lines", "read_row", "entries", "TODO", "study_tables", "tables_of", "STEP_MS", "step_ms"]
 
 TODO = ("dead", "failed", "missing", "unreadable", "damaged record")   # what a sweep should (re)run
 # ms per DEM step of one job with another on the second core (docs/performance.md, "Measured on the study's
 # own runs": 1.5-2.3 ms at paper, ~0.1 at small); the status tools' cost estimates only
 STEP_MS = {"paper": 1.5, "small": 0.1, "tiny": 0.1}
+def step_ms(preset):
+    """ms per DEM step the status tools assume for a preset (STEP_MS; a preset not listed: small's)."""
+    return STEP_MS.get(preset, STEP_MS["small"])
+
+
 HOLD_T0 = 4000.0   # t0 a hold to rest takes after its ramp (measured 1834-4070 t0 at paper, docs/performance.md)
 
 
@@ -99,19 +104,28 @@ class Entry:
             return self.run_file
         return None
 
+    @property
+    def start_folder(self):
+        """The saved start-from-rest state this run loads (configs/starts.py), or None for other starts."""
+        if not self.p.from_rest:
+            return None
+        from configs.starts import hold_params, state_dir
+        return state_dir(run_path(hold_params(self.p), self.root))
+
     def max_steps(self, starts_made=None):
         """DEM steps of the run if it never stops early (a failing cyclic run stops sooner, docs/analysis.md),
-        plus its start from rest if that is not made yet nor in ``starts_made`` (names, updated here)."""
+        plus its start from rest if that is not made yet nor in ``starts_made`` (folders, updated here)."""
         p, starts_made = self.p, set() if starts_made is None else starts_made
         steps = (p.ramp_time + p.duration) / p.dt
-        if p.from_rest:
-            from configs.starts import hold_params, state_dir
-            hp = hold_params(p)
-            hold = run_name(hp)
-            if hold not in starts_made and not os.path.exists(state_dir(run_path(hp, self.root))):
-                steps += (p.forcing.ramp_t0 + HOLD_T0) * p.t0 / p.dt
-                starts_made.add(hold)
+        start = self.start_folder
+        if start is not None and start not in starts_made and not os.path.exists(start):
+            steps += (p.forcing.ramp_t0 + HOLD_T0) * p.t0 / p.dt
+            starts_made.add(start)
         return steps
+
+    def max_cpu_hours(self, starts_made=None):
+        """:meth:`max_steps` at this preset's STEP_MS [CPU-hours]: the worst case of running this job."""
+        return self.max_steps(starts_made) * step_ms(self.p.preset) / 3.6e6
 
 
 def entries(tables, root, results_dir=None):

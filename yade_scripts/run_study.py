@@ -5,7 +5,7 @@ Usage: /usr/bin/python3 yade_scripts/run_study.py preset=paper [jobs=2] [hours=2
 The jobs are the dead, failed and missing lines of the tables (catalog/study.py TODO), each run as
 yade-batch would run it (``YADE_BATCH=<table>:<line> yade -n -x yade_scripts/run.py``, one OpenMP thread,
 log in runs/logs/<table>.<line>.log), so a recorded or complete run is skipped and a dead one resumes.
-A job is started only if its worst case (no early stop: ``Entry.max_steps`` x catalog.study.STEP_MS) ends
+A job is started only if its worst case (no early stop: ``Entry.max_cpu_hours``: catalog/study.py) ends
 within ``hours`` of the start, so a session's runs finish inside it; two jobs that need the same start
 from rest that is not made yet never run at once (one would wait on the other's lock). ``order=cost``
 starts the cheapest first, ``order=table`` keeps the tables' order. ``plan=1`` prints the jobs and exits.
@@ -18,9 +18,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import ROOT, Option, driver_options, flag, preset  # noqa: E402
-from catalog.naming import run_path  # noqa: E402
-from catalog.study import STEP_MS, TODO, entries, tables_of  # noqa: E402
-from configs.starts import hold_params, state_dir  # noqa: E402
+from catalog.study import TODO, entries, tables_of  # noqa: E402
 
 
 def _order(text):
@@ -41,8 +39,7 @@ def jobs_left(tables):
     out, starts = [], set()
     for e in entries(tables, ROOT):
         if e.status in TODO:
-            hours = e.max_steps(starts) * STEP_MS.get(e.p.preset, 0.1) / 3.6e6
-            out.append((e, hours, state_dir(run_path(hold_params(e.p), ROOT)) if e.p.from_rest else None))
+            out.append((e, e.max_cpu_hours(starts), e.start_folder))
     return out
 
 

@@ -15,7 +15,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import ROOT, Option, driver_options, preset  # noqa: E402
 
-from catalog.study import STEP_MS, TODO, entries, tables_of  # noqa: E402
+from catalog.study import TODO, entries, step_ms, tables_of  # noqa: E402
 
 OPTIONS = (Option("preset", preset, None, "every table of this preset's study (repeatable)", repeat=True),)
 
@@ -39,11 +39,11 @@ def main(argv):
         print("%s: %d/%d recorded, %d complete to collect, %d running, %d to run"
               % (rel, done, len(rows), sum(e.status == "complete" for e in rows),
                  sum(e.status == "running" for e in rows), len(todo)))
-        cost = sum(e.max_steps(starts) * STEP_MS.get(e.p.preset, 0.1) / 3.6e6 for e in rows if e.status in TODO)
+        cost = sum(e.max_cpu_hours(starts) for e in rows if e.status in TODO)
         left_h += cost
         if todo:
             print("  at most %.1f CPU-h left (%g ms/step, no early stop; shared starts counted once)"
-                  % (cost, STEP_MS.get(rows[0].p.preset, 0.1)))
+                  % (cost, step_ms(rows[0].p.preset)))
             print("  run: yade-batch -j 2 --lines %s --log 'runs/logs/%s.%%.log' %s yade_scripts/run.py"
                   % (",".join(todo), os.path.splitext(os.path.basename(table))[0], rel))
         if any(e.status == "complete" for e in rows):
