@@ -1,6 +1,7 @@
 """Run what is left of a study, across its tables, a few jobs at a time, within a wall-clock budget.
 
-Usage: /usr/bin/python3 yade_scripts/run_study.py preset=paper [jobs=2] [hours=2.5] [order=cost] [plan=1]
+Usage: /usr/bin/python3 yade_scripts/run_study.py preset=paper [jobs=2] [hours=2.5] [order=cost] [only=<line>]
+           [plan=1]
        /usr/bin/python3 yade_scripts/run_study.py configs/sweeps/paper_dry.table configs/sweeps/paper_tau0.table
 The jobs are the dead, failed and missing lines of the tables (catalog/study.py TODO), each run as
 yade-batch would run it (``YADE_BATCH=<table>:<line> yade -n -x yade_scripts/run.py``, one OpenMP thread,
@@ -8,7 +9,9 @@ log in runs/logs/<table>.<line>.log), so a recorded or complete run is skipped a
 A job is started only if its worst case (no early stop: ``Entry.max_cpu_hours``: catalog/study.py) ends
 within ``hours`` of the start, so a session's runs finish inside it; two jobs that need the same start
 from rest that is not made yet never run at once (one would wait on the other's lock). ``order=cost``
-starts the cheapest first, ``order=table`` keeps the tables' order. ``plan=1`` prints the jobs and exits.
+starts the cheapest first, ``order=long`` the dearest first (fills a budget best: the short jobs fill the gaps
+the long ones leave), ``order=table`` keeps the tables' order. ``only=<description>`` (repeatable, the table's
+description column, e.g. ``only=wet_i_s1_r0_f1``) runs those lines only. ``plan=1`` prints the jobs and exits.
 Needs no YADE itself; collect the records afterwards (yade_scripts/collect_results.py).
 """
 import os
@@ -21,16 +24,20 @@ from bootstrap import ROOT, Option, driver_options, flag, preset  # noqa: E402
 from catalog.study import TODO, entries, tables_of  # noqa: E402
 
 
+ORDERS = ("cost", "long", "table")
+
+
 def _order(text):
-    if text not in ("cost", "table"):
-        raise ValueError("expected cost or table")
+    if text not in ORDERS:
+        raise ValueError("expected one of %s" % (ORDERS,))
     return text
 
 
 OPTIONS = (Option("preset", preset, None, "every table of this preset's study (repeatable)", repeat=True),
            Option("jobs", int, 2, "jobs at once (one core each)"),
            Option("hours", float, 2.5, "wall-clock budget: a job starts only if its worst case ends within it"),
-           Option("order", _order, "cost", "cost: cheapest first; table: the tables' order"),
+           Option("order", _order, "cost", "cost: cheapest first; long: dearest first; table: the tables' order"),
+           Option("only", str, None, "run only the line with this description (repeatable)", repeat=True),
            Option("plan", flag, False, "print the jobs that would run, and exit"))
 
 
@@ -63,8 +70,13 @@ def main(argv):
     if not tables:
         sys.exit(__doc__)
     todo = jobs_left(tables)
-    if o.order == "cost":
-        todo.sort(key=lambda j: j[1])
+    if o.only:
+        unknown = sorted(set(o.only) - {e.description for e, _, _ in todo})
+        if unknown:
+            sys.exit("run_study.py: only=%s: no line left to run has this description" % ",".join(unknown))
+        todo = [j for j in todo if j[0].description in o.only]
+    if o.order != "table":
+        todo.sort(key=lambda j: j[1], reverse=o.order == "long")
     if o.plan:
         for e, h, _ in todo:
             print("%-28s %4d %-26s at most %5.2f h%s" % (os.path.basename(e.table), e.line, e.description, h,
