@@ -5,11 +5,17 @@ hold_sigma / hold_pressure), no cycle keys, its run file under ``<packing_dir>/s
 perturbed before the hold (``start.perturb = "hold"``) has a hold of its own.
 """
 import os
+import tomllib
 
-from configs.params import Params
+from configs.params import BASE, Params
 from engines import forcing
 
 __all__ = ["hold_params", "state_dir"]
+
+with open(BASE, "rb") as _f:
+    # the cycle's stop rule does not act on the hold: pinned to its base value, so that runs that differ
+    # only in it (a row run through without the stop rule) share their start
+    _STOP_CYCLES = tomllib.load(_f)["failure"]["stop_cycles"]
 
 
 def state_dir(hold_run_file):
@@ -24,7 +30,8 @@ def hold_params(p):
         "forcing.kind": forcing.hold_kind(p.forcing.kind), "forcing.frequency": 1.0,
         "forcing.amplitude_over_sigma0": 0.0, "forcing.cycles": 1.0, "forcing.duration": 0.0,
         "forcing.failure_threshold_over_sigma0": 0.0, "forcing.rate_over_sigma0": 0.0,
-        "forcing.ramp_stop_over_sigma0": 0.0, "failure.stop_after_t0": 0.0, "output.name": "", "output.overwrite": False, "output.profile_every": 0,
+        "forcing.ramp_stop_over_sigma0": 0.0, "failure.stop_after_t0": 0.0,
+        "failure.stop_cycles": _STOP_CYCLES, "output.name": "", "output.overwrite": False, "output.profile_every": 0,
         "output.dir": os.path.join(p.output.packing_dir, "starts"),
     })
     if p.start.perturb != "hold":           # one start shared by every replicate

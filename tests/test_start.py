@@ -54,3 +54,16 @@ def test_a_failing_cyclic_run_stops_once_its_mode_is_decided(work_dir, tiny_pack
     cap = max(p.failure.stop_cycles * p.period, p.failure.sustain_t0 * p.t0)
     assert s["t"][-1] == pytest.approx(attrs["t_fail"] + cap, abs=2 * attrs["sample_dt"])
     assert s["t"][-1] < p.duration
+
+
+def test_cycle_keys_do_not_name_the_start():
+    """Frequency, duration and the cycle's stop rule do not act on the hold: runs differing only in them
+    share one start (a row run through without the stop rule loads the study's start)."""
+    from catalog.naming import run_path
+    from configs.starts import hold_params
+    base = tiny_params(["dry_cyclic.toml"], forcing__mean_over_sigma0=0.86)
+    other = tiny_params(["dry_cyclic.toml"], forcing__mean_over_sigma0=0.86, forcing__frequency=7.0,
+                        forcing__cycles=20.0, failure__stop_cycles=0.0)
+    moved = tiny_params(["dry_cyclic.toml"], forcing__mean_over_sigma0=0.87)
+    assert run_path(hold_params(base), ".") == run_path(hold_params(other), ".")
+    assert run_path(hold_params(base), ".") != run_path(hold_params(moved), ".")

@@ -39,6 +39,8 @@ TAU0_FREQS = (1, 10, 100, 1000, 10000)                                   # paper
 REPLICATE_FREQS = (1, 10, 100, 1000)                                     # issue: >= 5 draws each
 START_FREQS = (30, 100, 200)                                             # first-cycle creep, ramp vs rest
 START_MODE_FREQS = (1, 1000)                                             # modes of both starts over replicates
+SHAKEDOWN_FREQS = (100,)                 # Hz: the paper's non-failure window, where the first cycles slip
+SHAKEDOWN_CYCLES = 20.0                  # run through: GranFrix's layer shook down within 4-7 cycles (docs/results.md)
 DT_CHECK = (0.075, 0.15, 0.3)            # dt/t_crit of the time-step check (issue: 0.3, 0.15, 0.075 t_crit)
 DT_CHECK_DRAWS = {1000: 3, 10: 1}        # Hz: draws per step (replicates 0..n-1): a >= 500 Hz and a low-f failing case
 LOW_F_HZ, LOW_F_DT = 10, 0.3             # rows up to 10 Hz run at 0.3 t_crit (docs/choices.md, "time step")
@@ -187,6 +189,18 @@ def criterion_rows(preset, thr, seed, margin):
             rows_for(preset, thr, "wet_cyclic.toml", seed, fp, PAIRS["i"], (100, 1000), "firstslip_wet_i"))
 
 
+def shakedown_rows(preset, thr, packs, margin):
+    """Does a layer that slips in its first cycles go on failing, or shake down (docs/results.md, "shakedown")?
+    The replicates' rows at SHAKEDOWN_FREQS on every packing, run through SHAKEDOWN_CYCLES without the stop rule."""
+    amp, rows = PAIRS["i"], []
+    for seed in packs:
+        dry_mean, p0 = loads(thr[seed], margin, amp)
+        for proto, mean, tag in (("dry_cyclic.toml", dry_mean, "shakedown_dry"), ("wet_cyclic.toml", p0, "shakedown_wet_i")):
+            for r in rows_for(preset, thr, proto, seed, mean, amp, SHAKEDOWN_FREQS, tag, {"failure.stop_cycles": 0.0}):
+                rows.append(dict(r, **{"forcing.cycles": SHAKEDOWN_CYCLES}))
+    return rows
+
+
 def dt_rows(preset, thr, seed, margin):
     """The time-step check (docs/choices.md, "time step"): dry rows of the study at the DT_CHECK steps other
     than the study's own for that frequency (those are rows of the dry and replicates tables), with replicates."""
@@ -229,6 +243,9 @@ def main(argv):
     tables["loadcriterion"] = (criterion_rows(preset, thr, main_seed, margin),
                                "loads from the first slip (dry %.4f, wet %.4f) instead of continuous sliding, packing %d"
                                % (first["first_dry"], first["first_wet"], main_seed))
+    tables["shakedown"] = (shakedown_rows(preset, thr, packs, margin),
+                           "the %s Hz rows run through %g cycles without the stop rule, packings %s"
+                           % (SHAKEDOWN_FREQS, SHAKEDOWN_CYCLES, packs))
     tables["dtcheck"] = (dt_rows(preset, thr, main_seed, margin),
                          "the dry study rows at the dt/t_crit of %s they do not use, packing %d" % (DT_CHECK, main_seed))
     out = os.path.join(ROOT, "configs", "sweeps")
