@@ -26,7 +26,7 @@ import numpy as np
 
 from analysis.cycles import cycle_masks
 
-__all__ = ["windowed_slip_rate", "slip_onsets", "WindowRate", "OnsetTracker", "RestTest", "running_mean", "failure_onset", "cycle_extrema", "classify_mode", "max_velocity", "slip_lag", "wet_dry_delay", "MODES", "MODULATION",
+__all__ = ["windowed_slip_rate", "slip_onsets", "WindowRate", "OnsetTracker", "RestTest", "running_mean", "failure_onset", "cycle_extrema", "slip_history", "classify_mode", "max_velocity", "slip_lag", "wet_dry_delay", "MODES", "MODULATION",
            "ARREST_FRACTION"]
 
 MODES = ("non-failure", "I", "II", "III")
@@ -171,6 +171,17 @@ def cycle_extrema(t, v, vstar, period, t_start):
             mx.append(v[m].max())
             mn.append(v[m].min())
     return np.array(mx), np.array(mn)
+
+
+def slip_history(t, rate, vstar, v_th, period, t_start):
+    """Which complete forcing cycles from t_start slip: (cycles slipping, last slipping cycle (1-based, 0 for
+    none), quiet cycles at the end), with rate the windowed net slip rate [m/s] and a cycle slipping when its
+    max |rate|/V* exceeds v_th. A layer that slips in its first cycles and then no more has shaken down
+    (docs/analysis.md, "shakedown"); Mode I of the paper slips in every cycle."""
+    mx, _ = cycle_extrema(t, rate, vstar, period, t_start)
+    slips = np.nonzero(mx > v_th)[0]
+    last = int(slips[-1]) + 1 if slips.size else 0
+    return int(slips.size), last, int(mx.size - last)
 
 
 def classify_mode(t, v, vstar, v_th, period, t_ramp=0.0, window=0.0):

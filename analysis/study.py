@@ -7,7 +7,8 @@ summarize(attrs, series, profiles) -> one dict of numbers per run:
   drift per cycle (pre-failure), peak Delta h/h0, the first cycle's max net slip rate / V*
   (``first_cycle_vmax``: max net slip rate over the windows that end within one window of the first
   cycle's end -- the start's imprint; ``first_cycle_vmax_inst``: max |V| in the first cycle), the hold before the cycles
-  (``hold_t0``), time-averaged momentum-balance magnitudes (pre-failure, Eq. 18);
+  (``hold_t0``), which cycles slip (``slip_cycles``, ``last_slip_cycle``, ``quiet_cycles``:
+  analysis.failure.slip_history), time-averaged momentum-balance magnitudes (pre-failure, Eq. 18);
 - ramps: the thresholds by both criteria (analysis.thresholds.ramp_thresholds).
 """
 import numpy as np
@@ -55,6 +56,9 @@ def summarize(attrs, s, prof):
         mode, t_fail = "none", None
     end = t_fail if t_fail is not None else s["t"][-1]
     after = s["t"] >= ramp
+    if cyclic:
+        out.update(zip(("slip_cycles", "last_slip_cycle", "quiet_cycles"),
+                       failure.slip_history(s["t"], rate, vstar, v_th, period, ramp)))
     # the first cycle's slip, seen by the windowed rate up to one window after the cycle's end
     w = min(c.get("failure.window_t0", 1000.0) * t0, period) if cyclic else 0.0
     first = after & (s["t"] <= ramp + period + w) if cyclic else after

@@ -19,7 +19,8 @@ from bootstrap import Option  # noqa: E402 (common put the repository on sys.pat
 MODES = ("non-failure", "I", "II", "III")
 FIELDS = ("protocol", "pair", "loads", "mean", "frequency", "dt", "packing", "replicate", "perturb", "start", "tau0",
           "mode", "onset_t0",
-          "onset_cycles", "vmax", "vmax_rate", "first_cycle_vmax", "phi0", "phi_f", "cycles", "record")
+          "onset_cycles", "vmax", "vmax_rate", "first_cycle_vmax", "slip_cycles", "last_slip_cycle", "quiet_cycles", "phi0", "phi_f", "cycles",
+          "record")
 THRESHOLD_FACTORS = (0.5, 1.0, 2.0, 5.0)   # failure.velocity_over_vstar x these: does a mode hinge on it?
 
 
@@ -51,6 +52,8 @@ def rows(preset):
                         tau0=c["load.tau_over_sigma0"] == 0, mode=m["mode"], onset_t0=m.get("t_fail_t0"),
                         onset_cycles=m.get("t_fail_cycles"), vmax=m["vmax"], vmax_rate=m.get("vmax_rate", float("nan")),
                         v_th=c["failure.velocity_over_vstar"], first_cycle_vmax=m.get("first_cycle_vmax"),
+                        slip_cycles=m.get("slip_cycles"), last_slip_cycle=m.get("last_slip_cycle"),
+                        quiet_cycles=m.get("quiet_cycles"), stop_rule=c.get("failure.stop_cycles", 2.0) > 0,
                         phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"),
                         record=os.path.relpath(path, ROOT), seconds=m.get("seconds"),
                         start_state=a.get("start_state", ""), hold_seconds=a.get("hold_seconds", float("nan"))))
@@ -89,7 +92,7 @@ def main(preset, out=None):
     print("cost: %.2f CPU-hours in %d cyclic runs (their own wall time) + %.2f in %d shared starts (%d starts without a "
           "recorded cost)\n" % (runs_s / 3600, len(rs), holds_s / 3600, len(holds), sum(v != v for v in holds.values())))
     groups = {}
-    for r in rs:
+    for r in (r for r in rs if r["stop_rule"]):       # a row run through repeats a stopped row's draw
         draw = "cycle" if r["perturb"] == "cycle" else "hold"     # "cycle" replicates barely decorrelate
         groups.setdefault((r["protocol"], r["pair"], r["tau0"], r["start"], r["frequency"], r["loads"], r["dt"], draw),
                           []).append(r["mode"])
@@ -107,6 +110,7 @@ def main(preset, out=None):
         start = key[3] + (" (replicates on the shared start)" if key[7] == "cycle" else "")
         print("| %s | %s | %s | %s | %g | %s | %g | %d | %s |" % (key[0], key[1] or "-", "yes" if key[2] else "no", start,
                                                                 key[4], key[5], key[6], n, " | ".join(cells)))
+    return rs
 
 
 def threshold_sensitivity(rs):
@@ -114,7 +118,7 @@ def threshold_sensitivity(rs):
     threshold times each THRESHOLD_FACTORS (failure = the windowed net slip rate above it, docs/analysis.md)."""
     groups = {}
     for r in rs:
-        if r["start"] == "rest" and r["perturb"] != "cycle" and r["loads"] == "sliding":
+        if r["start"] == "rest" and r["perturb"] != "cycle" and r["loads"] == "sliding" and r["stop_rule"]:
             groups.setdefault((r["protocol"], r["pair"], r["tau0"], r["frequency"], r["dt"]), []).append(r)
     print("\nfailure against the velocity threshold, start from rest, loads from continuous sliding (draws failing;"
           " range of the max windowed net slip rate / V*):\n")
@@ -129,7 +133,23 @@ def threshold_sensitivity(rs):
               key[3], key[4], len(g), " | ".join(cells), min(rates), max(rates)))
 
 
+def shakedown(rs):
+    """The runs made without the stop rule (configs/sweeps/<preset>_shakedown.table): which cycles slip."""
+    through = [r for r in rs if not r["stop_rule"]]
+    if not through:
+        return
+    print("\nrun through without the stop rule: cycles whose max windowed net slip rate exceeds the threshold\n")
+    print("| protocol | pair | f [Hz] | packing | cycles run | mode (classifier) | cycles slipping | last slipping cycle "
+          "| quiet cycles at the end | max rate / V* |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for r in through:
+        print("| %s | %s | %g | %d | %.1f | %s | %s | %s | %s | %.2e |" % (
+            r["protocol"], r["pair"] or "-", r["frequency"], r["packing"], r["cycles"], r["mode"], r["slip_cycles"],
+            r["last_slip_cycle"], r["quiet_cycles"], r["vmax_rate"]))
+
+
 if __name__ == "__main__":
     o = figure_options(sys.argv[1:], "regimes.py", [Option("out", str, None, "CSV path (default results/<preset>/regimes.csv)")])
-    main(o.preset, o.out)
-    threshold_sensitivity(rows(o.preset))
+    rs = main(o.preset, o.out)
+    threshold_sensitivity(rs)
+    shakedown(rs)

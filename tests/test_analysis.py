@@ -109,3 +109,11 @@ def test_elastic_oscillation_is_not_failure_but_slip_is():
     mode, t_fail = failure.classify_mode(t, slip, VSTAR, TH, T, t_ramp=T, window=T)
     assert mode == "III" and 10 < t_fail < 11
     assert np.allclose(failure.running_mean(t, np.full_like(t, 2.0), 1.0), 2.0)
+
+
+def test_slip_history_tells_recurring_slip_from_shakedown():
+    t, v = series("I", n_cycles=10)          # slips in every cycle from the third on; 9 complete cycles
+    assert failure.slip_history(t, v, VSTAR, TH, T, 0.0) == (7, 9, 0)
+    shaken = np.where(t < 5, v, 1e-5 * (1 + np.sin(2 * np.pi * t / T)))   # slips in cycles 3-5, then creeps
+    assert failure.slip_history(t, shaken, VSTAR, TH, T, 0.0) == (3, 5, 4)
+    assert failure.slip_history(*series("creep"), VSTAR, TH, T, 0.0) == (0, 0, 5)
