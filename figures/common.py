@@ -113,8 +113,11 @@ def load(path):
 
 
 def summarize(attrs, s, prof):
-    """The run's summary: the one stored in its record (made on the full-resolution run), else computed."""
-    return attrs["summary"] if "summary" in attrs else _summarize(attrs, s, prof)
+    """The run's summary: the one stored in its record (made on the full-resolution run), else computed;
+    keys added to the summary after a record was made are computed from the record's series."""
+    if "summary" not in attrs:
+        return _summarize(attrs, s, prof)
+    return dict(_summarize(attrs, s, prof), **attrs["summary"])
 
 
 def require(found):
