@@ -87,8 +87,26 @@ def test_run_study_runs_what_is_left_within_its_budget(work_dir, tiny_packing):
     cmd = [sys.executable, "yade_scripts/run_study.py", table]
     plan = subprocess.run(cmd + ["plan=1", "hours=0"], cwd=ROOT, env=ENV, capture_output=True, text=True)
     assert plan.returncode == 0 and plan.stdout.count("over the budget") == 2 and "2 jobs" in plan.stdout
-    out = subprocess.run(cmd + ["jobs=2", "hours=1"], cwd=ROOT, env=ENV, capture_output=True, text=True)
+    out = subprocess.run(cmd + ["jobs=2", "hours=1", "poll=1"], cwd=ROOT, env=ENV, capture_output=True, text=True)
     assert "2 jobs ran (0 failed)" in out.stdout, out.stdout + out.stderr
     assert {e.status for e in entries([table], ROOT)} == {"complete"}      # both, sharing one start
     bad = subprocess.run(cmd + ["order=newest"], cwd=ROOT, env=ENV, capture_output=True, text=True)
     assert bad.returncode != 0 and "order = 'newest'" in bad.stderr
+
+
+def test_run_study_counts_runs_already_running_elsewhere(work_dir, tiny_packing):
+    """jobs=1 with one of the table's runs held by another process: the next job waits for it to end."""
+    from catalog.status import RunLock, run_status
+    table = _table(work_dir, "busy", [("a", 0.25, 1), ("b", 0.25, 2)])
+    a, b = (e.run_file for e in entries([table], ROOT))
+    lock = RunLock(a).acquire()                                   # "a" runs elsewhere
+    cmd = [sys.executable, "yade_scripts/run_study.py", table, "jobs=1", "hours=1", "poll=0.5"]
+    proc = subprocess.Popen(cmd, cwd=ROOT, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        time.sleep(5)
+        assert proc.poll() is None and run_status(b) == "missing"  # waiting: the one core is taken
+    finally:
+        lock.release()
+    out, _ = proc.communicate(timeout=600)
+    assert "1 jobs ran (0 failed)" in out, out
+    assert {e.description: e.status for e in entries([table], ROOT)} == {"a": "missing", "b": "complete"}

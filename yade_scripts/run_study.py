@@ -12,7 +12,9 @@ from rest that is not made yet never run at once (one would wait on the other's 
 starts the cheapest first, ``order=long`` the dearest first (fills a budget best: the short jobs fill the gaps
 the long ones leave), ``order=table`` keeps the tables' order. ``only=<description>`` (repeatable, the table's
 description column, e.g. ``only=wet_i_s1_r0_f1``) runs those lines only. ``plan=1`` prints the jobs and exits.
-Needs no YADE itself; collect the records afterwards (yade_scripts/collect_results.py).
+``jobs`` counts the runs of the tables already running elsewhere (another run_study, yade-batch, a killed
+run_study's orphans), so a second run_study never oversubscribes the cores. Needs no YADE itself;
+collect the records afterwards (yade_scripts/collect_results.py).
 """
 import os
 import subprocess
@@ -34,10 +36,11 @@ def _order(text):
 
 
 OPTIONS = (Option("preset", preset, None, "every table of this preset's study (repeatable)", repeat=True),
-           Option("jobs", int, 2, "jobs at once (one core each)"),
+           Option("jobs", int, 2, "jobs at once (one core each), counting the tables' runs already running"),
            Option("hours", float, 2.5, "wall-clock budget: a job starts only if its worst case ends within it"),
            Option("order", _order, "cost", "cost: cheapest first; long: dearest first; table: the tables' order"),
            Option("only", str, None, "run only the line with this description (repeatable)", repeat=True),
+           Option("poll", float, 30.0, "seconds between looks at the jobs (reading every run's status takes ~1 s)"),
            Option("plan", flag, False, "print the jobs that would run, and exit"))
 
 
@@ -48,6 +51,11 @@ def jobs_left(tables):
         if e.status in TODO:
             out.append((e, e.max_cpu_hours(starts), e.start_folder))
     return out
+
+
+def running_elsewhere(tables, mine):
+    """Run files of the tables' lines that a live process other than this one is running (their lock held)."""
+    return [e.run_file for e in entries(tables, ROOT) if e.status == "running" and e.run_file not in mine]
 
 
 def _unmade(start):
@@ -92,7 +100,9 @@ def main(argv):
             print("%s done: %s:%d (%s), exit %d" % (time.strftime("%H:%M"), os.path.basename(e.table), e.line,
                                                     e.description, p.returncode), flush=True)
         busy = {start for _, start in running.values() if _unmade(start)}   # a start being made
-        while len(running) < o.jobs:
+        others = len(running_elsewhere(tables, {e.run_file for e, _ in running.values()})) if \
+            len(running) < o.jobs and todo else 0
+        while len(running) + others < o.jobs:
             left_h = (t_end - time.time()) / 3600
             pick = next((j for j in todo if j[1] <= left_h and not (_unmade(j[2]) and j[2] in busy)), None)
             if pick is None:
@@ -103,9 +113,9 @@ def main(argv):
             busy.add(start)
             print("%s start: %s:%d (%s), at most %.2f h" % (time.strftime("%H:%M"), os.path.basename(e.table),
                                                            e.line, e.description, h), flush=True)
-        if not running:
+        if not running and not others:
             break
-        time.sleep(5)
+        time.sleep(o.poll)
     print("%d jobs ran (%d failed); %d not started (over the budget): yade_scripts/sweep_status.py says what "
           "is left" % (len(done), sum(rc != 0 for _, rc in done), len(todo)))
 
