@@ -110,3 +110,19 @@ def test_run_study_counts_runs_already_running_elsewhere(work_dir, tiny_packing)
     out, _ = proc.communicate(timeout=600)
     assert "1 jobs ran (0 failed)" in out, out
     assert {e.description: e.status for e in entries([table], ROOT)} == {"a": "missing", "b": "complete"}
+
+
+def test_run_study_finds_a_row_that_a_rewritten_table_moved(work_dir):
+    """make_sweeps may rewrite a table while run_study works through it: a job runs the row it listed."""
+    import importlib
+    table = _table(work_dir, "moved", [("a", 0.25, 1), ("b", 0.25, 2)])
+    e = {x.description: x for x in entries([table], ROOT)}
+    head, ra, rb = open(table).read().splitlines()
+    with open(table, "w") as f:
+        f.write("\n".join([head, rb, ra]) + "\n")
+    sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
+    run_study = importlib.import_module("run_study")
+    assert run_study.current_line(e["a"]) == 3 and run_study.current_line(e["b"]) == 2
+    with open(table, "w") as f:
+        f.write("\n".join([head, rb]) + "\n")
+    assert run_study.current_line(e["a"]) is None

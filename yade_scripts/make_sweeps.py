@@ -39,7 +39,7 @@ TAU0_FREQS = (1, 10, 100, 1000, 10000)                                   # paper
 REPLICATE_FREQS = (1, 10, 100, 1000)                                     # issue: >= 5 draws each
 START_FREQS = (30, 100, 200)                                             # first-cycle creep, ramp vs rest
 START_MODE_FREQS = (1, 1000)                                             # modes of both starts over replicates
-SHAKEDOWN_FREQS = (100,)                 # Hz: the paper's non-failure window, where the first cycles slip
+SHAKEDOWN_FREQS = (100, 200)            # Hz: in the paper's non-failure window, where the first cycles slip
 SHAKEDOWN_CYCLES = 20.0                  # run through: GranFrix's layer shook down within 4-7 cycles (docs/results.md)
 DT_CHECK = (0.075, 0.15, 0.3)            # dt/t_crit of the time-step check (issue: 0.3, 0.15, 0.075 t_crit)
 DT_CHECK_DRAWS = {1000: 3, 10: 1}        # Hz: draws per step (replicates 0..n-1): a >= 500 Hz and a low-f failing case

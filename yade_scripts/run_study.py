@@ -23,7 +23,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import ROOT, Option, driver_options, flag, preset  # noqa: E402
-from catalog.study import TODO, entries, tables_of  # noqa: E402
+from catalog.study import TODO, entries, table_lines, tables_of  # noqa: E402
 
 
 ORDERS = ("cost", "long", "table")
@@ -62,11 +62,17 @@ def _unmade(start):
     return start is not None and not os.path.exists(start)
 
 
-def launch(e):
+def current_line(e):
+    """The line of e's table that holds e's row now (a table rewritten since the jobs were listed moves its
+    rows: make_sweeps), or None if the row is gone."""
+    return next((i for i, row in table_lines(e.table) if row == e.row), None)
+
+
+def launch(e, line):
     stem = os.path.splitext(os.path.basename(e.table))[0]
-    log = os.path.join(ROOT, "runs", "logs", "%s.%d.log" % (stem, e.line))
+    log = os.path.join(ROOT, "runs", "logs", "%s.%d.log" % (stem, line))
     os.makedirs(os.path.dirname(log), exist_ok=True)
-    env = dict(os.environ, YADE_BATCH="%s:%d" % (e.table, e.line), OMP_NUM_THREADS="1", DISPLAY="")
+    env = dict(os.environ, YADE_BATCH="%s:%d" % (e.table, line), OMP_NUM_THREADS="1", DISPLAY="")
     with open(log, "w") as f:
         return subprocess.Popen(["yade", "-n", "-x", os.path.join(ROOT, "yade_scripts", "run.py")], cwd=ROOT,
                                 env=env, stdout=f, stderr=subprocess.STDOUT)
@@ -109,10 +115,15 @@ def main(argv):
                 break
             todo.remove(pick)
             e, h, start = pick
-            running[launch(e)] = (e, start)
+            line = current_line(e)
+            if line is None:
+                print("%s skip: %s:%d (%s): the table no longer has this row" % (
+                    time.strftime("%H:%M"), os.path.basename(e.table), e.line, e.description), flush=True)
+                continue
+            running[launch(e, line)] = (e, start)
             busy.add(start)
             print("%s start: %s:%d (%s), at most %.2f h" % (time.strftime("%H:%M"), os.path.basename(e.table),
-                                                           e.line, e.description, h), flush=True)
+                                                           line, e.description, h), flush=True)
         if not running and not others:
             break
         time.sleep(o.poll)
