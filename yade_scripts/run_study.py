@@ -74,8 +74,10 @@ def launch(e, line):
     os.makedirs(os.path.dirname(log), exist_ok=True)
     env = dict(os.environ, YADE_BATCH="%s:%d" % (e.table, line), OMP_NUM_THREADS="1", DISPLAY="")
     with open(log, "w") as f:
+        # a session of its own: Linux's autogroup scheduler shares the CPU between sessions, so jobs of one
+        # session would split one share against another session's job (docs/performance.md)
         return subprocess.Popen(["yade", "-n", "-x", os.path.join(ROOT, "yade_scripts", "run.py")], cwd=ROOT,
-                                env=env, stdout=f, stderr=subprocess.STDOUT)
+                                env=env, stdout=f, stderr=subprocess.STDOUT, start_new_session=True)
 
 
 def main(argv):
