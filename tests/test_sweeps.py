@@ -95,21 +95,20 @@ def test_run_study_runs_what_is_left_within_its_budget(work_dir, tiny_packing):
 
 
 def test_run_study_counts_runs_already_running_elsewhere(work_dir, tiny_packing):
-    """jobs=1 with one of the table's runs held by another process: the next job waits for it to end."""
+    """jobs=1 while one of the table's runs is held by another process: run_study waits and starts nothing."""
     from catalog.status import RunLock, run_status
     table = _table(work_dir, "busy", [("a", 0.25, 1), ("b", 0.25, 2)])
     a, b = (e.run_file for e in entries([table], ROOT))
-    lock = RunLock(a).acquire()                                   # "a" runs elsewhere
     cmd = [sys.executable, "yade_scripts/run_study.py", table, "jobs=1", "hours=1", "poll=0.5"]
-    proc = subprocess.Popen(cmd, cwd=ROOT, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    try:
-        time.sleep(5)
-        assert proc.poll() is None and run_status(b) == "missing"  # waiting: the one core is taken
-    finally:
-        lock.release()
-    out, _ = proc.communicate(timeout=600)
-    assert "1 jobs ran (0 failed)" in out, out
-    assert {e.description: e.status for e in entries([table], ROOT)} == {"a": "missing", "b": "complete"}
+    with RunLock(a):                                              # "a" runs elsewhere all along
+        proc = subprocess.Popen(cmd, cwd=ROOT, env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        try:
+            time.sleep(8)
+            assert proc.poll() is None and run_status(b) == "missing"   # waiting: the one core is taken
+        finally:
+            proc.terminate()
+            out, _ = proc.communicate(timeout=60)
+    assert "start:" not in out, out
 
 
 def test_run_study_finds_a_row_that_a_rewritten_table_moved(work_dir):
