@@ -63,9 +63,12 @@ def rows(preset):
 
 def _loads(c):
     """Which threshold set the run's loads: "first slip" when only the load-criterion table names it
-    (where a packing's two thresholds coincide, the study's row and that table's are one run)."""
+    (where a packing's two thresholds coincide, the study's row and that table's are one run), "paper"
+    for the paper's literal loads (the literal table), else "sliding"."""
     named = c.get("study_tables", [])
-    return "first slip" if named and all("_loadcriterion" in t for t in named) else "sliding"
+    if named and all("_loadcriterion" in t for t in named):
+        return "first slip"
+    return "paper" if named and all("_literal" in t for t in named) else "sliding"
 
 
 def _perturbed_at(c):

@@ -41,6 +41,7 @@ START_FREQS = (30, 100, 200)                                             # first
 START_MODE_FREQS = (1, 1000)                                             # modes of both starts over replicates
 SHAKEDOWN_FREQS = (100, 200)            # Hz: in the paper's non-failure window, where the first cycles slip
 SHAKEDOWN_CYCLES = 20.0                  # run through: GranFrix's layer shook down within 4-7 cycles (docs/results.md)
+LITERAL_FREQS = (1, 10, 100, 1000)      # Hz: one of each of the paper's four regimes (its Fig. 3)
 DT_CHECK = (0.075, 0.15, 0.3)            # dt/t_crit of the time-step check (issue: 0.3, 0.15, 0.075 t_crit)
 DT_CHECK_DRAWS = {1000: 3, 10: 1}        # Hz: draws per step (replicates 0..n-1): a >= 500 Hz and a low-f failing case
 LOW_F_HZ, LOW_F_DT = 10, 0.3             # rows up to 10 Hz run at 0.3 t_crit (docs/choices.md, "time step")
@@ -201,6 +202,20 @@ def shakedown_rows(preset, thr, packs, margin):
     return rows
 
 
+def literal_rows(preset, seed):
+    """The paper's literal loads (configs/dry_cyclic.toml, wet_cyclic.toml: dry 0.75 +- 0.07, wet P0 0.25 +-
+    0.07 sigma0), not placed against the packing's threshold: GranFrix at these loads gives the paper's
+    1 Hz Mode I (docs/results.md, "shakedown"). forcing.failure_threshold_over_sigma0 = 0: the trough may
+    lie below the packing's measured threshold, which is what is tested."""
+    thr0 = {seed: {"dry": 0.0, "wet": 0.0}}
+    rows = []
+    for proto, tag in (("dry_cyclic.toml", "literal_dry"), ("wet_cyclic.toml", "literal_wet_i")):
+        p = load_params([os.path.join(ROOT, "configs", proto)])
+        rows += rows_for(preset, thr0, proto, seed, p.forcing.mean_over_sigma0, p.forcing.amplitude_over_sigma0,
+                         LITERAL_FREQS, tag)
+    return rows
+
+
 def dt_rows(preset, thr, seed, margin):
     """The time-step check (docs/choices.md, "time step"): dry rows of the study at the DT_CHECK steps other
     than the study's own for that frequency (those are rows of the dry and replicates tables), with replicates."""
@@ -246,6 +261,8 @@ def main(argv):
     tables["shakedown"] = (shakedown_rows(preset, thr, packs, margin),
                            "the %s Hz rows run through %g cycles without the stop rule, packings %s"
                            % (SHAKEDOWN_FREQS, SHAKEDOWN_CYCLES, packs))
+    tables["literal"] = (literal_rows(preset, main_seed),
+                         "the paper's literal loads (dry 0.75, wet P0 0.25, +-0.07 sigma0), packing %d" % main_seed)
     tables["dtcheck"] = (dt_rows(preset, thr, main_seed, margin),
                          "the dry study rows at the dt/t_crit of %s they do not use, packing %d" % (DT_CHECK, main_seed))
     out = os.path.join(ROOT, "configs", "sweeps")
