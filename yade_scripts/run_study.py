@@ -1,6 +1,6 @@
 """Run what is left of a study, across its tables, a few jobs at a time, within a wall-clock budget.
 
-Usage: /usr/bin/python3 yade_scripts/run_study.py preset=paper [jobs=2] [hours=2.5] [order=cost] [only=<line>]
+Usage: /usr/bin/python3 yade_scripts/run_study.py preset=paper [jobs=2] [hours=2.5] [order=cost] [only=<description>]
            [plan=1]
        /usr/bin/python3 yade_scripts/run_study.py configs/sweeps/paper_dry.table configs/sweeps/paper_tau0.table
 The jobs are the dead, failed and missing lines of the tables (catalog/study.py TODO), each run as
