@@ -507,6 +507,11 @@ def _validate_physics(p):
             check(p)
 
 
+def base_value(key):
+    """A key's value in configs/base.toml (before presets, protocol files and overrides)."""
+    return _read_toml(BASE)[key]
+
+
 def load_params(files=(), overrides=None, preset=None):
     """Merge base < preset < files < overrides, validate, return ``Params``.
 

@@ -5,17 +5,15 @@ hold_sigma / hold_pressure), no cycle keys, its run file under ``<packing_dir>/s
 perturbed before the hold (``start.perturb = "hold"``) has a hold of its own.
 """
 import os
-import tomllib
 
-from configs.params import BASE, Params
+from configs.params import Params, base_value
 from engines import forcing
 
 __all__ = ["hold_params", "state_dir"]
 
-with open(BASE, "rb") as _f:
-    # the cycle's stop rule does not act on the hold: pinned to its base value, so that runs that differ
-    # only in it (a row run through without the stop rule) share their start
-    _STOP_CYCLES = tomllib.load(_f)["failure"]["stop_cycles"]
+# the cycle's stop rule does not act on the hold: pinned to its base value, so that runs that differ only in
+# it (a row run through without the stop rule) share their start
+_STOP_CYCLES = base_value("failure.stop_cycles")
 
 
 def state_dir(hold_run_file):

@@ -19,8 +19,8 @@ from bootstrap import Option  # noqa: E402 (common put the repository on sys.pat
 MODES = ("non-failure", "I", "II", "III")
 FIELDS = ("protocol", "pair", "loads", "mean", "frequency", "dt", "packing", "replicate", "perturb", "start", "tau0",
           "mode", "onset_t0",
-          "onset_cycles", "vmax", "vmax_rate", "first_cycle_vmax", "slip_cycles", "last_slip_cycle", "quiet_cycles", "phi0", "phi_f", "cycles",
-          "record")
+          "onset_cycles", "vmax", "vmax_rate", "first_cycle_vmax", "slip_cycles", "last_slip_cycle", "quiet_cycles",
+          "phi0", "phi_f", "cycles", "record")
 THRESHOLD_FACTORS = (0.5, 1.0, 2.0, 5.0)   # failure.velocity_over_vstar x these: does a mode hinge on it?
 
 
@@ -53,7 +53,7 @@ def rows(preset):
                         onset_cycles=m.get("t_fail_cycles"), vmax=m["vmax"], vmax_rate=m.get("vmax_rate", float("nan")),
                         v_th=c["failure.velocity_over_vstar"], first_cycle_vmax=m.get("first_cycle_vmax"),
                         slip_cycles=m.get("slip_cycles"), last_slip_cycle=m.get("last_slip_cycle"),
-                        quiet_cycles=m.get("quiet_cycles"), stop_rule=c.get("failure.stop_cycles", 2.0) > 0,
+                        quiet_cycles=m.get("quiet_cycles"), stop_rule=c["failure.stop_cycles"] > 0,
                         phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"),
                         record=os.path.relpath(path, ROOT), seconds=m.get("seconds"),
                         start_state=a.get("start_state", ""), hold_seconds=a.get("hold_seconds", float("nan"))))
