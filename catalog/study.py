@@ -21,15 +21,25 @@ from catalog import records
 from catalog.naming import run_name, run_path
 from catalog.status import run_status
 
-__all__ = ["Entry", "table_lines", "read_row", "entries", "TODO", "study_tables", "tables_of", "STEP_MS", "step_ms"]
+__all__ = ["Entry", "table_lines", "read_row", "entries", "TODO", "study_tables", "tables_of", "STEP_MS", "step_ms", "PROFILE_MS", "profile_ms"]
 
 TODO = ("dead", "failed", "missing", "unreadable", "damaged record")   # what a sweep should (re)run
 # ms per DEM step of one job with another on the second core (docs/performance.md, "Measured on the study's
 # own runs": 1.5-2.3 ms at paper, ~0.1 at small); the status tools' cost estimates only
 STEP_MS = {"paper": 1.5, "small": 0.1, "tiny": 0.1}
+# ms per y-profile with its stress profile (docs/performance.md, "Profiles": 12 at paper with two jobs
+# on the 2 cores, 2 at small): ~10 % of a 1 kHz run, ~40 % at 5-10 kHz where a profile comes every 8-13 steps
+PROFILE_MS = {"paper": 12.0, "small": 2.0, "tiny": 2.0}
+
+
 def step_ms(preset):
     """ms per DEM step the status tools assume for a preset (STEP_MS; a preset not listed: small's)."""
     return STEP_MS.get(preset, STEP_MS["small"])
+
+
+def profile_ms(preset):
+    """ms per y-profile the status tools assume for a preset (PROFILE_MS; not listed: small's)."""
+    return PROFILE_MS.get(preset, PROFILE_MS["small"])
 
 
 HOLD_T0 = 4000.0   # t0 a hold to rest takes after its ramp (measured 1834-4070 t0 at paper, docs/performance.md)
@@ -123,9 +133,18 @@ class Entry:
             starts_made.add(start)
         return steps
 
+    def max_profiles(self):
+        """y-profiles the run records if it never stops early (none in its start from rest)."""
+        p = self.p
+        if not p.profile_samples:
+            return 0.0
+        return (p.ramp_time + p.duration) / (p.sample_steps * p.dt * p.profile_samples)
+
     def max_cpu_hours(self, starts_made=None):
-        """:meth:`max_steps` at this preset's STEP_MS [CPU-hours]: the worst case of running this job."""
-        return self.max_steps(starts_made) * step_ms(self.p.preset) / 3.6e6
+        """:meth:`max_steps` at this preset's STEP_MS and :meth:`max_profiles` at its PROFILE_MS
+        [CPU-hours]: the worst case of running this job."""
+        ms = self.max_steps(starts_made) * step_ms(self.p.preset) + self.max_profiles() * profile_ms(self.p.preset)
+        return ms / 3.6e6
 
 
 def entries(tables, root, results_dir=None):

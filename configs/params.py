@@ -147,6 +147,7 @@ RANGES = {
     "output.min_sample_t0": positive(),
     "output.max_samples": positive(),
     "output.profile_every": nonneg("(0 = no profiles)"),
+    "output.profiles_per_period": nonneg("(0 = output.profile_every alone)"),
     "output.profile_bins_over_d": positive(),
     "output.progress_s": positive(),
     "output.checkpoint_s": nonneg(),
@@ -405,7 +406,24 @@ class Params:
         dt = o.min_sample_t0 * self.t0            # ramps: as often as allowed, within max_samples
         if self.periodic:
             dt = max(self.period / o.samples_per_period, dt)
+            if o.profile_every and o.profiles_per_period:     # dense enough for the profiles (Figs. 7-8)
+                dt = min(dt, self.period / o.profiles_per_period)
         return max(dt, (self.ramp_time + self.duration) / o.max_samples)
+
+    @property
+    def profile_samples(self):
+        """Time-series samples between two y-profiles (0 = no profiles): output.profile_every, and in a
+        cyclic run at most as many as leave output.profiles_per_period profiles a period."""
+        o = self.output
+        if not o.profile_every or not self.periodic or not o.profiles_per_period:
+            return o.profile_every
+        per_period = self.period / (self.sample_steps * self.dt)
+        return max(1, min(o.profile_every, int(per_period / o.profiles_per_period + 1e-9)))
+
+    @property
+    def sample_steps(self):
+        """DEM steps between two samples: sample_dt rounded down (never sparser than asked)."""
+        return max(int(self.sample_dt / self.dt * (1.0 + 1e-9)), 1)
 
 
 def _validate(flat):

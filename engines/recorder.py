@@ -1,6 +1,6 @@
 """Sampling of a running scene into its run file, progress lines, and the run's stop condition.
 
-Called from a PyRunner every ``round(p.sample_dt / p.dt)`` steps. Series (SI units, one row per sample):
+Called from a PyRunner every ``p.sample_steps`` steps. Series (SI units, one row per sample):
 
   t [s] run time since the packing was loaded      t_forcing [s] time since the end of the ramp
   x_top, y_top [m], vx_top, vy_top [m/s]            top-wall clump position and velocity
@@ -12,7 +12,7 @@ Called from a PyRunner every ``round(p.sample_dt / p.dt)`` steps. Series (SI uni
   n_contacts [-] real contacts, e_kin [J] kinetic energy of all bodies
   + what the pore-fluid engine adds (engines.pore_fluid.PoreFluid.series_row)
 
-Profiles every ``output.profile_every`` samples over a fixed number of slabs between the walls (about
+Profiles every ``Params.profile_samples`` samples (output.profile_every, output.profiles_per_period) over a fixed number of slabs between the walls (about
 ``output.profile_bins_over_d`` d thick at the start, stretching with the layer): y_centre [m], solid_fraction [-] (exact disk areas, wall grains' inner halves included),
 vx, vy [m/s] (sphere-mass-weighted means over the slab: momentum / mass, Eq. 18), density [kg/m3].
 """
@@ -26,20 +26,30 @@ from engines import forcing, geometry
 from engines.observables import layer_state, top_reaction
 from engines.yade_env import O, utils
 
-__all__ = ["Recorder", "grain_arrays"]
+__all__ = ["Recorder", "Grains"]
 
 
-def grain_arrays(layer, walls=False):
-    """(x, y, vx, vy, r) arrays of the gouge grains, and of the wall grains after them if walls (x wrapped)."""
-    members = list(layer.gouge) + (list(layer.bottom_members) + list(layer.top_members) if walls else [])
-    out = np.empty((5, len(members)))
-    bodies = O.bodies
-    for k, i in enumerate(members):
-        b = bodies[i]
-        pos, vel = b.state.pos, b.state.vel
-        out[0, k], out[1, k], out[2, k], out[3, k], out[4, k] = pos[0], pos[1], vel[0], vel[1], b.shape.radius
-    out[0] %= layer.length
-    return out
+class Grains:
+    """The layer's grains, gouge then wall members (the column order of every array here), with their
+    YADE bodies looked up once: a profile reads ~2300 states, and O.bodies[i] costs as much as the read."""
+
+    def __init__(self, layer):
+        self.ids = list(layer.gouge) + list(layer.bottom_members) + list(layer.top_members)
+        self.bodies = [O.bodies[i] for i in self.ids]
+        self.r = np.array([b.shape.radius for b in self.bodies])
+        self.length = layer.length
+        self.column = np.full(max(self.ids) + 1, -1, dtype=np.int64)     # body id -> column
+        self.column[self.ids] = np.arange(len(self.ids))
+
+    def arrays(self):
+        """(x [m] wrapped into the cell, y [m], vx, vy [m/s]) of every grain."""
+        out = np.empty((4, len(self.bodies)))
+        for k, b in enumerate(self.bodies):
+            s = b.state
+            pos, vel = s.pos, s.vel
+            out[0, k], out[1, k], out[2, k], out[3, k] = pos[0], pos[1], vel[0], vel[1]
+        out[0] %= self.length
+        return out
 
 
 class Recorder:
@@ -66,6 +76,8 @@ class Recorder:
         self.hold = forcing.is_hold(p.forcing.kind)      # a start from rest: stop once at rest
         self.rest = RestTest(p.start.rest_rate_over_vstar * p.vstar, p.start.window_t0 * p.t0, p.ramp_time)
         self.rho_s = p.grains.rho_s
+        self.profile_samples = p.profile_samples
+        self._grains = None                   # Grains, looked up at the first profile
         self.shear = eng.get("shear_load")
 
     def sample(self):
@@ -95,7 +107,7 @@ class Recorder:
         if self.fluid is not None:
             row.update(self.fluid.series_row())
         self.rf.append("series", row)
-        if p.output.profile_every and self.n % p.output.profile_every == 0:
+        if self.profile_samples and self.n % self.profile_samples == 0:
             self.rf.append("profiles", self.profile(h))
         self.n += 1
         self._check_failure(t, top.pos[0])
@@ -126,7 +138,10 @@ class Recorder:
 
     def profile(self, h):
         p, layer = self.p, self.layer
-        x, y, vx, vy, r = grain_arrays(layer, walls=True)     # wall halves count in the end slabs
+        if self._grains is None:
+            self._grains = Grains(layer)
+        x, y, vx, vy = self._grains.arrays()                 # wall halves count in the end slabs
+        r = self._grains.r
         edges = layer.y_bottom + np.linspace(0.0, h, self.n_slabs + 1)
         w = np.diff(geometry.disk_area_below(y[None, :], r[None, :], edges[:, None]), axis=0)  # (slab, grain)
         area = w.sum(axis=1)
@@ -138,30 +153,33 @@ class Recorder:
         row = dict(y_centre=0.5 * (edges[1:] + edges[:-1]), solid_fraction=area / (layer.length * np.diff(edges)),
                    density=mass / volume, vx=mvx, vy=mvy, t=O.time - self.t_start)
         if p.output.stress_profiles:
-            row["sigma_yy"] = self.stress_profile(edges, volume)
+            row["sigma_yy"] = self.stress_profile(edges, volume, y)
         if self.fluid is not None:
             row.update(self.fluid.profile_row())
         return row
 
-    def stress_profile(self, edges, volume):
+    def stress_profile(self, edges, volume, y):
         """Effective stress sigma'_yy [Pa] (compression > 0) per slab, Irving-Kirkwood/Love: each contact's
         f_y l_y spread along its branch vector l (from the centre of body 1 to that of body 2) in proportion
         to the branch length inside each slab. Unlike binning by contact point this is the method of planes
-        averaged over the slab, so a static layer gives a flat profile and Eq. 18 balances."""
-        y1, ly, fl = [], [], []
-        for i in O.interactions:
-            if not i.isReal:
-                continue
-            g, ph = i.geom, i.phys
-            f = ph.normalForce + ph.shearForce            # force on body 2
-            l = g.normal * (g.refR1 + g.refR2 - g.penetrationDepth)
-            y1.append(g.contactPoint[1] - g.normal[1] * (g.refR1 - 0.5 * g.penetrationDepth))
-            ly.append(l[1])
-            fl.append(f[1] * l[1])
-        if not fl:
+        averaged over the slab, so a static layer gives a flat profile and Eq. 18 balances. ``y``: the
+        grains' centres [m] in Grains column order (l_y = y2 - y1: the layer does not cross the cell in y;
+        from the centres now rather than the contact geometry of the last force evaluation, which differ by
+        the step's motion, ~1e-5 of the stress)."""
+        c = []
+        for i in O.interactions:                      # the one Python loop: ids and f_y on body 2 only
+            if i.isReal:
+                ph = i.phys
+                c.append((i.id1, i.id2, ph.normalForce[1] + ph.shearForce[1]))
+        if not c:
             return np.zeros(edges.size - 1)
-        y1, ly, fl = np.array(y1), np.array(ly), np.array(fl)
-        lo, hi = np.minimum(y1, y1 + ly), np.maximum(y1, y1 + ly)
+        c = np.array(c)
+        k1, k2 = self._grains.column[c[:, 0].astype(np.int64)], self._grains.column[c[:, 1].astype(np.int64)]
+        if min(k1.min(), k2.min()) < 0:
+            raise RuntimeError("stress_profile: a contact of a body that is not a grain of the layer")
+        y1, y2 = y[k1], y[k2]
+        fl = c[:, 2] * (y2 - y1)
+        lo, hi = np.minimum(y1, y2), np.maximum(y1, y2)
         span = np.maximum(hi - lo, 1e-12 * np.abs(edges[-1] - edges[0]))
         inside = np.clip(np.minimum(hi[None, :], edges[1:, None]) - np.maximum(lo[None, :], edges[:-1, None]), 0, None)
         frac = np.where(hi - lo > 0, inside / span, 0.0)

@@ -136,7 +136,7 @@ def _build(p, root, log, path, lock):
     builtins._gouge = session
     # 3. the engines: pore fluid (wet), recorder's sampling, checkpoints, wall loads
     extra = [_pore_fluid(session, folder, state, start_meta, start_fluid)] if p.wet else []
-    n_sample = max(int(round(p.sample_dt / p.dt)), 1)
+    n_sample = p.sample_steps
     extra.append(w.PyRunner(command="_gouge.recorder.sample()", iterPeriod=n_sample, label="recorder"))
     ckpt = checkpoint.Checkpointer(path, p.output.checkpoint_every, p.output.checkpoint_s,
                                    k=state["k"] if state else 0)

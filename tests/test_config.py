@@ -24,6 +24,21 @@ def test_small_preset_scales_frequency_by_h_squared():
     assert p.f_sim == pytest.approx(10.0 * (48 / 16) ** 2)
 
 
+@pytest.mark.parametrize("preset", ["small", "paper"])
+def test_every_study_frequency_records_enough_profiles_a_period(preset):
+    """Figs. 7-8 want >= output.profiles_per_period profiles a period (issue 10), also where the period is
+    only ~27 t0 (10 kHz at paper scale) and min_sample_t0 alone would give 2.7."""
+    from physics.paper import FREQUENCIES
+    for f in FREQUENCIES:
+        p = load_params([ROOT + "/configs/dry_cyclic.toml"], {"preset": preset, "forcing.frequency": f,
+                                                              "forcing.cycles": 2,
+                                                              "numerics.dt_over_tcrit": 0.05 if f > 1000 else 0.15})
+        per_period = p.period / (p.sample_steps * p.dt * p.profile_samples)
+        assert per_period >= p.output.profiles_per_period == 20, f
+        # and no denser than that: within one DEM step of the sparser of the two rules
+        assert p.sample_steps * p.dt > min(p.output.min_sample_t0 * p.t0, p.period / 20) - p.dt
+
+
 @pytest.mark.parametrize("key,value,words", [
     ("grains.nonsense", 1.0, "unknown key 'grains.nonsense'"),
     ("grains.E", -1.0, "grains.E"),

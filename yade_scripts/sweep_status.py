@@ -15,7 +15,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import ROOT, Option, driver_options, preset  # noqa: E402
 
-from catalog.study import TODO, entries, step_ms, tables_of  # noqa: E402
+from catalog.study import TODO, entries, profile_ms, step_ms, tables_of  # noqa: E402
 
 OPTIONS = (Option("preset", preset, None, "every table of this preset's study (repeatable)", repeat=True),)
 
@@ -42,14 +42,14 @@ def main(argv):
         cost = sum(e.max_cpu_hours(starts) for e in rows if e.status in TODO)
         left_h += cost
         if todo:
-            print("  at most %.1f CPU-h left (%g ms/step, no early stop; shared starts counted once)"
-                  % (cost, step_ms(rows[0].p.preset)))
+            print("  at most %.1f CPU-h left (%g ms/step, %g ms/profile, no early stop; shared starts counted once)"
+                  % (cost, step_ms(rows[0].p.preset), profile_ms(rows[0].p.preset)))
             print("  run: yade-batch -j 2 --lines %s --log 'runs/logs/%s.%%.log' %s yade_scripts/run.py"
                   % (",".join(todo), os.path.splitext(os.path.basename(table))[0], rel))
         if any(e.status == "complete" for e in rows):
             print("  collect: /usr/bin/python3 yade_scripts/collect_results.py %s" % rel)
     print("all: " + ", ".join("%s %d" % kv for kv in sorted(total.items())))
-    print("at most %.1f CPU-h left (catalog/study.py STEP_MS; a failing cyclic run stops earlier)" % left_h)
+    print("at most %.1f CPU-h left (catalog/study.py STEP_MS, PROFILE_MS; a failing cyclic run stops earlier)" % left_h)
 
 
 if __name__ == "__main__":
