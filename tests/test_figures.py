@@ -84,3 +84,20 @@ def test_dt_check_matches_equal_statistics_and_refuses_a_shifted_onset(monkeypat
     assert not ok and "onset" in why[0]
     ok, why = dt_check.matches(ref + ref, group([355.0, 365.0, 360.0, 362.0], mode="non-failure") * 2)
     assert not ok and any("P(I)" in w for w in why)
+
+
+def test_results_doc_tables_are_replaced_and_a_missing_one_named(monkeypatch):
+    """figures/update_results_doc.py swaps the cost line and each table by its header, prose untouched."""
+    monkeypatch.syspath_prepend(FIG_DIR)
+    from update_results_doc import HEADERS, DocError, replace_tables
+    doc = ["# Results", "cost: of another study", "cost: old", "prose before"]
+    out = ["wrote x", "cost: 9 CPU-hours"]
+    for k, head in enumerate(HEADERS):
+        doc += [head + " old |", "|---|", "| old row |", "", "prose %d" % k]
+        out += ["", head + " new |", "|---|", "| new row %d |" % k, "| another |"]
+    new = replace_tables(doc, out)
+    assert new[1:3] == ["cost: of another study", "cost: 9 CPU-hours"] and "prose before" in new and "prose 2" in new
+    assert sum(line.startswith("| old") for line in new) == 0 and "| new row 1 |" in new
+    assert new.count("| another |") == len(HEADERS)
+    with pytest.raises(DocError, match="regimes.py output"):
+        replace_tables(doc, out[:2])
