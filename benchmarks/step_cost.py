@@ -1,5 +1,6 @@
 """Cost per DEM step on one saved packing: (a) bare YADE loop, (b) our dry scene, (c) our wet scene at the
-default coupling interval, (d) the fluid helper alone per coupling and its numpy reference.
+default coupling interval, (d) the fluid helper alone per coupling and its numpy reference, (e) one
+y-profile of the recorder (wet scene: with the stress and pore-pressure rows).
 
 Usage: /usr/bin/python3 benchmarks/step_cost.py [preset=small] [steps=20000] [numerics.threads=1] [key=value ...]
 Prints a table and writes benchmarks/out/step_cost_<preset>.json. Measurements, not tests.
@@ -20,6 +21,7 @@ from configs import ConfigError, load_params, parse_overrides  # noqa: E402
 OPTIONS = (Option("steps", int, 20000, "DEM steps timed per scene"),
            Option("tag", str, None, "suffix of the JSON file in benchmarks/out"))
 from engines import packing, pore_fluid_ref, runner, scene  # noqa: E402
+from engines.observables import layer_state  # noqa: E402
 from engines.yade_env import O, wrapper as w  # noqa: E402
 
 
@@ -78,6 +80,12 @@ def main(argv):
         pore_fluid_ref.theta_step(fl.P, phi, k, np.zeros_like(phi), 0, 0, p.fluid.beta, p.fluid.eta,
                                   p.dt * p.fluid.coupling_interval, 1.0, dx, dy)
     res["reference_per_coupling_s"] = (time.time() - t) / 20
+    h, _ = layer_state(sess.layer)
+    t = time.time()
+    for _ in range(50):
+        sess.recorder.profile(h)                  # one y-profile with its stress profile (Figs. 7-8)
+    res["profile_s"] = (time.time() - t) / 50
+    res["profile_over_step"] = res["profile_s"] / res["wet_s"]
     res["b_over_a"] = res["dry_s"] / res["bare_s"]
     res["c_over_b"] = res["wet_s"] / res["dry_s"]
     steps_per_t0 = p.t0 / p.dt
