@@ -32,6 +32,7 @@ from analysis.thresholds import thresholds_of  # noqa: E402
 from catalog import records  # noqa: E402
 from catalog.study import entries  # noqa: E402
 from configs import ConfigError, load_params  # noqa: E402
+from configs.params import base_value  # noqa: E402
 from catalog.runfile import read_run  # noqa: E402
 
 from physics.paper import FREQUENCIES as FREQS, PAIRS  # noqa: E402 (Hz; Delta P / sigma0 of pairs i, ii)
@@ -41,6 +42,8 @@ START_FREQS = (30, 100, 200)                                             # first
 START_MODE_FREQS = (1, 1000)                                             # modes of both starts over replicates
 SHAKEDOWN_FREQS = (100, 200)            # Hz: in the paper's non-failure window, where the first cycles slip
 SHAKEDOWN_CYCLES = 20.0                  # run through: GranFrix's layer shook down within 4-7 cycles (docs/results.md)
+SHAKEDOWN_HIGH_FREQS = (10000,)          # Hz: the study's duration (HIGH_F_T0) without the stop rule, main packing:
+                                         # does a slip that arrests turn into the paper's late Mode III (Fig. 3D)?
 LITERAL_FREQS = (1, 10, 100, 1000)      # Hz: one of each of the paper's four regimes (its Fig. 3)
 DT_CHECK = (0.075, 0.15, 0.3)            # dt/t_crit of the time-step check (issue: 0.3, 0.15, 0.075 t_crit)
 DT_CHECK_DRAWS = {1000: 3, 10: 1}        # Hz: draws per step (replicates 0..n-1): a >= 500 Hz and a low-f failing case
@@ -192,13 +195,19 @@ def criterion_rows(preset, thr, seed, margin):
 
 def shakedown_rows(preset, thr, packs, margin):
     """Does a layer that slips in its first cycles go on failing, or shake down (docs/results.md, "shakedown")?
-    The replicates' rows at SHAKEDOWN_FREQS on every packing, run through SHAKEDOWN_CYCLES without the stop rule."""
+    The replicates' rows at SHAKEDOWN_FREQS on every packing, run through SHAKEDOWN_CYCLES without the stop rule,
+    and the main packing's SHAKEDOWN_HIGH_FREQS rows through their whole duration."""
     amp, rows = PAIRS["i"], []
     for seed in packs:
         dry_mean, p0 = loads(thr[seed], margin, amp)
         for proto, mean, tag in (("dry_cyclic.toml", dry_mean, "shakedown_dry"), ("wet_cyclic.toml", p0, "shakedown_wet_i")):
             for r in rows_for(preset, thr, proto, seed, mean, amp, SHAKEDOWN_FREQS, tag, {"failure.stop_cycles": 0.0}):
-                rows.append(dict(r, **{"forcing.cycles": SHAKEDOWN_CYCLES}))
+                rows.append(dict(r, **{"forcing.cycles": SHAKEDOWN_CYCLES,
+                                       "output.profiles_per_period": base_value("output.profiles_per_period")}))
+    dry_mean, p0 = loads(thr[packs[0]], margin, amp)
+    for proto, mean, tag in (("dry_cyclic.toml", dry_mean, "shakedown_dry"), ("wet_cyclic.toml", p0, "shakedown_wet_i")):
+        rows += rows_for(preset, thr, proto, packs[0], mean, amp, SHAKEDOWN_HIGH_FREQS, tag,
+                         {"failure.stop_cycles": 0.0, "output.profiles_per_period": 0})   # not drawn in Figs. 7-8
     return rows
 
 
@@ -259,8 +268,9 @@ def main(argv):
                                "loads from the first slip (dry %.4f, wet %.4f) instead of continuous sliding, packing %d"
                                % (first["first_dry"], first["first_wet"], main_seed))
     tables["shakedown"] = (shakedown_rows(preset, thr, packs, margin),
-                           "the %s Hz rows run through %g cycles without the stop rule, packings %s"
-                           % (SHAKEDOWN_FREQS, SHAKEDOWN_CYCLES, packs))
+                           "the %s Hz rows run through %g cycles without the stop rule, packings %s; %s Hz "
+                           "through the whole duration, packing %d"
+                           % (SHAKEDOWN_FREQS, SHAKEDOWN_CYCLES, packs, SHAKEDOWN_HIGH_FREQS, main_seed))
     tables["literal"] = (literal_rows(preset, main_seed),
                          "the paper's literal loads (dry 0.75, wet P0 0.25, +-0.07 sigma0), packing %d" % main_seed)
     tables["dtcheck"] = (dt_rows(preset, thr, main_seed, margin),
