@@ -2,38 +2,89 @@
 dry (top) and wet pair (i) (bottom) at 1, 100, 10^4 Hz. Green stress gradient, red kinetic-energy gradient,
 black inertia, blue seepage (wet).
 
+Window: the catalog.records.PRE_FAILURE_CYCLES periods before the first slip (from the end of the ramp if
+it fails sooner), or before the end of a run that does not fail: the rows a record keeps at full profile
+density. Run: the study's row of the main packing, or its run-through twin of the shakedown table when
+that is the same trajectory (same hold, onset and first-cycle rate: the stop rule acts only after the
+onset) and has more profiles in the window (the study's 100 Hz rows were recorded at 10 profiles a
+period, the twins at 20).
+
 Usage: /usr/bin/python3 figures/fig7_momentum_time.py [preset=small]
 """
 
-from common import dry_wet, load, Missing, plt, save, script
+from common import USED, dry_wet, index, load, Missing, plt, save, script
 from analysis.momentum import momentum_terms
+from catalog.records import PRE_FAILURE_CYCLES
 from common import summarize
 
 FREQS = (1.0, 100.0, 10000.0)
 COLOURS = dict(stress="g", kinetic="r", inertia="k", seepage="b")
+TWIN_KEYS = ("forcing.kind", "forcing.frequency", "forcing.mean_over_sigma0", "forcing.amplitude_over_sigma0",
+             "layer.seed", "start.replicate", "load.tau_over_sigma0", "numerics.dt_over_tcrit")
+
+
+def window(a, m, prof):
+    """Boolean mask of the profiles in the figure's window (module docstring), and its label."""
+    t = prof["t"]
+    failed = m["t_fail"] is not None
+    end = m["t_fail"] if failed else t[-1]
+    on = (t > max(a["ramp_time"], end - PRE_FAILURE_CYCLES * a["period"])) & (t <= end)
+    return on, ("pre-failure" if failed else "last %d periods, no failure" % PRE_FAILURE_CYCLES)
+
+
+def twins(path, runs):
+    """The study's run at ``path`` and the shakedown table's runs with the same physics up to the stop rule."""
+    c = dict(runs)[path]
+    return [path] + [q for q, d in runs if q != path and any(t.endswith("_shakedown.table") for t in d["study_tables"])
+                     and all(d.get(k) == c.get(k) for k in TWIN_KEYS)]
+
+
+def same_trajectory(m1, m2):
+    """Two runs' summaries show the same trajectory up to the onset: the same hold to rest, onset and
+    first-cycle max rate (a start re-made by other code is another draw: docs/results.md, session 5)."""
+    def same(x, y):
+        return (x is None and y is None) or (x is not None and y is not None and abs(x - y) <= 1e-9 * max(abs(x), abs(y), 1e-300))
+    return all(same(m1.get(k), m2.get(k)) for k in ("hold_t0", "t_fail", "first_cycle_vmax"))
+
+
+def best_run(path, runs):
+    """(attrs, series, profiles, summary, mask, label, path) of the study's run or of a twin on the same
+    trajectory, whichever has the most profiles in its window."""
+    best = None
+    for q in twins(path, runs):
+        a, s, prof = load(q)
+        if "sigma_yy" not in prof:
+            raise Missing("run %s has no stress profiles (output.stress_profiles)" % q)
+        m = summarize(a, s, prof)
+        on, label = window(a, m, prof)
+        if best is not None and not same_trajectory(best[3], m):
+            continue
+        if best is None or on.sum() > best[4].sum():
+            best = (a, s, prof, m, on, label, q)
+    for q in twins(path, runs):                 # the figure's run list names the drawn twin only
+        if q != best[6]:
+            USED.remove(q)
+    return best
 
 
 def main(preset):
     found = dry_wet(preset, FREQS)
+    runs = index(preset, replicates=True)
     fig, axes = plt.subplots(2, 3, figsize=(13, 6.5))
     for row, kind in enumerate(("dry", "wet")):
         for col, f in enumerate(FREQS):
             ax = axes[row, col]
-            a, s, prof = load(found["%s %g Hz" % (kind, f)])
-            if "sigma_yy" not in prof:
-                raise Missing("run %s has no stress profiles (output.stress_profiles)" % found["%s %g Hz" % (kind, f)])
-            m = summarize(a, s, prof)
+            a, s, prof, m, on, note, used = best_run(found["%s %g Hz" % (kind, f)], runs)
             terms = momentum_terms(prof, a["config"]["grains.E"], a["config"]["grains.d"], a["y_bottom"])
-            end = m["t_fail"] if m["t_fail"] is not None else prof["t"][-1]
-            on = (prof["t"] > a["ramp_time"]) & (prof["t"] <= end)
-            note = "pre-failure"
             if on.sum() < 3:                    # failed too early to show: the whole forcing phase instead
                 on, note = prof["t"] > a["ramp_time"], "whole run (fails early)"
             for name, c in COLOURS.items():
                 if kind == "dry" and name == "seepage":
                     continue
                 ax.plot(prof["t"][on] / a["t0"], terms[name][on].mean(axis=1), c, lw=0.8, label=name)
-            ax.set(title="(%s) %s %g Hz, %s" % ("ABCDEF"[3 * row + col], kind, f, note), xlabel=r"$t/t_0$")
+            ax.set_title("(%s) %s %g Hz, %s (%d profiles)" % ("ABCDEF"[3 * row + col], kind, f, note, on.sum()),
+                         fontsize=9)
+            ax.set_xlabel(r"$t/t_0$")
             if col == 0:
                 ax.set_ylabel("term / (E/d)")
     axes[1, 0].legend(fontsize=8)

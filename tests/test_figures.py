@@ -101,3 +101,14 @@ def test_results_doc_tables_are_replaced_and_a_missing_one_named(monkeypatch):
     assert new.count("| another |") == len(HEADERS)
     with pytest.raises(DocError, match="regimes.py output"):
         replace_tables(doc, out[:2])
+
+
+def test_fig7_takes_a_twin_only_on_the_same_trajectory(monkeypatch):
+    """A run-through twin stands in for a study row only with the same hold, onset and first-cycle rate."""
+    monkeypatch.syspath_prepend(FIG_DIR)
+    from fig7_momentum_time import same_trajectory
+    m = dict(hold_t0=1833.6477761560513, t_fail=0.0123, first_cycle_vmax=1.736e-4)
+    assert same_trajectory(m, dict(m))
+    assert same_trajectory(dict(m, t_fail=None), dict(m, t_fail=None))
+    assert not same_trajectory(m, dict(m, hold_t0=2993.9))          # the wet start re-made: another draw
+    assert not same_trajectory(m, dict(m, t_fail=None))
