@@ -111,6 +111,39 @@ def test_run_study_counts_runs_already_running_elsewhere(work_dir, tiny_packing)
     assert "start:" not in out, out
 
 
+def test_two_schedulers_filling_at_once_start_one_job(work_dir, monkeypatch):
+    """jobs=1 in two run_study schedulers filling in the same instant, each job slow to take its run lock
+    (YADE's start-up): exactly one job starts (the scheduling lock, then the wait for the job's lock)."""
+    import importlib
+    import threading
+    import types
+    sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
+    run_study = importlib.import_module("run_study")
+    table = _table(work_dir, "race", [("a", 0.25, 1), ("b", 0.25, 2)])
+    es = entries([table], ROOT)
+    job = ("import os, sys, time; sys.path.insert(0, %r); from catalog.status import RunLock; time.sleep(1.0); "
+           "os.makedirs(os.path.dirname(sys.argv[1]), exist_ok=True); lock = RunLock(sys.argv[1]).acquire(); "
+           "time.sleep(3.0)" % ROOT)
+    started = []
+    monkeypatch.setattr(run_study, "launch", lambda e, line: started.append(e.description) or
+                        subprocess.Popen([sys.executable, "-c", job, e.run_file]))
+    o = types.SimpleNamespace(jobs=1)
+    go = threading.Barrier(2)
+
+    def scheduler(e):
+        running = {}
+        go.wait()
+        run_study.fill(o, [table], [(e, 0.0, None)], running, time.time() + 3600)
+        for p in running:
+            p.wait()
+    threads = [threading.Thread(target=scheduler, args=(e,)) for e in es]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(timeout=60)
+    assert len(started) == 1, started
+
+
 def test_run_study_finds_a_row_that_a_rewritten_table_moved(work_dir):
     """make_sweeps may rewrite a table while run_study works through it: a job runs the row it listed."""
     import importlib

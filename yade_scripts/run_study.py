@@ -13,9 +13,12 @@ starts the cheapest first, ``order=long`` the dearest first (fills a budget best
 the long ones leave), ``order=table`` keeps the tables' order. ``only=<description>`` (repeatable, the table's
 description column, e.g. ``only=wet_i_s1_r0_f1``) runs those lines only. ``plan=1`` prints the jobs and exits.
 ``jobs`` counts the runs of the tables already running elsewhere (another run_study, yade-batch, a killed
-run_study's orphans), so a second run_study never oversubscribes the cores. Needs no YADE itself;
+run_study's orphans), so a second run_study never oversubscribes the cores: counting and launching hold
+runs/.run_study.lock, and a launched job is waited for until it holds its run lock. Needs no YADE itself;
 collect the records afterwards (yade_scripts/collect_results.py).
 """
+import contextlib
+import fcntl
 import os
 import subprocess
 import sys
@@ -23,10 +26,12 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import ROOT, Option, driver_options, flag, preset  # noqa: E402
+from catalog.status import lock_holder  # noqa: E402
 from catalog.study import TODO, entries, table_lines, tables_of  # noqa: E402
 
 
 ORDERS = ("cost", "long", "table")
+LAUNCH_WAIT_S = 120.0   # s a launched job may take to hold its run lock (YADE's start-up: ~5 s here)
 
 
 def _order(text):
@@ -58,6 +63,27 @@ def running_elsewhere(tables, mine):
     return [e.run_file for e in entries(tables, ROOT) if e.status == "running" and e.run_file not in mine]
 
 
+@contextlib.contextmanager
+def scheduling():
+    """One run_study at a time counts the running jobs and launches (runs/.run_study.lock, fcntl): two that
+    polled in the same second would each see a free core and both start a job."""
+    path = os.path.join(ROOT, "runs", ".run_study.lock")
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "a") as fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(fh, fcntl.LOCK_UN)
+
+
+def until_locked(proc, e, timeout=LAUNCH_WAIT_S):
+    """Wait until the launched job holds its run lock (so other schedulers count it) or has ended."""
+    t = time.time()
+    while proc.poll() is None and lock_holder(e.run_file) is None and time.time() - t < timeout:
+        time.sleep(0.2)
+
+
 def _unmade(start):
     return start is not None and not os.path.exists(start)
 
@@ -78,6 +104,37 @@ def launch(e, line):
         # session would split one share against another session's job (docs/performance.md)
         return subprocess.Popen(["yade", "-n", "-x", os.path.join(ROOT, "yade_scripts", "run.py")], cwd=ROOT,
                                 env=env, stdout=f, stderr=subprocess.STDOUT, start_new_session=True)
+
+
+def fill(o, tables, todo, running, t_end):
+    """Start jobs from ``todo`` while fewer than o.jobs run here and elsewhere (under the scheduling lock);
+    returns the number running elsewhere."""
+    with scheduling():
+        return _fill(o, tables, todo, running, t_end)
+
+
+def _fill(o, tables, todo, running, t_end):
+    busy = {start for _, start in running.values() if _unmade(start)}   # a start being made
+    others = len(running_elsewhere(tables, {e.run_file for e, _ in running.values()}))
+    while len(running) + others < o.jobs:
+        left_h = (t_end - time.time()) / 3600
+        pick = next((j for j in todo if j[1] <= left_h and not (_unmade(j[2]) and j[2] in busy)), None)
+        if pick is None:
+            break
+        todo.remove(pick)
+        e, h, start = pick
+        line = current_line(e)
+        if line is None:
+            print("%s skip: %s:%d (%s): the table no longer has this row" % (
+                time.strftime("%H:%M"), os.path.basename(e.table), e.line, e.description), flush=True)
+            continue
+        proc = launch(e, line)
+        running[proc] = (e, start)
+        busy.add(start)
+        print("%s start: %s:%d (%s), at most %.2f h" % (time.strftime("%H:%M"), os.path.basename(e.table),
+                                                       line, e.description, h), flush=True)
+        until_locked(proc, e)
+    return others
 
 
 def main(argv):
@@ -107,25 +164,7 @@ def main(argv):
             done.append((e, p.returncode))
             print("%s done: %s:%d (%s), exit %d" % (time.strftime("%H:%M"), os.path.basename(e.table), e.line,
                                                     e.description, p.returncode), flush=True)
-        busy = {start for _, start in running.values() if _unmade(start)}   # a start being made
-        others = len(running_elsewhere(tables, {e.run_file for e, _ in running.values()})) if \
-            len(running) < o.jobs and todo else 0
-        while len(running) + others < o.jobs:
-            left_h = (t_end - time.time()) / 3600
-            pick = next((j for j in todo if j[1] <= left_h and not (_unmade(j[2]) and j[2] in busy)), None)
-            if pick is None:
-                break
-            todo.remove(pick)
-            e, h, start = pick
-            line = current_line(e)
-            if line is None:
-                print("%s skip: %s:%d (%s): the table no longer has this row" % (
-                    time.strftime("%H:%M"), os.path.basename(e.table), e.line, e.description), flush=True)
-                continue
-            running[launch(e, line)] = (e, start)
-            busy.add(start)
-            print("%s start: %s:%d (%s), at most %.2f h" % (time.strftime("%H:%M"), os.path.basename(e.table),
-                                                           line, e.description, h), flush=True)
+        others = fill(o, tables, todo, running, t_end) if len(running) < o.jobs and todo else 0
         if not running and not others:
             break
         time.sleep(o.poll)
