@@ -2,19 +2,21 @@
 min(T, failure.window_t0) / V*, (A) for this study's rows run through without the stop rule
 (configs/sweeps/<preset>_shakedown.table, from their records) and (B) for the authors' code, GranFrix, on
 the same protocol (docs/data/granfrix_cycles.csv, measured by hand: docs/results.md); the failure
-threshold dotted. A cycle above it slips; a layer that slips early and then stays below has shaken down.
+threshold dotted. Rows whose record is decimated below MIN_SAMPLES_PER_PERIOD (10 kHz) are left out. A cycle above it slips; a layer that slips early and then stays below has shaken down.
 
 Usage: /usr/bin/python3 figures/fig_shakedown.py [preset=paper]
 """
 import csv
 import os
 
-from common import ROOT, Missing, index, load, plt, save, script
+from common import ROOT, USED, Missing, index, load, plt, save, script
 from analysis.failure import cycle_extrema
 from analysis.study import slip_rate
 from configs import load_params
 
 GRANFRIX = os.path.join(ROOT, "docs", "data", "granfrix_cycles.csv")
+MIN_SAMPLES_PER_PERIOD = 4   # a record decimated below this (the 10 kHz row: 1e5 t0 in <= MAX_SERIES rows)
+                             # has no per-cycle rates; regimes.py's shakedown table gives its counts
 
 
 def ours(preset):
@@ -24,6 +26,9 @@ def ours(preset):
         if not any(t.endswith("_shakedown.table") for t in c["study_tables"]):
             continue
         a, s, _ = load(path)
+        if len(s["t"]) < MIN_SAMPLES_PER_PERIOD * (s["t"][-1] - a["ramp_time"]) / a["period"]:
+            USED.remove(path)                    # a decimated record (10 kHz): its table row has the counts
+            continue
         mx, _ = cycle_extrema(s["t"], slip_rate(a, s), a["vstar"], a["period"], a["ramp_time"])
         proto = "dry" if c["forcing.kind"] == "cyclic_sigma" else "wet (i)"
         out["%s, packing %d, %g Hz" % (proto, c["layer.seed"], c["forcing.frequency"])] = mx
