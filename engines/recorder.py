@@ -12,9 +12,11 @@ Called from a PyRunner every ``p.sample_steps`` steps. Series (SI units, one row
   n_contacts [-] real contacts, e_kin [J] kinetic energy of all bodies
   + what the pore-fluid engine adds (engines.pore_fluid.PoreFluid.series_row)
 
-Profiles every ``Params.profile_samples`` samples (output.profile_every, output.profiles_per_period) over a fixed number of slabs between the walls (about
-``output.profile_bins_over_d`` d thick at the start, stretching with the layer): y_centre [m], solid_fraction [-] (exact disk areas, wall grains' inner halves included),
-vx, vy [m/s] (sphere-mass-weighted means over the slab: momentum / mass, Eq. 18), density [kg/m3].
+Profiles every ``Params.profile_samples`` samples (output.profile_every, output.profiles_per_period) over
+a fixed number of slabs between the walls (about ``output.profile_bins_over_d`` d thick at the start,
+stretching with the layer): y_centre [m], solid_fraction [-] (exact disk areas, wall grains' inner halves
+included), vx, vy [m/s] (sphere-mass-weighted means over the slab: momentum / mass, Eq. 18), density
+[kg/m3], sigma_yy [Pa] (method of planes, below).
 """
 import sys
 import time
