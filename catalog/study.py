@@ -28,7 +28,8 @@ TODO = ("dead", "failed", "missing", "unreadable", "damaged record")   # what a 
 # own runs": 1.5-2.3 ms at paper, ~0.1 at small); the status tools' cost estimates only
 STEP_MS = {"paper": 1.5, "small": 0.1, "tiny": 0.1}
 # ms per y-profile with its stress profile (docs/performance.md, "Profiles": 12 at paper with two jobs
-# on the 2 cores, 2 at small): ~10 % of a 1 kHz run, ~40 % at 5-10 kHz where a profile comes every 8-13 steps
+# on the 2 cores, 2 at small; ~7 measured in a 10 kHz run): ~10 % of a 1 kHz run, 40-50 % at 5-10 kHz, where
+# a profile comes every 8-13 steps
 PROFILE_MS = {"paper": 12.0, "small": 2.0, "tiny": 2.0}
 
 
