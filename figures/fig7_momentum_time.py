@@ -50,8 +50,8 @@ def same_trajectory(m1, m2):
 def best_run(path, runs):
     """(attrs, series, profiles, summary, mask, label, path) of the study's run or of a twin on the same
     trajectory, whichever has the most profiles in its window."""
-    best = None
-    for q in twins(path, runs):
+    best, candidates = None, twins(path, runs)
+    for q in candidates:
         a, s, prof = load(q)
         if "sigma_yy" not in prof:
             raise Missing("run %s has no stress profiles (output.stress_profiles)" % q)
@@ -61,7 +61,7 @@ def best_run(path, runs):
             continue
         if best is None or on.sum() > best[4].sum():
             best = (a, s, prof, m, on, label, q)
-    for q in twins(path, runs):                 # the figure's run list names the drawn twin only
+    for q in candidates:                        # the figure's run list names the drawn twin only
         if q != best[6]:
             USED.remove(q)
     return best
@@ -74,7 +74,7 @@ def main(preset):
     for row, kind in enumerate(("dry", "wet")):
         for col, f in enumerate(FREQS):
             ax = axes[row, col]
-            a, s, prof, m, on, note, used = best_run(found["%s %g Hz" % (kind, f)], runs)
+            a, s, prof, m, on, note, _ = best_run(found["%s %g Hz" % (kind, f)], runs)
             terms = momentum_terms(prof, a["config"]["grains.E"], a["config"]["grains.d"], a["y_bottom"])
             if on.sum() < 3:                    # failed too early to show: the whole forcing phase instead
                 on, note = prof["t"] > a["ramp_time"], "whole run (fails early)"

@@ -1,4 +1,4 @@
-"""Where the loads sit (docs/results.md, "1 Hz: the load placement"): the 1 Hz runs of packing 1 under
+"""Where the loads sit (docs/results.md, "1 Hz at the paper's loads, and 10 kHz"): the 1 Hz runs of packing 1 under
 this study's rule (trough 0.02 sigma0 above the packing's continuous-sliding threshold) and at the
 paper's literal loads (configs/sweeps/<preset>_literal.table), against cycles: (A) sigma'_n / sigma0 with
 the packing's quasi-static thresholds (first slip, continuous sliding; from its threshold ramp), (B) the
@@ -8,13 +8,12 @@ Usage: /usr/bin/python3 figures/fig_loads.py [preset=paper]
 """
 import numpy as np
 
-from common import Missing, index, load, plt, save, script, summarize, units_note
+from common import WET_PAIRS, Missing, index, load, plt, save, script, summarize, units_note
 from analysis.study import slip_rate
 from analysis.thresholds import thresholds_of
 
 FREQUENCY = 1.0      # Hz: the paper's Mode I frequency (its Fig. 3A)
 PROTOCOLS = (("dry", "cyclic_sigma", "ramp_sigma"), ("wet (i)", "cyclic_pressure", "ramp_pressure"))
-PAIR_I = 0.07        # Delta P / sigma0 of pair (i) (physics.paper.PAIRS)
 
 
 def _runs(preset, kind):
@@ -23,7 +22,7 @@ def _runs(preset, kind):
     for path, c in index(preset, replicates=True):
         if c["forcing.kind"] != kind or c["layer.seed"] != 1 or c.get("start.replicate", 0) != 0 \
                 or c["load.tau_over_sigma0"] == 0 or abs(c["forcing.frequency"] - FREQUENCY) > 1e-9 \
-                or (kind == "cyclic_pressure" and abs(c["forcing.amplitude_over_sigma0"] - PAIR_I) > 1e-9):
+                or (kind == "cyclic_pressure" and abs(c["forcing.amplitude_over_sigma0"] - WET_PAIRS["i"]) > 1e-9):
             continue
         tables = c["study_tables"]
         if any(t.endswith("_literal.table") for t in tables):
@@ -33,10 +32,11 @@ def _runs(preset, kind):
     return out
 
 
-def _thresholds(preset, ramp_kind):
-    """(first slip, continuous sliding) sigma'/sigma0 of packing 1's threshold ramp, or (None, None)."""
+def _thresholds(preset, ramp_kind, prep):
+    """(first slip, continuous sliding) sigma'/sigma0 of packing 1's threshold ramp on preparation ``prep``,
+    or (None, None)."""
     for path, c in index(preset):
-        if c["forcing.kind"] == ramp_kind and c["layer.seed"] == 1 and c["prep.kind"] == "granfrix":
+        if c["forcing.kind"] == ramp_kind and c["layer.seed"] == 1 and c["prep.kind"] == prep:
             a, s, _ = load(path)
             r = thresholds_of(a, s)
             return r["first"], r["sliding"]
@@ -51,9 +51,11 @@ def main(preset):
                       "row" % (preset, preset))
     fig, axes = plt.subplots(3, len(cols), figsize=(6 * len(cols), 8), sharex=True, squeeze=False)
     for j, (label, kind, ramp, runs) in enumerate(cols):
-        first, sliding = _thresholds(preset, ramp)
+        first = sliding = None
         for name, style in (("study", "b-"), ("paper literal", "r-")):
             a, s, prof = load(runs[name])
+            if name == "study":                  # the thresholds of the study run's own preparation
+                first, sliding = _thresholds(preset, ramp, a["config"]["prep.kind"])
             m = summarize(a, s, prof)
             cyc = (s["t"] - a["ramp_time"]) / a["period"]
             on = cyc >= 0

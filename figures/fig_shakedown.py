@@ -2,7 +2,8 @@
 min(T, failure.window_t0) / V*, (A) for this study's rows run through without the stop rule
 (configs/sweeps/<preset>_shakedown.table, from their records) and (B) for the authors' code, GranFrix, on
 the same protocol (docs/data/granfrix_cycles.csv, measured by hand: docs/results.md); the failure
-threshold dotted. Rows whose record is decimated below MIN_SAMPLES_PER_PERIOD (10 kHz) are left out. A cycle above it slips; a layer that slips early and then stays below has shaken down.
+threshold dotted. A cycle above it slips; a layer that slips early and then stays below has shaken down.
+Rows whose record is decimated below MIN_SAMPLES_PER_PERIOD samples a period (10 kHz) are left out.
 
 Usage: /usr/bin/python3 figures/fig_shakedown.py [preset=paper]
 """

@@ -36,7 +36,7 @@ def test_every_study_frequency_records_enough_profiles_a_period(preset):
         per_period = p.period / (p.sample_steps * p.dt * p.profile_samples)
         assert per_period >= p.output.profiles_per_period == 20, f
         # and no denser than that: within one DEM step of the sparser of the two rules
-        assert p.sample_steps * p.dt > min(p.output.min_sample_t0 * p.t0, p.period / 20) - p.dt
+        assert p.sample_steps * p.dt > min(p.output.min_sample_t0 * p.t0, p.period / p.output.profiles_per_period) - p.dt
 
 
 @pytest.mark.parametrize("key,value,words", [

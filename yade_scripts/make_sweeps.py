@@ -198,14 +198,16 @@ def shakedown_rows(preset, thr, packs, margin):
     The replicates' rows at SHAKEDOWN_FREQS on every packing, run through SHAKEDOWN_CYCLES without the stop rule,
     and the main packing's SHAKEDOWN_HIGH_FREQS rows through their whole duration."""
     amp, rows = PAIRS["i"], []
-    for seed in packs:
+
+    def protocols(seed):
         dry_mean, p0 = loads(thr[seed], margin, amp)
-        for proto, mean, tag in (("dry_cyclic.toml", dry_mean, "shakedown_dry"), ("wet_cyclic.toml", p0, "shakedown_wet_i")):
+        return (("dry_cyclic.toml", dry_mean, "shakedown_dry"), ("wet_cyclic.toml", p0, "shakedown_wet_i"))
+    for seed in packs:
+        for proto, mean, tag in protocols(seed):
             for r in rows_for(preset, thr, proto, seed, mean, amp, SHAKEDOWN_FREQS, tag, {"failure.stop_cycles": 0.0}):
                 rows.append(dict(r, **{"forcing.cycles": SHAKEDOWN_CYCLES,
                                        "output.profiles_per_period": base_value("output.profiles_per_period")}))
-    dry_mean, p0 = loads(thr[packs[0]], margin, amp)
-    for proto, mean, tag in (("dry_cyclic.toml", dry_mean, "shakedown_dry"), ("wet_cyclic.toml", p0, "shakedown_wet_i")):
+    for proto, mean, tag in protocols(packs[0]):
         rows += rows_for(preset, thr, proto, packs[0], mean, amp, SHAKEDOWN_HIGH_FREQS, tag,
                          {"failure.stop_cycles": 0.0, "output.profiles_per_period": 0})   # not drawn in Figs. 7-8
     return rows
