@@ -11,7 +11,7 @@ import socket
 
 from catalog.runfile import RunFileError, read_status
 
-__all__ = ["RunLocked", "RunLock", "lock_holder", "run_status", "STATUSES"]
+__all__ = ["RunLocked", "RunLock", "lock_holder", "live_runs", "run_status", "STATUSES"]
 
 STATUSES = ("complete", "running", "dead", "failed", "unreadable", "missing")
 
@@ -73,6 +73,14 @@ def lock_holder(path):
         return None
     finally:
         os.close(fd)
+
+
+def live_runs(folder):
+    """Run files in folder whose lock a live process holds, whatever study or table they belong to."""
+    if not os.path.isdir(folder):
+        return []
+    runs = (os.path.join(folder, n[:-len(".lock")]) for n in sorted(os.listdir(folder)) if n.endswith(".h5.lock"))
+    return [r for r in runs if lock_holder(r)]
 
 
 def run_status(path):

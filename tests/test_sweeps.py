@@ -158,3 +158,40 @@ def test_run_study_finds_a_row_that_a_rewritten_table_moved(work_dir):
     with open(table, "w") as f:
         f.write("\n".join([head, rb]) + "\n")
     assert run_study.current_line(e["a"]) is None
+
+
+def test_run_study_counts_a_live_run_of_another_table_in_its_run_folder(work_dir):
+    """The cores are shared by every study: a live run of another table (another preset's run_study) in the
+    same run folder counts against jobs=, a run lock nobody holds does not."""
+    import importlib
+    from catalog.status import RunLock
+    sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
+    run_study = importlib.import_module("run_study")
+    table = _table(work_dir, "shared", [("a", 0.25, 1)])
+    folder = os.path.dirname(entries([table], ROOT)[0].run_file)
+    other, stale = os.path.join(folder, "other_study_run.h5"), os.path.join(folder, "stale_run.h5")
+    os.makedirs(folder, exist_ok=True)
+    RunLock(stale).acquire().release()                        # a lock file left behind, nobody holds it
+    assert run_study.running_elsewhere([table], set()) == []
+    with RunLock(other):
+        assert run_study.running_elsewhere([table], set()) == [other]
+        assert run_study.running_elsewhere([table], {other}) == []
+
+
+def test_run_study_mine_caps_its_own_jobs_below_jobs(work_dir, monkeypatch):
+    """jobs=2 mine=1 with two jobs to run and free cores: one starts, the second core is left to another study."""
+    import importlib
+    import types
+    sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
+    run_study = importlib.import_module("run_study")
+    table = _table(work_dir, "mine", [("a", 0.25, 1), ("b", 0.25, 2)])
+    started = []
+    monkeypatch.setattr(run_study, "launch", lambda e, line: started.append(e.description) or
+                        subprocess.Popen([sys.executable, "-c", "pass"]))
+    monkeypatch.setattr(run_study, "until_locked", lambda proc, e: proc.wait())
+    running = {}
+    todo = [(e, 0.0, None) for e in entries([table], ROOT)]
+    run_study.fill(types.SimpleNamespace(jobs=2, mine=1), [table], todo, running, time.time() + 3600)
+    assert started == ["a"] and len(todo) == 1
+    run_study.fill(types.SimpleNamespace(jobs=2, mine=0), [table], todo, running, time.time() + 3600)
+    assert started == ["a", "b"]

@@ -19,14 +19,15 @@ Replicates: at ``REPLICATE_FREQS`` (dry and wet pair i) the other packings of ``
 ``replicates=`` perturbed draws of the main packing (start.replicate, engines/start.py).
 
 Usage: /usr/bin/python3 yade_scripts/make_sweeps.py preset=paper [packings=1,2,3] [replicates=2] [margin=0.02]
-Writes configs/sweeps/<preset>_{dry,wet_i,wet_ii,tau0,injection,replicates}.table (the main packing is the
-first of ``packings``). Needs no YADE. Then: yade_scripts/sweep_status.py preset=<preset>.
+           [replicate_all=1] [write=dry,wet_i,...]
+Writes configs/sweeps/<preset>_<table>.table for each of TABLES (``write=``: those only; the main packing is
+the first of ``packings``). Needs no YADE. Then: yade_scripts/sweep_status.py preset=<preset>.
 """
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
-from bootstrap import PRESET, ROOT, Option, driver_options, integers  # noqa: E402
+from bootstrap import PRESET, ROOT, Option, driver_options, flag, integers  # noqa: E402
 
 from analysis.thresholds import thresholds_of  # noqa: E402
 from catalog import records  # noqa: E402
@@ -54,7 +55,20 @@ PREP = "configs/prep/granfrix.toml"                                      # the d
 OPTIONS = (PRESET,
            Option("packings", integers, [1, 2, 3], "packing seeds; the first is the main one"),
            Option("replicates", int, 2, "perturbed draws of the main packing (start.replicate 1..n)"),
-           Option("margin", float, 0.02, "sigma0 between the peak load and the packing's threshold"))
+           Option("margin", float, 0.02, "sigma0 between the peak load and the packing's threshold"),
+           Option("replicate_all", flag, False, "the replicates 1..n of every packing, not only of the main one"),
+           Option("write", lambda t: _table_names(t), None, "comma-separated tables to write (default: all); "
+                  "the others are left as they are"))
+TABLES = ("dry", "wet_i", "wet_ii", "tau0", "injection", "replicates", "startcompare", "loadcriterion",
+          "shakedown", "literal", "dtcheck")
+
+
+def _table_names(text):
+    names = [t for t in str(text).split(",") if t]
+    bad = [t for t in names if t not in TABLES]
+    if bad or not names:
+        raise ValueError("unknown table %s, choose from %s" % (bad or "(none)", ",".join(TABLES)))
+    return names
 
 
 def thresholds(preset, results_dir=None):
@@ -150,17 +164,17 @@ def protocol_tables(preset, thr, seed, margin):
     return out
 
 
-def replicate_rows(preset, thr, packs, n_rep, margin):
-    """The draws at REPLICATE_FREQS (dry, wet pair i): the other packings, and replicates of the main one."""
+def replicate_rows(preset, thr, packs, n_rep, margin, every=False):
+    """The draws at REPLICATE_FREQS (dry, wet pair i): the other packings, and the replicates 1..n_rep of the
+    main one (``every``: of every packing; replicate 0 of the main packing is a row of the dry and wet_i tables)."""
     amp, main_seed, reps = PAIRS["i"], packs[0], []
-    for seed in packs[1:]:
+    draws = [(seed, 0) for seed in packs[1:]]
+    draws += [(seed, k) for seed in (packs[1:] if every else []) for k in range(1, n_rep + 1)]
+    draws += [(main_seed, k) for k in range(1, n_rep + 1)]
+    for seed, k in draws:
         dm, pp = loads(thr[seed], margin, amp)
-        reps += rows_for(preset, thr, "dry_cyclic.toml", seed, dm, amp, REPLICATE_FREQS, "dry")
-        reps += rows_for(preset, thr, "wet_cyclic.toml", seed, pp, amp, REPLICATE_FREQS, "wet_i")
-    dry_mean, p0 = loads(thr[main_seed], margin, amp)
-    for k in range(1, n_rep + 1):
-        reps += rows_for(preset, thr, "dry_cyclic.toml", main_seed, dry_mean, amp, REPLICATE_FREQS, "dry", replicate=k)
-        reps += rows_for(preset, thr, "wet_cyclic.toml", main_seed, p0, amp, REPLICATE_FREQS, "wet_i", replicate=k)
+        reps += rows_for(preset, thr, "dry_cyclic.toml", seed, dm, amp, REPLICATE_FREQS, "dry", replicate=k)
+        reps += rows_for(preset, thr, "wet_cyclic.toml", seed, pp, amp, REPLICATE_FREQS, "wet_i", replicate=k)
     return reps
 
 
@@ -257,26 +271,34 @@ def main(argv):
     main_seed = packs[0]
     head = "packing seed %d (%s), margin %g sigma0, thresholds (continuous sliding) dry %.4f wet %.4f" % (
         main_seed, PREP, margin, thr[main_seed]["dry"], thr[main_seed]["wet"])
-    tables = {stem: (rows, head) for stem, rows in protocol_tables(preset, thr, main_seed, margin).items()}
-    tables["injection"] = ([dict(description="injection_s%d" % s, config="configs/wet_injection.toml,%s" % PREP,
-                                 preset=preset, **{"layer.seed": s}) for s in packs],
-                           "constant-rate injection, one per packing used")
-    tables["replicates"] = (replicate_rows(preset, thr, packs, n_rep, margin),
-                            "other packings %s (own thresholds) and replicates 1-%d of packing %d" % (packs[1:], n_rep, main_seed))
-    tables["startcompare"] = (start_rows(preset, thr, main_seed, margin),
-                              "start.kind ramp (the first sweeps) against rest, packing %d" % main_seed)
     first = thr[main_seed]
-    tables["loadcriterion"] = (criterion_rows(preset, thr, main_seed, margin),
-                               "loads from the first slip (dry %.4f, wet %.4f) instead of continuous sliding, packing %d"
-                               % (first["first_dry"], first["first_wet"], main_seed))
-    tables["shakedown"] = (shakedown_rows(preset, thr, packs, margin),
-                           "the %s Hz rows run through %g cycles without the stop rule, packings %s; %s Hz "
-                           "through the whole duration, packing %d"
-                           % (SHAKEDOWN_FREQS, SHAKEDOWN_CYCLES, packs, SHAKEDOWN_HIGH_FREQS, main_seed))
-    tables["literal"] = (literal_rows(preset, main_seed),
-                         "the paper's literal loads (dry 0.75, wet P0 0.25, +-0.07 sigma0), packing %d" % main_seed)
-    tables["dtcheck"] = (dt_rows(preset, thr, main_seed, margin),
-                         "the dry study rows at the dt/t_crit of %s they do not use, packing %d" % (DT_CHECK, main_seed))
+    makers = {   # stem: () -> (rows, header); only the tables asked for are made (and validated)
+        "injection": lambda: ([dict(description="injection_s%d" % s, config="configs/wet_injection.toml,%s" % PREP,
+                                    preset=preset, **{"layer.seed": s}) for s in packs],
+                              "constant-rate injection, one per packing used"),
+        "replicates": lambda: (replicate_rows(preset, thr, packs, n_rep, margin, o.replicate_all),
+                               "other packings %s (own thresholds) and replicates 1-%d of %s" % (
+                                   packs[1:], n_rep, "every packing" if o.replicate_all else "packing %d" % main_seed)),
+        "startcompare": lambda: (start_rows(preset, thr, main_seed, margin),
+                                 "start.kind ramp (the first sweeps) against rest, packing %d" % main_seed),
+        "loadcriterion": lambda: (criterion_rows(preset, thr, main_seed, margin),
+                                  "loads from the first slip (dry %.4f, wet %.4f) instead of continuous sliding, "
+                                  "packing %d" % (first["first_dry"], first["first_wet"], main_seed)),
+        "shakedown": lambda: (shakedown_rows(preset, thr, packs, margin),
+                              "the %s Hz rows run through %g cycles without the stop rule, packings %s; %s Hz "
+                              "through the whole duration, packing %d"
+                              % (SHAKEDOWN_FREQS, SHAKEDOWN_CYCLES, packs, SHAKEDOWN_HIGH_FREQS, main_seed)),
+        "literal": lambda: (literal_rows(preset, main_seed),
+                            "the paper's literal loads (dry 0.75, wet P0 0.25, +-0.07 sigma0), packing %d" % main_seed),
+        "dtcheck": lambda: (dt_rows(preset, thr, main_seed, margin),
+                            "the dry study rows at the dt/t_crit of %s they do not use, packing %d" % (DT_CHECK, main_seed)),
+    }
+    wanted = o.write or list(TABLES)
+    tables = {}
+    if set(wanted) & {"dry", "wet_i", "wet_ii", "tau0"}:
+        tables.update((stem, (rows, head)) for stem, rows in protocol_tables(preset, thr, main_seed, margin).items()
+                      if stem in wanted)
+    tables.update((stem, makers[stem]()) for stem in wanted if stem in makers)
     out = os.path.join(ROOT, "configs", "sweeps")
     for stem, (rows, header) in tables.items():          # every row validated above: nothing half-written
         write(os.path.join(out, "%s_%s.table" % (preset, stem)), rows, header)

@@ -12,9 +12,10 @@ from rest that is not made yet never run at once (one would wait on the other's 
 starts the cheapest first, ``order=long`` the dearest first (fills a budget best: the short jobs fill the gaps
 the long ones leave), ``order=table`` keeps the tables' order. ``only=<description>`` (repeatable, the table's
 description column, e.g. ``only=wet_i_s1_r0_f1``) runs those lines only. ``plan=1`` prints the jobs and exits.
-``jobs`` counts the runs of the tables already running elsewhere (another run_study, yade-batch, a killed
-run_study's orphans), so a second run_study never oversubscribes the cores: counting and launching hold
-runs/.run_study.lock, and a launched job is waited for until it holds its run lock. Needs no YADE itself;
+``jobs`` counts the live runs already running elsewhere in the tables' run folders (another run_study of
+any preset, yade-batch, a killed run_study's orphans, an ad-hoc run), so a second run_study never
+oversubscribes the cores; ``mine=N`` caps this scheduler's own jobs, so that two studies share the cores
+(``mine=1`` for one, the other fills the rest). Counting and launching hold runs/.run_study.lock, and a launched job is waited for until it holds its run lock. Needs no YADE itself;
 collect the records afterwards (yade_scripts/collect_results.py).
 """
 import contextlib
@@ -26,7 +27,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import ROOT, Option, driver_options, flag, preset  # noqa: E402
-from catalog.status import lock_holder  # noqa: E402
+from catalog.status import live_runs, lock_holder  # noqa: E402
 from catalog.study import TODO, entries, table_lines, tables_of  # noqa: E402
 
 
@@ -41,7 +42,9 @@ def _order(text):
 
 
 OPTIONS = (Option("preset", preset, None, "every table of this preset's study (repeatable)", repeat=True),
-           Option("jobs", int, 2, "jobs at once (one core each), counting the tables' runs already running"),
+           Option("jobs", int, 2, "jobs at once (one core each), counting live runs in the tables' run folders"),
+           Option("mine", int, 0, "at most this many of those jobs this scheduler's own (0: all jobs): two studies "
+                  "sharing the cores, e.g. mine=1 for one, mine=0 for the other"),
            Option("hours", float, 2.5, "wall-clock budget: a job starts only if its worst case ends within it"),
            Option("order", _order, "cost", "cost: cheapest first; long: dearest first; table: the tables' order"),
            Option("only", str, None, "run only the line with this description (repeatable)", repeat=True),
@@ -59,8 +62,12 @@ def jobs_left(tables):
 
 
 def running_elsewhere(tables, mine):
-    """Run files of the tables' lines that a live process other than this one is running (their lock held)."""
-    return [e.run_file for e in entries(tables, ROOT) if e.status == "running" and e.run_file not in mine]
+    """Live runs other than this scheduler's in the folders the tables' runs go to: any table's, any
+    preset's, ad-hoc ones (they share the cores), plus the tables' own runs wherever they are."""
+    es = entries(tables, ROOT)
+    live = {r for folder in {os.path.dirname(e.run_file) for e in es} for r in live_runs(folder)}
+    live |= {e.run_file for e in es if e.status == "running"}
+    return sorted(live - set(mine))
 
 
 @contextlib.contextmanager
@@ -107,7 +114,8 @@ def launch(e, line):
 
 
 def fill(o, tables, todo, running, t_end):
-    """Start jobs from ``todo`` while fewer than o.jobs run here and elsewhere (under the scheduling lock);
+    """Start jobs from ``todo`` while fewer than o.jobs run here and elsewhere, and fewer than o.mine here
+    (under the scheduling lock);
     returns the number running elsewhere."""
     with scheduling():
         return _fill(o, tables, todo, running, t_end)
@@ -116,7 +124,8 @@ def fill(o, tables, todo, running, t_end):
 def _fill(o, tables, todo, running, t_end):
     busy = {start for _, start in running.values() if _unmade(start)}   # a start being made
     others = len(running_elsewhere(tables, {e.run_file for e, _ in running.values()}))
-    while len(running) + others < o.jobs:
+    mine = getattr(o, "mine", 0) or o.jobs
+    while len(running) + others < o.jobs and len(running) < mine:
         left_h = (t_end - time.time()) / 3600
         pick = next((j for j in todo if j[1] <= left_h and not (_unmade(j[2]) and j[2] in busy)), None)
         if pick is None:
