@@ -195,3 +195,20 @@ def test_run_study_mine_caps_its_own_jobs_below_jobs(work_dir, monkeypatch):
     assert started == ["a"] and len(todo) == 1
     run_study.fill(types.SimpleNamespace(jobs=2, mine=0), [table], todo, running, time.time() + 3600)
     assert started == ["a", "b"]
+
+
+def test_replicate_rows_give_every_packing_its_draws():
+    """make_sweeps replicate_all: 5 packings x 3 draws at each replicate frequency, dry and wet (i), the main
+    packing's draw 0 left to the protocol tables; without it, the other packings and the main one's replicates."""
+    import importlib
+    sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
+    ms = importlib.import_module("make_sweeps")
+    thr = {s: {"dry": 0.6, "wet": 0.6} for s in (2, 3, 4, 5, 6)}
+    draws = lambda rows: {(r["description"].split("_s")[0], r["layer.seed"], r["start.replicate"],
+                           r["forcing.frequency"]) for r in rows}
+    every = ms.replicate_rows("small", thr, [2, 3, 4, 5, 6], 2, 0.02, every=True)
+    got = draws(every)
+    assert len(every) == len(got) == 14 * 2 * len(ms.REPLICATE_FREQS)
+    assert ("dry", 2, 0, 1) not in got and ("wet_i", 6, 2, 1000) in got
+    main_only = draws(ms.replicate_rows("small", thr, [2, 3, 4, 5, 6], 2, 0.02))
+    assert {(s, k) for _, s, k, _ in main_only} == {(3, 0), (4, 0), (5, 0), (6, 0), (2, 1), (2, 2)}
