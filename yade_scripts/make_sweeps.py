@@ -45,7 +45,8 @@ SHAKEDOWN_FREQS = (100, 200)            # Hz: in the paper's non-failure window,
 SHAKEDOWN_CYCLES = 20.0                  # run through: GranFrix's layer shook down within 4-7 cycles (docs/results.md)
 SHAKEDOWN_HIGH_FREQS = (10000,)          # Hz: the study's duration (HIGH_F_T0) without the stop rule, main packing:
                                          # does a slip that arrests turn into the paper's late Mode III (Fig. 3D)?
-LITERAL_FREQS = (1, 10, 100, 1000)      # Hz: one of each of the paper's four regimes (its Fig. 3)
+LITERAL_FREQS = (1, 10, 20, 30, 100, 1000)   # Hz: the paper's four regimes (its Fig. 3), and 20-30 Hz: where its Mode II
+                                            # (5-10 Hz) begins at its loads (docs/results.md, "Mode II")
 DT_CHECK = (0.075, 0.15, 0.3)            # dt/t_crit of the time-step check (issue: 0.3, 0.15, 0.075 t_crit)
 DT_CHECK_DRAWS = {1000: 3, 10: 1}        # Hz: draws per step (replicates 0..n-1): a >= 500 Hz and a low-f failing case
 LOW_F_HZ, LOW_F_DT = 10, 0.3             # rows up to 10 Hz run at 0.3 t_crit (docs/choices.md, "time step")
