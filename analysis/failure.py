@@ -26,7 +26,7 @@ import numpy as np
 
 from analysis.cycles import cycle_masks
 
-__all__ = ["windowed_slip_rate", "slip_onsets", "WindowRate", "OnsetTracker", "RestTest", "running_mean", "failure_onset", "cycle_extrema", "slip_history", "classify_mode", "max_velocity", "slip_lag", "wet_dry_delay", "MODES", "MODULATION",
+__all__ = ["windowed_slip_rate", "slip_onsets", "WindowRate", "OnsetTracker", "RestTest", "running_mean", "failure_onset", "cycle_extrema", "slip_history", "slides", "classify_mode", "max_velocity", "slip_lag", "wet_dry_delay", "MODES", "MODULATION",
            "ARREST_FRACTION"]
 
 MODES = ("non-failure", "I", "II", "III")
@@ -182,6 +182,23 @@ def slip_history(t, rate, vstar, v_th, period, t_start):
     slips = np.nonzero(mx > v_th)[0]
     last = int(slips[-1]) + 1 if slips.size else 0
     return int(slips.size), last, int(mx.size - last)
+
+
+def slides(t, rate, vstar, v_th, t_after=0.0):
+    """[(start, end)] [s] of each slide after t_after: a run of samples with |rate|/V* > v_th (rate the
+    windowed net slip rate [m/s]); end is the first sample back below v_th, the arrest (None: the series
+    ends sliding; a slide under way at t_after counts from there). The load at start and end tells Mode I (arrest before the load's peak) from Mode II."""
+    t = np.asarray(t, float)
+    r = np.abs(np.asarray(rate, float)) / vstar
+    above = np.where(np.isfinite(r), r > v_th, False) & (t > t_after)
+    edges = np.diff(above.astype(int))
+    starts = list(np.nonzero(edges == 1)[0] + 1) if not above[0] else [0] + list(np.nonzero(edges == 1)[0] + 1)
+    ends = list(np.nonzero(edges == -1)[0] + 1)
+    out = []
+    for i in starts:
+        j = next((k for k in ends if k > i), None)
+        out.append((float(t[i]), None if j is None else float(t[j])))
+    return out
 
 
 def classify_mode(t, v, vstar, v_th, period, t_ramp=0.0, window=0.0):

@@ -111,6 +111,20 @@ def test_elastic_oscillation_is_not_failure_but_slip_is():
     assert np.allclose(failure.running_mean(t, np.full_like(t, 2.0), 1.0), 2.0)
 
 
+def test_slides_start_and_arrest_where_the_rate_crosses_the_threshold():
+    """A rate above v_th in the second half of each cycle: one slide per cycle, from phase 0.5 to its end;
+    a series that ends sliding has no arrest; a rate that never exceeds v_th has no slide."""
+    t = np.arange(0.0, 3.0, 1e-3)                            # ends in the third slide
+    rate = np.where((t % 1.0) >= 0.5, 1e-3, 1e-6)
+    got = failure.slides(t, rate, VSTAR, TH)
+    assert len(got) == 3 and all(abs(s - (k + 0.5)) < 2e-3 for k, (s, _) in enumerate(got))
+    assert all(abs(e - (k + 1.0)) < 2e-3 for k, (_, e) in enumerate(got[:2])) and got[2][1] is None
+    assert failure.slides(t, -rate, VSTAR, TH) == got                         # the sign of the slip is not asked
+    late = failure.slides(t, rate, VSTAR, TH, t_after=1.7)                 # during the slide of cycle 2
+    assert len(late) == 2 and abs(late[0][0] - 1.7) < 2e-3 and abs(late[0][1] - 2.0) < 2e-3
+    assert failure.slides(t, np.full_like(t, 1e-5), VSTAR, TH) == []
+
+
 def test_slip_history_tells_recurring_slip_from_shakedown():
     t, v = series("I", n_cycles=10)          # slips in every cycle from the third on; 9 complete cycles
     assert failure.slip_history(t, v, VSTAR, TH, T, 0.0) == (7, 9, 0)

@@ -1,0 +1,69 @@
+"""Markdown table of each slide of the failing cyclic runs up to ``fmax``: where in the cycle it starts and
+where it arrests, in effective normal stress (docs/results.md, "Mode II").
+
+The paper's Mode I arrests between cycles and its Mode II "never fully arrests": the time the layer needs
+to decelerate and re-jam outlasts the rising half of the cycle. Here a slide is a run of the windowed net
+slip rate above v_th (analysis/failure.py ``slides``). Per slide the table gives σ'n at its start and at its
+arrest, the cycle's peak σ'n (forcing mean + amplitude, in σ'n), the margin peak − arrest (how much
+rising load the arrest needed: a layer that needs more than the swing gives no arrest, Mode II), the
+duration over T and the largest rate.
+
+Usage: /usr/bin/python3 figures/slides_table.py preset=paper [fmax=100]   (the study's dry, wet and
+literal-load tables: records first, else run files)
+"""
+import os
+import sys
+
+import numpy as np
+
+from common import figure_options, index, load, summarize  # noqa: E402
+from bootstrap import Option  # noqa: E402 (common put the repository on sys.path)
+from analysis import failure  # noqa: E402
+from analysis.study import slip_rate  # noqa: E402
+
+TABLES = ("_dry.table", "_wet_i.table", "_wet_ii.table", "_literal.table")
+
+
+def slide_rows(attrs, s):
+    """[(start [cycles], sigma'_n at start, at arrest or None, duration [T] or None, max rate [V*])] [σ0]."""
+    c = attrs["config"]
+    sigma0, vstar, period, ramp = c["load.sigma0"], attrs["vstar"], attrs["period"], attrs["ramp_time"]
+    rate = slip_rate(attrs, s)
+    sig = np.asarray(s["sigma_eff_target"]) / sigma0
+    t = np.asarray(s["t"])
+    rows = []
+    for start, end in failure.slides(t, rate, vstar, c["failure.velocity_over_vstar"], ramp):
+        m = (t >= start) & (t <= (end if end is not None else t[-1]))
+        at = lambda x: float(np.interp(x, t, sig))
+        rows.append(((start - ramp) / period, at(start), None if end is None else at(end),
+                     None if end is None else (end - start) / period, float(np.max(np.abs(rate[m])) / vstar)))
+    return rows
+
+
+def main(preset, fmax):
+    runs = [(p, c) for p, c in index(preset, replicates=True)
+            if any(t.endswith(TABLES) for t in c["study_tables"]) and c["forcing.kind"].startswith("cyclic")
+            and c["forcing.frequency"] <= fmax]
+    print("| protocol | loads | f [Hz] | packing | slide | start [cycles] | σ'n start | σ'n arrest | peak σ'n "
+          "| peak − arrest | duration [T] | max rate [V*] |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for path, c in sorted(runs, key=lambda r: (r[1]["forcing.kind"], r[1]["forcing.mean_over_sigma0"],
+                                               r[1]["forcing.frequency"], r[1]["layer.seed"])):
+        attrs, s, prof = load(path)
+        if summarize(attrs, s, prof)["mode"] == "non-failure":
+            continue
+        wet = c["forcing.kind"] == "cyclic_pressure"
+        mean, amp = c["forcing.mean_over_sigma0"], c["forcing.amplitude_over_sigma0"]
+        peak = (1.0 - mean + amp) if wet else mean + amp      # σ'n peak: wet σn = σ0 (P0 - ΔP), dry mean + Δσn
+        label = ("wet (%s)" % ("i" if abs(amp - 0.07) < 1e-9 else "ii")) if wet else "dry"
+        loads = "paper" if any(t.endswith("_literal.table") for t in c["study_tables"]) else "rule"
+        for k, (start, s0, s1, dur, vmax) in enumerate(slide_rows(attrs, s), start=1):
+            print("| %s | %s | %g | %d.%d | %d | %.2f | %.3f | %s | %.3f | %s | %s | %.2g |" % (
+                label, loads, c["forcing.frequency"], c["layer.seed"], c.get("start.replicate", 0), k, start,
+                s0, "-" if s1 is None else "%.3f" % s1, peak, "-" if s1 is None else "%.3f" % (peak - s1),
+                "no arrest" if dur is None else "%.2f" % dur, vmax))
+
+
+if __name__ == "__main__":
+    o = figure_options(sys.argv[1:], "slides_table.py", (Option("fmax", float, 100.0, "Hz: the highest frequency"),))
+    main(o.preset, o.fmax)
