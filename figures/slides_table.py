@@ -9,7 +9,7 @@ rising load the arrest needed: a layer that needs more than the swing gives no a
 duration over T and the largest rate.
 
 Usage: /usr/bin/python3 figures/slides_table.py preset=paper [fmax=100]   (the study's dry, wet and
-literal-load tables: records first, else run files)
+literal-load and replicate tables: records first, else run files)
 """
 import os
 import sys
@@ -21,7 +21,7 @@ from bootstrap import Option  # noqa: E402 (common put the repository on sys.pat
 from analysis import failure  # noqa: E402
 from analysis.study import slip_rate  # noqa: E402
 
-TABLES = ("_dry.table", "_wet_i.table", "_wet_ii.table", "_literal.table")
+TABLES = ("_dry.table", "_wet_i.table", "_wet_ii.table", "_literal.table", "_replicates.table")
 
 
 def slide_rows(attrs, s):
