@@ -87,6 +87,10 @@ def test_run_study_runs_what_is_left_within_its_budget(work_dir, tiny_packing):
     cmd = [sys.executable, "yade_scripts/run_study.py", table]
     plan = subprocess.run(cmd + ["plan=1", "hours=0"], cwd=ROOT, env=ENV, capture_output=True, text=True)
     assert plan.returncode == 0 and plan.stdout.count("over the budget") == 2 and "2 jobs" in plan.stdout
+    slow = subprocess.run(cmd + ["plan=1", "hours=1", "slowdown=1e9"], cwd=ROOT, env=ENV, capture_output=True, text=True)
+    assert slow.returncode == 0 and slow.stdout.count("over the budget") == 2     # a slower machine: nothing fits
+    past = subprocess.run(cmd + ["plan=1", "until=00:00"], cwd=ROOT, env=ENV, capture_output=True, text=True)
+    assert past.returncode != 0 and "until = '00:00': lies in the past" in past.stderr
     out = subprocess.run(cmd + ["jobs=2", "hours=1", "poll=1"], cwd=ROOT, env=ENV, capture_output=True, text=True)
     assert "2 jobs ran (0 failed)" in out.stdout, out.stdout + out.stderr
     assert {e.status for e in entries([table], ROOT)} == {"complete"}      # both, sharing one start

@@ -1,13 +1,14 @@
 """Run what is left of a study, across its tables, a few jobs at a time, within a wall-clock budget.
 
-Usage: /usr/bin/python3 yade_scripts/run_study.py preset=paper [jobs=2] [hours=2.5] [order=cost] [only=<description>]
-           [plan=1]
+Usage: /usr/bin/python3 yade_scripts/run_study.py preset=paper [jobs=2] [mine=1] [hours=2.5 | until=HH:MM]
+           [slowdown=1] [order=cost] [only=<description>] [plan=1]
        /usr/bin/python3 yade_scripts/run_study.py configs/sweeps/paper_dry.table configs/sweeps/paper_tau0.table
 The jobs are the dead, failed and missing lines of the tables (catalog/study.py TODO), each run as
 yade-batch would run it (``YADE_BATCH=<table>:<line> yade -n -x yade_scripts/run.py``, one OpenMP thread,
 log in runs/logs/<table>.<line>.log), so a recorded or complete run is skipped and a dead one resumes.
 A job is started only if its worst case (no early stop: ``Entry.max_cpu_hours``: catalog/study.py) ends
-within ``hours`` of the start, so a session's runs finish inside it; two jobs that need the same start
+within ``hours`` of the start (or by ``until``), so a session's runs finish inside it (on a slower machine,
+``slowdown`` scales the worst cases: docs/performance.md, "This machine"); two jobs that need the same start
 from rest that is not made yet never run at once (one would wait on the other's lock). ``order=cost``
 starts the cheapest first, ``order=long`` the dearest first (fills a budget best: the short jobs fill the gaps
 the long ones leave), ``order=table`` keeps the tables' order. ``only=<description>`` (repeatable, the table's
@@ -41,11 +42,34 @@ def _order(text):
     return text
 
 
+def _clock(text):
+    """HH:MM today -> seconds since the epoch (must lie ahead)."""
+    try:
+        hh, mm = (int(v) for v in str(text).split(":"))
+        now = time.localtime()
+        t = time.mktime((now.tm_year, now.tm_mon, now.tm_mday, hh, mm, 0, 0, 0, -1))
+    except (ValueError, OverflowError):
+        raise ValueError("expected HH:MM") from None
+    if t <= time.time():
+        raise ValueError("lies in the past")
+    return t
+
+
+def _positive(text):
+    v = float(text)
+    if not v > 0:
+        raise ValueError("must be > 0")
+    return v
+
+
 OPTIONS = (Option("preset", preset, None, "every table of this preset's study (repeatable)", repeat=True),
            Option("jobs", int, 2, "jobs at once (one core each), counting live runs in the tables' run folders"),
            Option("mine", int, 0, "at most this many of those jobs this scheduler's own (0: all jobs): two studies "
                   "sharing the cores, e.g. mine=1 for one, mine=0 for the other"),
            Option("hours", float, 2.5, "wall-clock budget: a job starts only if its worst case ends within it"),
+           Option("until", _clock, None, "HH:MM today by which every job must end (instead of hours)"),
+           Option("slowdown", _positive, 1.0, "this machine's ms/step over catalog/study.py STEP_MS (benchmarks/"
+                  "step_cost.py against docs/performance.md): the worst cases are scaled by it"),
            Option("order", _order, "cost", "cost: cheapest first; long: dearest first; table: the tables' order"),
            Option("only", str, None, "run only the line with this description (repeatable)", repeat=True),
            Option("poll", float, 30.0, "seconds between looks at the jobs (reading every run's status takes ~1 s)"),
@@ -151,7 +175,8 @@ def main(argv):
     tables = tables_of(o.tables, o.preset, ROOT)
     if not tables:
         sys.exit(__doc__)
-    todo = jobs_left(tables)
+    todo = [(e, h * o.slowdown, start) for e, h, start in jobs_left(tables)]
+    hours = (o.until - time.time()) / 3600 if o.until else o.hours
     if o.only:
         unknown = sorted(set(o.only) - {e.description for e, _, _ in todo})
         if unknown:
@@ -162,10 +187,10 @@ def main(argv):
     if o.plan:
         for e, h, _ in todo:
             print("%-28s %4d %-26s at most %5.2f h%s" % (os.path.basename(e.table), e.line, e.description, h,
-                                                          "" if h <= o.hours else "  (over the budget: not started)"))
+                                                          "" if h <= hours else "  (over the budget: not started)"))
         print("%d jobs, at most %.1f CPU-h" % (len(todo), sum(h for _, h, _ in todo)))
         return
-    t_end = time.time() + o.hours * 3600
+    t_end = o.until or time.time() + o.hours * 3600
     running, done = {}, []
     while todo or running:
         for p in [p for p in running if p.poll() is not None]:
