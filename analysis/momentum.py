@@ -12,7 +12,7 @@ stress term enters as -d sigma'_yy/dy; we report each term as it appears in Eq. 
 """
 import numpy as np
 
-__all__ = ["momentum_terms", "mean_magnitudes", "pressure_profile"]
+__all__ = ["momentum_terms", "mean_magnitudes", "pressure_profile", "stress_swing"]
 
 
 def _ddy(f, y):
@@ -54,3 +54,15 @@ def mean_magnitudes(terms, mask=None):
         v = v if mask is None else v[mask]
         out[k] = float(np.mean(np.abs(v))) if v.size else float("nan")
     return out
+
+
+def stress_swing(t, sigma_yy, t_start, t_end):
+    """Half the range, (max - min) / 2, of each slab's sigma'_yy over the profiles at t_start <= t <= t_end:
+    how far the cycle swings the load inside the layer [units of sigma_yy, one value per slab; NaN with
+    fewer than 2 profiles]. Against the imposed amplitude it shows where the layer amplifies the cycle
+    (a standing wave) or damps it (docs/results.md, "Mode III")."""
+    t, sig = np.asarray(t, float), np.asarray(sigma_yy, float)
+    m = (t >= t_start) & (t <= t_end)
+    if np.count_nonzero(m) < 2:
+        return np.full(sig.shape[1], np.nan)
+    return (np.nanmax(sig[m], axis=0) - np.nanmin(sig[m], axis=0)) / 2.0

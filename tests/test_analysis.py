@@ -131,3 +131,16 @@ def test_slip_history_tells_recurring_slip_from_shakedown():
     shaken = np.where(t < 5, v, 1e-5 * (1 + np.sin(2 * np.pi * t / T)))   # slips in cycles 3-5, then creeps
     assert failure.slip_history(t, shaken, VSTAR, TH, T, 0.0) == (3, 5, 4)
     assert failure.slip_history(*series("creep"), VSTAR, TH, T, 0.0) == (0, 0, 5)
+
+
+def test_stress_swing_is_the_half_range_of_each_slab_in_the_window():
+    """A standing quarter wave: slab k swings as A cos(pi/2 * y_k) about a mean; the window picks whole
+    periods, so the half-range is A cos(...) per slab; outside the window a large excursion is ignored."""
+    t = np.linspace(0.0, 3.0, 601)
+    y = np.linspace(0.0, 0.9, 10)
+    amp = 0.2 * np.cos(np.pi / 2 * y)
+    sig = 0.8 + np.outer(np.sin(2 * np.pi * t), amp)
+    sig[t > 2.5] += 5.0                                                     # after the window
+    got = momentum.stress_swing(t, sig, 0.0, 2.0)
+    assert np.allclose(got, amp, rtol=1e-3)
+    assert np.all(np.isnan(momentum.stress_swing(t, sig, 10.0, 11.0)))

@@ -130,3 +130,21 @@ def test_slides_table_reads_the_load_at_slide_and_arrest(monkeypatch):
     assert len(rows) == 1
     start, s0, s1, dur, vmax = rows[0]
     assert abs(s0 - 0.72) < 2e-3 and abs(s1 - 0.72) < 5e-3 and abs(dur - 0.359) < 3e-3 and abs(vmax - 1e-2) < 1e-3
+
+
+def test_stress_swing_profile_is_over_the_imposed_amplitude_before_failure_or_the_end(monkeypatch):
+    """Slabs swinging 2x, 1x the imposed 0.07 sigma0 in the 3 periods before the onset read 2 and 1; with
+    no onset (t_fail NaN, as records store it) the window is the last 3 periods."""
+    import numpy as np
+    monkeypatch.syspath_prepend(FIG_DIR)
+    import fig_stress_swing
+    T, sigma0 = 1.0, 1e7
+    t = np.linspace(0.0, 10.0, 1001)
+    late = np.where(t > 7.0, 3.0, 1.0)                                      # the swing triples after t = 7
+    sig = sigma0 * (0.8 + 0.07 * np.outer(np.sin(2 * np.pi * t) * late, [2.0, 1.0]))
+    prof = dict(t=t, sigma_yy=sig, y_centre=np.tile([0.1, 0.3], (t.size, 1)))
+    attrs = dict(config={"forcing.amplitude_over_sigma0": 0.07, "load.sigma0": sigma0}, period=T, t_fail=6.0)
+    y, r, n = fig_stress_swing.swing_profile(attrs, prof)
+    assert np.allclose(y, [0.0, 1.0]) and np.allclose(r, [2.0, 1.0], rtol=1e-3) and n == 301
+    attrs["t_fail"] = float("nan")
+    assert np.allclose(fig_stress_swing.swing_profile(attrs, prof)[1], [6.0, 3.0], rtol=1e-3)
