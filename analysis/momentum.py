@@ -12,7 +12,7 @@ stress term enters as -d sigma'_yy/dy; we report each term as it appears in Eq. 
 """
 import numpy as np
 
-__all__ = ["momentum_terms", "mean_magnitudes", "pressure_profile", "stress_swing"]
+__all__ = ["momentum_terms", "mean_magnitudes", "pressure_profile", "stress_swing", "stress_wave"]
 
 
 def _ddy(f, y):
@@ -66,3 +66,22 @@ def stress_swing(t, sigma_yy, t_start, t_end):
     if np.count_nonzero(m) < 2:
         return np.full(sig.shape[1], np.nan)
     return (np.nanmax(sig[m], axis=0) - np.nanmin(sig[m], axis=0)) / 2.0
+
+
+def stress_wave(t, sigma_yy, y, period, t_start, t_end):
+    """(amplitude per slab, phase per slab [rad], wave speed [m/s]) of the forcing-frequency part of sigma'_yy
+    over t_start <= t <= t_end: a least-squares fit of mean + drift + A cos(wt - phase) to each slab (w =
+    2 pi / period [s]), and the speed w / |d phase / dy| of a straight-line fit of the phase against the
+    slab heights y [m]. A wave travelling through the layer has a phase that grows with the distance from
+    the loaded wall; a standing one has none (speed inf). NaNs with fewer than 5 profiles."""
+    t, sig, y = np.asarray(t, float), np.asarray(sigma_yy, float), np.asarray(y, float)
+    m = (t >= t_start) & (t <= t_end)
+    if np.count_nonzero(m) < 5:
+        nan = np.full(sig.shape[1], np.nan)
+        return nan, nan, float("nan")
+    w, tm = 2.0 * np.pi / period, t[m]
+    basis = np.column_stack([np.cos(w * tm), np.sin(w * tm), np.ones_like(tm), tm - tm.mean()])
+    coef = np.linalg.lstsq(basis, sig[m], rcond=None)[0]
+    amp, phase = np.hypot(coef[0], coef[1]), np.unwrap(np.arctan2(coef[1], coef[0]))
+    slope = np.polyfit(y, phase, 1)[0]
+    return amp, phase, (w / abs(slope)) if slope != 0 else float("inf")

@@ -5,15 +5,24 @@ over the imposed amplitude (dry: delta sigma_n; wet: delta P at the base), again
 fixed bottom wall). A layer in which the bottom swings more than the top (a standing wave) sees troughs
 deeper than the imposed one; a layer in which it swings less is shielded from the cycle.
 
-Usage: /usr/bin/python3 figures/fig_stress_swing.py [preset=paper]   (also prints the table)
+The table adds a fit of the forcing-frequency part of each slab (analysis/momentum.py ``stress_wave``): the
+amplitude ratio, the phase lag across the layer and the wave speed it gives, and from the dry runs at
+>= WAVE_FMIN the layer's quarter-wave frequency c / 4 h0 (a column fixed at the bottom, loaded at the top).
+
+Usage: /usr/bin/python3 figures/fig_stress_swing.py [preset=paper] [draws=1]   (also prints the table;
+draws=1: the fit for every dry draw at >= WAVE_FMIN too)
 """
+import sys
+
 import numpy as np
 
-from common import WET_PAIRS, Missing, index, load, per_frequency, plt, save, script, units_note
-from analysis.momentum import stress_swing
+from common import WET_PAIRS, Missing, figure_options, index, load, per_frequency, plt, save, units_note
+from bootstrap import Option, flag  # noqa: E402 (common put the repository on sys.path)
+from analysis.momentum import stress_swing, stress_wave
 from catalog.records import PRE_FAILURE_CYCLES
 
 FMIN = 100.0       # Hz: below it the layer follows the load quasi-statically (swing = imposed amplitude)
+WAVE_FMIN = 1000.0  # Hz: from here the phase lag across the layer is > 1 rad, so its slope gives the wave speed
 PROTOCOLS = (("dry", "cyclic_sigma", None), ("wet (i)", "cyclic_pressure", WET_PAIRS["i"]))
 
 
@@ -35,12 +44,37 @@ def swing_profile(attrs, prof):
     return y_rel, swing / imposed, int(np.count_nonzero((prof["t"] >= t0) & (prof["t"] <= t1)))
 
 
+def every_draw(preset):
+    """Print the fit for every dry record at >= WAVE_FMIN (all packings, replicates, steps; tau = 0.2)."""
+    print("\n| f [Hz] | packing.replicate | dt/t_crit | fitted amplitude bottom / top | phase lag [rad] | wave speed [m/s] |")
+    print("|---|---|---|---|---|---|")
+    speeds = []
+    for path, c in sorted(index(preset, replicates=True), key=lambda r: (r[1]["forcing.frequency"], r[1]["layer.seed"],
+                                                                       r[1].get("start.replicate", 0))):
+        if c["forcing.kind"] != "cyclic_sigma" or c["forcing.frequency"] < WAVE_FMIN or c["load.tau_over_sigma0"] == 0:
+            continue
+        attrs, s, prof = load(path)
+        if not prof or "sigma_yy" not in prof:
+            continue
+        amp, phase, speed = stress_wave(prof["t"], prof["sigma_yy"], prof["y_centre"][-1], attrs["period"],
+                                        *window(attrs, prof))
+        if np.isfinite(speed):
+            speeds.append(speed)
+            print("| %g | %d.%d | %g | %.2f | %.2f | %.0f |" % (c["forcing.frequency"], c["layer.seed"],
+                  c.get("start.replicate", 0), c["numerics.dt_over_tcrit"], amp[0] / amp[-1], phase[-1] - phase[0], speed))
+    if speeds:
+        print("\nwave speed over %d dry runs: %.0f +- %.0f m/s (range %.0f-%.0f)" % (
+            len(speeds), np.mean(speeds), np.std(speeds), min(speeds), max(speeds)))
+
+
 def main(preset):
     runs = index(preset)
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), sharey=True)
     drawn, attrs = 0, None
-    print("| protocol | f [Hz] | profiles | swing / imposed: bottom | mid-height | top |")
-    print("|---|---|---|---|---|---|")
+    print("| protocol | f [Hz] | profiles | swing / imposed: bottom | mid-height | top | fitted amplitude bottom / top "
+          "| phase lag bottom - top [rad] | wave speed [m/s] |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    speeds = []
     for ax, (label, kind, amp) in zip(axes, PROTOCOLS):
         found = {f: p for f, p in per_frequency(runs, kind, preset, amp).items() if f >= FMIN}
         cmap = plt.get_cmap("viridis")
@@ -52,7 +86,11 @@ def main(preset):
             if np.all(np.isnan(r)):
                 continue
             ax.plot(r, y, "o-", ms=3, color=cmap(k / max(len(found) - 1, 1)), label="%g Hz (%d profiles)" % (f, n))
-            print("| %s | %g | %d | %.2f | %.2f | %.2f |" % (label, f, n, r[0], r[len(r) // 2], r[-1]))
+            amp, phase, c = stress_wave(prof["t"], prof["sigma_yy"], prof["y_centre"][-1], attrs["period"], *window(attrs, prof))
+            print("| %s | %g | %d | %.2f | %.2f | %.2f | %.2f | %.2f | %.0f |" % (
+                label, f, n, r[0], r[len(r) // 2], r[-1], amp[0] / amp[-1], phase[-1] - phase[0], c))
+            if kind == "cyclic_sigma" and f >= WAVE_FMIN and np.isfinite(c):
+                speeds.append((c, attrs["h0"]))
             drawn += 1
         ax.axvline(1.0, color="0.5", lw=0.8, ls="--")
         ax.set_xlabel(r"swing of $\sigma'_{yy}$ / imposed amplitude")
@@ -60,6 +98,10 @@ def main(preset):
         ax.legend(fontsize=7)
     if not drawn:
         raise Missing("no cyclic run at >= %g Hz with stress profiles" % FMIN)
+    if speeds:
+        c, h = np.mean([v for v, _ in speeds]), np.mean([v for _, v in speeds])
+        print("\ndry, >= %g Hz: wave speed %.0f m/s (%d runs); quarter-wave frequency of the layer c / 4 h0 = %.0f Hz"
+              % (WAVE_FMIN, c, len(speeds), c / (4 * h)))
     axes[0].set_ylabel("y / h (0: fixed bottom wall, 1: loaded top wall)")
     units_note(fig, attrs)
     fig.tight_layout(rect=(0, 0.03, 1, 1))
@@ -67,4 +109,11 @@ def main(preset):
 
 
 if __name__ == "__main__":
-    script(main, "fig_stress_swing.py")
+    o = figure_options(sys.argv[1:], "fig_stress_swing.py",
+                       (Option("draws", flag, False, "also the fit for every dry draw at >= WAVE_FMIN"),))
+    try:
+        main(o.preset)
+        if o.draws:
+            every_draw(o.preset)
+    except Missing as e:
+        sys.exit("fig_stress_swing.py: %s" % e)

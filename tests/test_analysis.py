@@ -144,3 +144,18 @@ def test_stress_swing_is_the_half_range_of_each_slab_in_the_window():
     got = momentum.stress_swing(t, sig, 0.0, 2.0)
     assert np.allclose(got, amp, rtol=1e-3)
     assert np.all(np.isnan(momentum.stress_swing(t, sig, 10.0, 11.0)))
+
+
+def test_stress_wave_recovers_a_damped_travelling_wave():
+    """sigma = A e^{-a z} cos(w t - k z) travelling down from the top at c = w / k: the fit returns the
+    amplitudes per slab and c; a standing (in-phase) swing has no travel (infinite speed)."""
+    f, c, a = 1000.0, 1900.0, 2.0
+    w, k = 2 * np.pi * f, 2 * np.pi * f / c
+    t = np.linspace(0.0, 3e-3, 90)
+    y = np.linspace(0.02, 0.46, 12)
+    z = y[-1] - y                                                           # distance from the loaded top
+    sig = 8e6 + 7e5 * np.exp(-a * z) * np.cos(np.outer(w * t, np.ones_like(z)) - k * z)
+    amp, phase, speed = momentum.stress_wave(t, sig, y, 1.0 / f, 0.0, 3e-3)
+    assert np.allclose(amp, 7e5 * np.exp(-a * z), rtol=1e-6) and abs(speed - c) < 1e-6 * c
+    standing = 8e6 + np.outer(np.sin(w * t), 7e5 * np.cos(z))
+    assert momentum.stress_wave(t, standing, y, 1.0 / f, 0.0, 3e-3)[2] > 1e9
