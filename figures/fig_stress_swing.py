@@ -63,7 +63,7 @@ def every_draw(preset):
             print("| %g | %d.%d | %g | %.2f | %.2f | %.0f |" % (c["forcing.frequency"], c["layer.seed"],
                   c.get("start.replicate", 0), c["numerics.dt_over_tcrit"], amp[0] / amp[-1], phase[-1] - phase[0], speed))
     if speeds:
-        print("\nwave speed over %d dry runs: %.0f +- %.0f m/s (range %.0f-%.0f)" % (
+        print("\nwave speed over %d dry runs: %.0f +- %.0f m/s (range %.0f-%.0f)\n" % (
             len(speeds), np.mean(speeds), np.std(speeds), min(speeds), max(speeds)))
 
 
@@ -90,7 +90,7 @@ def main(preset):
             print("| %s | %g | %d | %.2f | %.2f | %.2f | %.2f | %.2f | %.0f |" % (
                 label, f, n, r[0], r[len(r) // 2], r[-1], amp[0] / amp[-1], phase[-1] - phase[0], c))
             if kind == "cyclic_sigma" and f >= WAVE_FMIN and np.isfinite(c):
-                speeds.append((c, attrs["h0"]))
+                speeds.append((c, attrs["h0"], attrs["f_sim"] / f))
             drawn += 1
         ax.axvline(1.0, color="0.5", lw=0.8, ls="--")
         ax.set_xlabel(r"swing of $\sigma'_{yy}$ / imposed amplitude")
@@ -99,9 +99,10 @@ def main(preset):
     if not drawn:
         raise Missing("no cyclic run at >= %g Hz with stress profiles" % FMIN)
     if speeds:
-        c, h = np.mean([v for v, _ in speeds]), np.mean([v for _, v in speeds])
-        print("\ndry, >= %g Hz: wave speed %.0f m/s (%d runs); quarter-wave frequency of the layer c / 4 h0 = %.0f Hz"
-              % (WAVE_FMIN, c, len(speeds), c / (4 * h)))
+        c, h, scale = (np.mean([v[k] for v in speeds]) for k in range(3))
+        print("\ndry, >= %g Hz: wave speed %.0f m/s (%d runs); quarter-wave frequency of the layer c / 4 h0 = %.0f Hz "
+              "simulated, %.0f Hz paper-equivalent (the preset's frequencies run x %g)"
+              % (WAVE_FMIN, c, len(speeds), c / (4 * h), c / (4 * h) / scale, scale))
     axes[0].set_ylabel("y / h (0: fixed bottom wall, 1: loaded top wall)")
     units_note(fig, attrs)
     fig.tight_layout(rect=(0, 0.03, 1, 1))
@@ -112,8 +113,8 @@ if __name__ == "__main__":
     o = figure_options(sys.argv[1:], "fig_stress_swing.py",
                        (Option("draws", flag, False, "also the fit for every dry draw at >= WAVE_FMIN"),))
     try:
-        main(o.preset)
         if o.draws:
             every_draw(o.preset)
+        main(o.preset)
     except Missing as e:
         sys.exit("fig_stress_swing.py: %s" % e)
