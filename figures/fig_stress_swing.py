@@ -44,6 +44,11 @@ def swing_profile(attrs, prof):
     return y_rel, swing / imposed, int(np.count_nonzero((prof["t"] >= t0) & (prof["t"] <= t1)))
 
 
+def wave_fit(attrs, prof):
+    """stress_wave over window(): (amplitude per slab, phase per slab [rad], wave speed [m/s])."""
+    return stress_wave(prof["t"], prof["sigma_yy"], prof["y_centre"][-1], attrs["period"], *window(attrs, prof))
+
+
 def every_draw(preset):
     """Print the fit for every dry record at >= WAVE_FMIN (all packings, replicates, steps; tau = 0.2)."""
     print("\n| f [Hz] | packing.replicate | dt/t_crit | fitted amplitude bottom / top | phase lag [rad] | wave speed [m/s] |")
@@ -56,8 +61,7 @@ def every_draw(preset):
         attrs, s, prof = load(path)
         if not prof or "sigma_yy" not in prof:
             continue
-        amp, phase, speed = stress_wave(prof["t"], prof["sigma_yy"], prof["y_centre"][-1], attrs["period"],
-                                        *window(attrs, prof))
+        amp, phase, speed = wave_fit(attrs, prof)
         if np.isfinite(speed):
             speeds.append(speed)
             print("| %g | %d.%d | %g | %.2f | %.2f | %.0f |" % (c["forcing.frequency"], c["layer.seed"],
@@ -86,9 +90,9 @@ def main(preset):
             if np.all(np.isnan(r)):
                 continue
             ax.plot(r, y, "o-", ms=3, color=cmap(k / max(len(found) - 1, 1)), label="%g Hz (%d profiles)" % (f, n))
-            amp, phase, c = stress_wave(prof["t"], prof["sigma_yy"], prof["y_centre"][-1], attrs["period"], *window(attrs, prof))
+            fit, phase, c = wave_fit(attrs, prof)
             print("| %s | %g | %d | %.2f | %.2f | %.2f | %.2f | %.2f | %.0f |" % (
-                label, f, n, r[0], r[len(r) // 2], r[-1], amp[0] / amp[-1], phase[-1] - phase[0], c))
+                label, f, n, r[0], r[len(r) // 2], r[-1], fit[0] / fit[-1], phase[-1] - phase[0], c))
             if kind == "cyclic_sigma" and f >= WAVE_FMIN and np.isfinite(c):
                 speeds.append((c, attrs["h0"], attrs["f_sim"] / f))
             drawn += 1

@@ -16,7 +16,8 @@ description column, e.g. ``only=wet_i_s1_r0_f1``) runs those lines only. ``plan=
 ``jobs`` counts the live runs already running elsewhere in the tables' run folders (another run_study of
 any preset, yade-batch, a killed run_study's orphans, an ad-hoc run), so a second run_study never
 oversubscribes the cores; ``mine=N`` caps this scheduler's own jobs, so that two studies share the cores
-(``mine=1`` for one, the other fills the rest). Counting and launching hold runs/.run_study.lock, and a launched job is waited for until it holds its run lock. Needs no YADE itself;
+(``mine=1`` for one, the other fills the rest). Counting and launching hold runs/.run_study.lock, and a
+launched job is waited for until it holds its run lock. Needs no YADE itself;
 collect the records afterwards (yade_scripts/collect_results.py).
 """
 import contextlib
