@@ -187,18 +187,14 @@ def slip_history(t, rate, vstar, v_th, period, t_start):
 def slides(t, rate, vstar, v_th, t_after=0.0):
     """[(start, end)] [s] of each slide after t_after: a run of samples with |rate|/V* > v_th (rate the
     windowed net slip rate [m/s]); end is the first sample back below v_th, the arrest (None: the series
-    ends sliding; a slide under way at t_after counts from there). The load at start and end tells Mode I (arrest before the load's peak) from Mode II."""
+    ends sliding; a slide under way at t_after counts from there). The load at start and end tells Mode I
+    (arrest before the load's peak) from Mode II."""
     t = np.asarray(t, float)
     r = np.abs(np.asarray(rate, float)) / vstar
     above = np.where(np.isfinite(r), r > v_th, False) & (t > t_after)
-    edges = np.diff(above.astype(int))
-    starts = list(np.nonzero(edges == 1)[0] + 1) if not above[0] else [0] + list(np.nonzero(edges == 1)[0] + 1)
-    ends = list(np.nonzero(edges == -1)[0] + 1)
-    out = []
-    for i in starts:
-        j = next((k for k in ends if k > i), None)
-        out.append((float(t[i]), None if j is None else float(t[j])))
-    return out
+    edges = np.diff(np.concatenate([[0], above.astype(int), [0]]))
+    starts, ends = np.nonzero(edges == 1)[0], np.nonzero(edges == -1)[0]
+    return [(float(t[i]), float(t[j]) if j < t.size else None) for i, j in zip(starts, ends)]
 
 
 def classify_mode(t, v, vstar, v_th, period, t_ramp=0.0, window=0.0):

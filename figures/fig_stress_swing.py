@@ -21,8 +21,9 @@ from bootstrap import Option, flag  # noqa: E402 (common put the repository on s
 from analysis.momentum import stress_swing, stress_wave
 from catalog.records import PRE_FAILURE_CYCLES
 
-FMIN = 100.0       # Hz: below it the layer follows the load quasi-statically (swing = imposed amplitude)
-WAVE_FMIN = 1000.0  # Hz: from here the phase lag across the layer is > 1 rad, so its slope gives the wave speed
+FMIN = 100.0       # Hz: up to 200 Hz the swing is the imposed one (docs/results.md, "Mode III"): below, quasi-static
+WAVE_FMIN = 1000.0  # Hz: from here the lag across the layer is > 1 rad (1.5-2 at 1 kHz, same table): its slope
+#                     gives the wave speed; below it the phase is flat to 0.1 rad
 PROTOCOLS = (("dry", "cyclic_sigma", None), ("wet (i)", "cyclic_pressure", WET_PAIRS["i"]))
 
 

@@ -16,7 +16,7 @@ import sys
 
 import numpy as np
 
-from common import figure_options, index, load, summarize  # noqa: E402
+from common import WET_PAIRS, figure_options, index, load, summarize  # noqa: E402
 from bootstrap import Option  # noqa: E402 (common put the repository on sys.path)
 from analysis import failure  # noqa: E402
 from analysis.study import slip_rate  # noqa: E402
@@ -34,8 +34,8 @@ def slide_rows(attrs, s):
     rows = []
     for start, end in failure.slides(t, rate, vstar, c["failure.velocity_over_vstar"], ramp):
         m = (t >= start) & (t <= (end if end is not None else t[-1]))
-        at = lambda x: float(np.interp(x, t, sig))
-        rows.append(((start - ramp) / period, at(start), None if end is None else at(end),
+        rows.append(((start - ramp) / period, float(np.interp(start, t, sig)),
+                     None if end is None else float(np.interp(end, t, sig)),
                      None if end is None else (end - start) / period, float(np.max(np.abs(rate[m])) / vstar)))
     return rows
 
@@ -54,8 +54,9 @@ def main(preset, fmax):
             continue
         wet = c["forcing.kind"] == "cyclic_pressure"
         mean, amp = c["forcing.mean_over_sigma0"], c["forcing.amplitude_over_sigma0"]
-        peak = (1.0 - mean + amp) if wet else mean + amp      # σ'n peak: wet σn = σ0 (P0 - ΔP), dry mean + Δσn
-        label = ("wet (%s)" % ("i" if abs(amp - 0.07) < 1e-9 else "ii")) if wet else "dry"
+        peak = (1.0 - mean + amp) if wet else mean + amp      # σ'n peak: wet σ0 - (P0 - ΔP), dry σn mean + Δσn
+        pair = next((k for k, a in WET_PAIRS.items() if abs(amp - a) < 1e-9), "?")
+        label = ("wet (%s)" % pair) if wet else "dry"
         loads = "paper" if any(t.endswith("_literal.table") for t in c["study_tables"]) else "rule"
         for k, (start, s0, s1, dur, vmax) in enumerate(slide_rows(attrs, s), start=1):
             print("| %s | %s | %g | %d.%d | %d | %.2f | %.3f | %s | %.3f | %s | %s | %.2g |" % (

@@ -45,21 +45,14 @@ SHAKEDOWN_FREQS = (100, 200)            # Hz: in the paper's non-failure window,
 SHAKEDOWN_CYCLES = 20.0                  # run through: GranFrix's layer shook down within 4-7 cycles (docs/results.md)
 SHAKEDOWN_HIGH_FREQS = (10000,)          # Hz: the study's duration (HIGH_F_T0) without the stop rule, main packing:
                                          # does a slip that arrests turn into the paper's late Mode III (Fig. 3D)?
-LITERAL_FREQS = (1, 10, 20, 30, 100, 1000)   # Hz: the paper's four regimes (its Fig. 3), and 20-30 Hz: where its Mode II
-                                            # (5-10 Hz) begins at its loads (docs/results.md, "Mode II")
+LITERAL_FREQS = (1, 10, 20, 30, 100, 1000)   # Hz: the paper's four regimes (its Fig. 3), and 20-30 Hz: does a slide
+                                            # outlast the cycle (its Mode II) just above 10 Hz? (docs/results.md, "Mode II")
 DT_CHECK = (0.075, 0.15, 0.3)            # dt/t_crit of the time-step check (issue: 0.3, 0.15, 0.075 t_crit)
 DT_CHECK_DRAWS = {1000: 3, 10: 1}        # Hz: draws per step (replicates 0..n-1): a >= 500 Hz and a low-f failing case
 LOW_F_HZ, LOW_F_DT = 10, 0.3             # rows up to 10 Hz run at 0.3 t_crit (docs/choices.md, "time step")
 HIGH_F_T0 = 1.0e5                                                        # t0 of the runs from 500 Hz
 STEPS_PER_PERIOD = 60                                                    # > the refused 50 (configs/params.py)
 PREP = "configs/prep/granfrix.toml"                                      # the default preparation
-OPTIONS = (PRESET,
-           Option("packings", integers, [1, 2, 3], "packing seeds; the first is the main one"),
-           Option("replicates", int, 2, "perturbed draws of the main packing (start.replicate 1..n)"),
-           Option("margin", float, 0.02, "sigma0 between the peak load and the packing's threshold"),
-           Option("replicate_all", flag, False, "the replicates 1..n of every packing, not only of the main one"),
-           Option("write", lambda t: _table_names(t), None, "comma-separated tables to write (default: all); "
-                  "the others are left as they are"))
 TABLES = ("dry", "wet_i", "wet_ii", "tau0", "injection", "replicates", "startcompare", "loadcriterion",
           "shakedown", "literal", "dtcheck")
 
@@ -70,6 +63,15 @@ def _table_names(text):
     if bad or not names:
         raise ValueError("unknown table %s, choose from %s" % (bad or "(none)", ",".join(TABLES)))
     return names
+
+
+OPTIONS = (PRESET,
+           Option("packings", integers, [1, 2, 3], "packing seeds; the first is the main one"),
+           Option("replicates", int, 2, "perturbed draws of the main packing (start.replicate 1..n)"),
+           Option("margin", float, 0.02, "sigma0 between the peak load and the packing's threshold"),
+           Option("replicate_all", flag, False, "the replicates 1..n of every packing, not only of the main one"),
+           Option("write", _table_names, None, "comma-separated tables to write (default: all); "
+                  "the others are left as they are"))
 
 
 def thresholds(preset, results_dir=None):
