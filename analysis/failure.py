@@ -26,10 +26,11 @@ import numpy as np
 
 from analysis.cycles import cycle_masks
 
-__all__ = ["windowed_slip_rate", "slip_onsets", "WindowRate", "OnsetTracker", "RestTest", "running_mean", "failure_onset", "cycle_extrema", "slip_history", "slides", "classify_mode", "max_velocity", "slip_lag", "wet_dry_delay", "MODES", "MODULATION",
+__all__ = ["windowed_slip_rate", "slip_onsets", "WindowRate", "OnsetTracker", "RestTest", "running_mean", "failure_onset", "cycle_extrema", "slip_history", "slides", "classify_mode", "hold_outcome", "MEAN_LOAD_SLIDE", "max_velocity", "slip_lag", "wet_dry_delay", "MODES", "MODULATION",
            "ARREST_FRACTION"]
 
 MODES = ("non-failure", "I", "II", "III")
+MEAN_LOAD_SLIDE = "mean-load slide"   # the outcome of a draw whose start slides at the cycle's mean load
 MODULATION = 0.5        # per-cycle relative modulation separating Mode II (locked) from Mode III
 ARREST_FRACTION = 0.5   # share of post-failure cycles that must arrest for Mode I
 
@@ -215,6 +216,20 @@ def classify_mode(t, v, vstar, v_th, period, t_ramp=0.0, window=0.0):
         return "I", t_fail
     modulation = np.median((mx - mn) / mx)
     return ("II" if modulation > MODULATION else "III"), t_fail
+
+
+def hold_outcome(t, x, vstar, t_ramp, t_end):
+    """A start from rest's hold (engines/start.py) after its ramp at t_ramp [s]: (slid, slip [m], mean net slip
+    rate / V*). slid: it ran to its cap t_end [s] (ramp + start.max_hold_t0 t0) without coming to rest, so
+    the draw slides at the cycle's mean load, before any cycle (outcome MEAN_LOAD_SLIDE; docs/analysis.md,
+    "A start that slides at the mean load"). A hold cut short (a crash) is not slid."""
+    t, x = np.asarray(t, float), np.asarray(x, float)
+    after = t >= t_ramp
+    if not after.any() or t[-1] <= t_ramp:
+        return False, 0.0, 0.0
+    slip = float(x[-1] - x[after][0])
+    rate = slip / (t[-1] - t[after][0]) / vstar
+    return bool(t[-1] >= t_end * (1.0 - 1e-9)), slip, float(rate)
 
 
 def max_velocity(t, v, vstar, t_ramp=0.0):

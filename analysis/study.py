@@ -9,13 +9,15 @@ summarize(attrs, series, profiles) -> one dict of numbers per run:
   cycle's end -- the start's imprint; ``first_cycle_vmax_inst``: max |V| in the first cycle), the hold before the cycles
   (``hold_t0``), which cycles slip (``slip_cycles``, ``last_slip_cycle``, ``quiet_cycles``:
   analysis.failure.slip_history), time-averaged momentum-balance magnitudes (pre-failure, Eq. 18);
-- ramps: the thresholds by both criteria (analysis.thresholds.ramp_thresholds).
+- ramps: the thresholds by both criteria (analysis.thresholds.ramp_thresholds);
+- holds (a start from rest): ``at_rest`` (the recorder's ``at_rest_t0``), ``slid`` (ran to start.max_hold_t0
+  without rest: mode MEAN_LOAD_SLIDE), ``slip_d`` (net slip after the ramp [d]) and ``slip_rate`` (its mean / V*).
 """
 import numpy as np
 
 from analysis import dilation, failure, momentum
 from analysis.thresholds import ramp_thresholds
-from engines.forcing import is_periodic, is_ramp
+from engines.forcing import is_hold, is_periodic, is_ramp
 
 __all__ = ["summarize", "slip_rate"]
 
@@ -49,6 +51,12 @@ def summarize(attrs, s, prof):
                    vmax=failure.max_velocity(s["t"], s["vx_top"], vstar, ramp),
                    phi_f=dilation.failure_porosity(s["t"], s["phi"], t_fail), drift=float("nan"),
                    dh_max=float(np.max(dilation.thickness_change(s["h"]))))
+        return out
+    if is_hold(c["forcing.kind"]):
+        slid, slip, rate = failure.hold_outcome(s["t"], s["x_top"], vstar, ramp, ramp + c["start.max_hold_t0"] * t0)
+        out.update(mode=failure.MEAN_LOAD_SLIDE if slid else "none", slid=slid, at_rest="at_rest_t0" in attrs,
+                   slip_d=slip / c["grains.d"], slip_rate=rate,
+                   vmax=failure.max_velocity(s["t"], s["vx_top"], vstar, ramp))
         return out
     if cyclic:
         mode, t_fail = failure.classify_mode(s["t"], rate, vstar, v_th, period, ramp)

@@ -8,7 +8,9 @@ and ``preset``). Each table line resolves, without YADE, to its Params and so to
 - ``complete``: its run file is complete, the record not written yet (``collect_results.py``);
 - ``running``: a live process holds its lock; ``dead``: unfinished and nobody holds it (the next
   sweep resumes it from its checkpoint or starts it again); ``failed``, ``unreadable``, ``missing``;
-- ``damaged record``: a record that fails its checksum (restore it from git, or rerun).
+- ``damaged record``: a record that fails its checksum (restore it from git, or rerun);
+- ``mean-load slide``: no run of its own, because its start from rest slid at the cycle's mean load
+  (catalog.mean_load_slide): an outcome of the draw, recorded with the hold's record, never run again.
 
 Figures and tables draw a study's runs through :func:`entries`, never by searching runs/ for the newest
 file, so the demo and ad-hoc runs never enter a study's figure.
@@ -17,11 +19,13 @@ import glob
 import os
 import shlex
 
+from analysis.failure import MEAN_LOAD_SLIDE   # also the status of a row whose start slid
 from catalog import records
+from catalog.mean_load_slide import hold_files, slid_source
 from catalog.naming import run_name, run_path
 from catalog.status import run_status
 
-__all__ = ["Entry", "table_lines", "read_row", "entries", "TODO", "study_tables", "tables_of", "STEP_MS", "step_ms", "PROFILE_MS", "profile_ms"]
+__all__ = ["Entry", "MEAN_LOAD_SLIDE", "table_lines", "read_row", "entries", "TODO", "study_tables", "tables_of", "STEP_MS", "step_ms", "PROFILE_MS", "profile_ms"]
 
 TODO = ("dead", "failed", "missing", "unreadable", "damaged record")   # what a sweep should (re)run
 # ms per DEM step of one job with another on the second core (docs/performance.md, "Measured on the study's
@@ -94,7 +98,9 @@ class Entry:
         self.name = run_name(p)
         self.run_file = run_path(p, root)
         self.record = records.record_path(results_dir, p.preset, self.name)
+        self.hold_run, self.hold_record = hold_files(p, root, results_dir)
         self.error = None
+        self.slid_source = None          # the hold's record or run file, when the start slid at the mean load
         self.status = self._status()
 
     def _status(self):
@@ -105,7 +111,16 @@ class Entry:
             except records.RecordError as e:
                 self.error = str(e)
                 return "damaged record"
-        return run_status(self.run_file)
+        status = run_status(self.run_file)
+        if status in ("missing", "failed", "dead") and self.hold_run:
+            try:
+                self.slid_source = slid_source(self.hold_run, self.hold_record)
+            except records.RecordError as e:
+                self.error = str(e)
+                return "damaged record"
+            if self.slid_source:
+                return MEAN_LOAD_SLIDE
+        return status
 
     def source(self):
         """Path the figures read: the record if there is one, else the complete run file, else None."""
@@ -118,10 +133,10 @@ class Entry:
     @property
     def start_folder(self):
         """The saved start-from-rest state this run loads (configs/starts.py), or None for other starts."""
-        if not self.p.from_rest:
+        if not self.hold_run:
             return None
-        from configs.starts import hold_params, state_dir
-        return state_dir(run_path(hold_params(self.p), self.root))
+        from configs.starts import state_dir
+        return state_dir(self.hold_run)
 
     def max_steps(self, starts_made=None):
         """DEM steps of the run if it never stops early (a failing cyclic run stops sooner, docs/analysis.md),

@@ -8,8 +8,9 @@ of thickness change over ``start.window_t0`` both below ``start.rest_rate_over_v
 kind hold_sigma / hold_pressure, its run file beside the packings under ``<packing_dir>/starts/``); its
 last state (scene, pore-fluid field) is saved once, atomically, and loaded by every frequency and
 amplitude of the same protocol, mean load, packing and numerics. It depends on no key of the cycle, so
-it costs nothing per frequency. A hold that does not reach rest within ``start.max_hold_t0`` is an error
-naming that key.
+it costs nothing per frequency. A hold that does not reach rest within ``start.max_hold_t0`` slid at the
+mean load: that is the draw's outcome, not an error of the run (:class:`StartSlides`; its record, written
+by collect_results.py, keeps it on every machine: catalog/mean_load_slide.py).
 
 Replicates (``start.replicate = k > 0``): every gouge grain gets a random velocity of rms
 ``start.perturbation_over_vstar`` V* (numpy generator seeded by k and the packing seed), far below the
@@ -26,16 +27,27 @@ import shutil
 
 import numpy as np
 
+from catalog.mean_load_slide import hold_files, slid_source
 from catalog.naming import run_path
 from catalog.status import run_status
 from configs.starts import hold_params, state_dir
 from engines.yade_env import O
 
-__all__ = ["StartError", "hold_params", "ensure_start", "perturb"]   # hold_params: configs/starts.py
+__all__ = ["StartError", "StartSlides", "hold_params", "ensure_start", "perturb"]   # hold_params: configs/starts.py
 
 
 class StartError(RuntimeError):
     """The start from rest could not be made (names the key to change)."""
+
+
+class StartSlides(StartError):
+    """The start's hold slid at the cycle's mean load: the draw's outcome, no cycle to run."""
+
+    def __init__(self, path, p):
+        super().__init__("start from rest %s slid at the mean load: not at rest (|slip rate|, |dh/dt| < "
+                         "start.rest_rate_over_vstar = %g V*) within start.max_hold_t0 = %g t0. That is this draw's "
+                         "outcome (a mean-load slide, recorded by yade_scripts/collect_results.py); there is no cycle "
+                         "to run" % (path, p.start.rest_rate_over_vstar, p.start.max_hold_t0))
 
 
 def _save_state(folder, session, hold_path):
@@ -71,18 +83,14 @@ def ensure_start(p, root, log=print):
     with open(path + ".startlock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
         if not os.path.exists(os.path.join(folder, "state.json")):
-            status = run_status(path)
-            if status == "failed":
-                raise StartError("start from rest %s did not come to rest within start.max_hold_t0 = %g t0 "
-                                 "(|slip rate|, |dh/dt| < start.rest_rate_over_vstar = %g V*): raise one of them, "
-                                 "or lower the mean load" % (path, p.start.max_hold_t0, p.start.rest_rate_over_vstar))
-            if status == "complete":            # killed between the hold's end and its state: hold again
-                os.remove(path)
+            if slid_source(path, hold_files(p, root)[1]):
+                raise StartSlides(path, p)
+            if run_status(path) in ("complete", "failed"):   # killed before its state was saved, or cut short
+                os.remove(path)                              # by an error: hold again
             log("start from rest: ramp to the mean load, hold until at rest -> %s" % os.path.relpath(path, root))
             session = runner.run_session(hp, root, log)
             if run_status(path) != "complete":
-                raise StartError("start from rest %s did not come to rest within start.max_hold_t0 = %g t0: raise "
-                                 "start.max_hold_t0 or start.rest_rate_over_vstar" % (path, p.start.max_hold_t0))
+                raise StartSlides(path, p)
             _save_state(folder, session, path)
         with open(os.path.join(folder, "state.json")) as f:
             meta = json.load(f)

@@ -52,21 +52,23 @@ def tables(preset, replicates=False):
     return [t for t in found if replicates or not t.endswith(EXCLUDED)]
 
 
-def index(preset, replicates=False):
+def index(preset, replicates=False, slid=False):
     """[(path, config)] of every job of the study with a record or a complete run file (config: the
     resolved keys, ``preset``, and ``study_tables``: the tables that name the run); unreadable records
-    raise Missing naming the path."""
+    raise Missing naming the path. With ``slid``: instead, the jobs whose start slid at the mean load, each
+    with its hold's record or run file (catalog/mean_load_slide.py; no cycle of theirs to draw)."""
     out, by_src = [], {}
     for e in entries(tables(preset, replicates), ROOT, os.environ.get("GOUGE_RESULTS")):
         if e.status == "damaged record":
             raise Missing("unreadable: " + e.error)
-        src = e.source()
+        src = e.slid_source if slid else e.source()
         if src is None:
             continue
-        if src not in by_src:                            # a run named by two tables counts once
-            by_src[src] = dict(e.p.flat, preset=e.p.preset, study_tables=[])
-            out.append((src, by_src[src]))
-        by_src[src]["study_tables"].append(os.path.basename(e.table))
+        key = e.name if slid else src                    # the rows on one slid start are draws of their own
+        if key not in by_src:                            # a run named by two tables counts once
+            by_src[key] = dict(e.p.flat, preset=e.p.preset, study_tables=[])
+            out.append((src, by_src[key]))
+        by_src[key]["study_tables"].append(os.path.basename(e.table))
     return out
 
 

@@ -5,6 +5,8 @@ sliding or first slip (the _loadcriterion table), mean load, frequency, packing,
 [t0], onset [cycles], max V/V*, first-cycle max rate/V*, phi0, phi_f, cycles run, record) from the
 records (or complete run files) of every table of the study, replicates included, and prints per
 protocol and frequency the number of draws and the probability of each mode with a 95 % Wilson interval.
+A draw whose start slid at the mean load, before any cycle, is a row of mode "mean-load slide" (its record:
+the hold's; catalog/mean_load_slide.py), counted among the draws.
 
 Usage: /usr/bin/python3 figures/regimes.py [preset=paper] [out=results/<preset>/regimes.csv]
 """
@@ -15,8 +17,11 @@ import sys
 
 from common import ROOT, WET_PAIRS, figure_options, index, load, summarize  # noqa: E402
 from bootstrap import Option  # noqa: E402 (common put the repository on sys.path)
+from analysis.failure import MEAN_LOAD_SLIDE  # noqa: E402
+from catalog.mean_load_slide import hold_summary  # noqa: E402
 
-MODES = ("non-failure", "I", "II", "III")
+MODES = ("non-failure", "I", "II", "III", MEAN_LOAD_SLIDE)   # the last: its start slid before any cycle
+CYCLIC = ("cyclic_sigma", "cyclic_pressure", "square_sigma")
 FIELDS = ("protocol", "pair", "loads", "mean", "frequency", "dt", "packing", "replicate", "perturb", "start", "tau0",
           "mode", "onset_t0",
           "onset_cycles", "vmax", "vmax_rate", "first_cycle_vmax", "slip_cycles", "last_slip_cycle", "quiet_cycles",
@@ -34,29 +39,38 @@ def wilson(k, n, z=1.96):
     return max(0.0, c - h), min(1.0, c + h)
 
 
+def _row(c, m, path, a):
+    """One regime-table row from a run's config c, summary m, source path and attributes a."""
+    kind, amp = c["forcing.kind"], c["forcing.amplitude_over_sigma0"]
+    pair = "" if kind != "cyclic_pressure" else next((k for k, v in WET_PAIRS.items() if abs(v - amp) < 1e-9), "%g" % amp)
+    return dict(protocol="dry" if kind == "cyclic_sigma" else ("wet" if kind == "cyclic_pressure" else kind),
+                pair=pair, mean=c["forcing.mean_over_sigma0"],
+                loads=_loads(c), frequency=c["forcing.frequency"], packing=c["layer.seed"],
+                replicate=c.get("start.replicate", 0), start=c.get("start.kind", "rest"),
+                dt=c["numerics.dt_over_tcrit"], perturb=_perturbed_at(c),
+                tau0=c["load.tau_over_sigma0"] == 0, mode=m["mode"], onset_t0=m.get("t_fail_t0"),
+                onset_cycles=m.get("t_fail_cycles"), vmax=m["vmax"], vmax_rate=m.get("vmax_rate", float("nan")),
+                v_th=c["failure.velocity_over_vstar"], first_cycle_vmax=m.get("first_cycle_vmax"),
+                slip_cycles=m.get("slip_cycles"), last_slip_cycle=m.get("last_slip_cycle"),
+                quiet_cycles=m.get("quiet_cycles"), stop_rule=c["failure.stop_cycles"] > 0,
+                phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"),
+                record=os.path.relpath(path, ROOT), seconds=m.get("seconds"),
+                start_state=a.get("start_state", ""), hold_seconds=a.get("hold_seconds", float("nan")))
+
+
 def rows(preset):
+    """Regime-table rows of the study's cyclic runs, and of its rows whose start slid at the mean load
+    (mode MEAN_LOAD_SLIDE: no cycle, no run cost; the hold's wall time counts as its start's)."""
     out = []
     for path, c in index(preset, replicates=True):
-        kind = c["forcing.kind"]
-        if kind not in ("cyclic_sigma", "cyclic_pressure", "square_sigma"):
+        if c["forcing.kind"] not in CYCLIC:
             continue
         a, s, prof = load(path)
-        m = summarize(a, s, prof)
-        amp = c["forcing.amplitude_over_sigma0"]
-        pair = "" if kind != "cyclic_pressure" else next((k for k, v in WET_PAIRS.items() if abs(v - amp) < 1e-9), "%g" % amp)
-        out.append(dict(protocol="dry" if kind == "cyclic_sigma" else ("wet" if kind == "cyclic_pressure" else kind),
-                        pair=pair, mean=c["forcing.mean_over_sigma0"],
-                        loads=_loads(c), frequency=c["forcing.frequency"], packing=c["layer.seed"],
-                        replicate=c.get("start.replicate", 0), start=c.get("start.kind", "rest"),
-                        dt=c["numerics.dt_over_tcrit"], perturb=_perturbed_at(c),
-                        tau0=c["load.tau_over_sigma0"] == 0, mode=m["mode"], onset_t0=m.get("t_fail_t0"),
-                        onset_cycles=m.get("t_fail_cycles"), vmax=m["vmax"], vmax_rate=m.get("vmax_rate", float("nan")),
-                        v_th=c["failure.velocity_over_vstar"], first_cycle_vmax=m.get("first_cycle_vmax"),
-                        slip_cycles=m.get("slip_cycles"), last_slip_cycle=m.get("last_slip_cycle"),
-                        quiet_cycles=m.get("quiet_cycles"), stop_rule=c["failure.stop_cycles"] > 0,
-                        phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"),
-                        record=os.path.relpath(path, ROOT), seconds=m.get("seconds"),
-                        start_state=a.get("start_state", ""), hold_seconds=a.get("hold_seconds", float("nan"))))
+        out.append(_row(c, summarize(a, s, prof), path, a))
+    for path, c in index(preset, replicates=True, slid=True):
+        m = hold_summary(path)
+        out.append(_row(c, dict(m, cycles=0.0, seconds=0.0, vmax_rate=m["slip_rate"]), path,
+                        dict(start_state=os.path.relpath(path, ROOT), hold_seconds=m["seconds"])))
     return sorted(out, key=lambda r: (r["protocol"], r["pair"], r["tau0"], r["start"], r["frequency"], r["dt"],
                                       r["packing"], r["replicate"]))
 

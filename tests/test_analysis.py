@@ -159,3 +159,14 @@ def test_stress_wave_recovers_a_damped_travelling_wave():
     assert np.allclose(amp, 7e5 * np.exp(-a * z), rtol=1e-6) and abs(speed - c) < 1e-6 * c
     standing = 8e6 + np.outer(np.sin(w * t), 7e5 * np.cos(z))
     assert momentum.stress_wave(t, standing, y, 1.0 / f, 0.0, 3e-3)[2] > 1e9
+
+
+def test_a_hold_that_runs_to_its_cap_slid_and_one_cut_short_did_not():
+    """hold_outcome: slip after the ramp and its mean rate / V* exactly; slid only when the series reaches
+    the cap (a crash leaves a shorter series: not an outcome of the draw)."""
+    t = np.linspace(0.0, 11.0, 1101)                         # ramp to t = 1, then a hold capped at t = 11
+    x = np.where(t > 1.0, 2e-3 * (t - 1.0), 0.0)             # slides at 2e-3 m/s after the ramp
+    slid, slip, rate = failure.hold_outcome(t, x, VSTAR, 1.0, 11.0)
+    assert slid and slip == pytest.approx(2e-2) and rate == pytest.approx(2e-3 / VSTAR)
+    assert not failure.hold_outcome(t[:600], x[:600], VSTAR, 1.0, 11.0)[0]
+    assert failure.hold_outcome(t[:50], x[:50], VSTAR, 1.0, 11.0) == (False, 0.0, 0.0)   # still in its ramp

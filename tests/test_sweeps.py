@@ -216,3 +216,38 @@ def test_replicate_rows_give_every_packing_its_draws():
     assert ("dry", 2, 0, 1) not in got and ("wet_i", 6, 2, 1000) in got
     main_only = draws(ms.replicate_rows("small", thr, [2, 3, 4, 5, 6], 2, 0.02))
     assert {(s, k) for _, s, k, _ in main_only} == {(3, 0), (4, 0), (5, 0), (6, 0), (2, 1), (2, 2)}
+
+
+def test_a_start_that_slides_at_the_mean_load_is_an_outcome_kept_by_its_record(work_dir, tiny_packing, monkeypatch):
+    """A hold that cannot come to rest (start.max_hold_t0 below the at-rest window) slid at the mean load:
+    the row ends with exit 0 and no cycle, is done ("mean-load slide", not a job left), is not held again,
+    its hold's record keeps the outcome once the run files are gone, and the regime table counts it."""
+    import importlib
+    from catalog.study import MEAN_LOAD_SLIDE, TODO
+    runs, packs = os.path.join(work_dir, "slid_runs"), os.path.join(work_dir, "packings")
+    table, results = os.path.join(work_dir, "slid.table"), os.path.join(work_dir, "slid_results")
+    with open(table, "w") as f:
+        f.write("description config preset output.dir output.packing_dir forcing.frequency start.max_hold_t0\n")
+        f.write("slid configs/dry_cyclic.toml tiny %s %s 10 500\n" % (runs, packs))
+    first = _run(table, 2)
+    assert first.returncode == 0 and "slid at the mean load" in first.stdout, first.stdout + first.stderr
+    e = entries([table], ROOT, results)[0]
+    assert e.status == MEAN_LOAD_SLIDE and e.status not in TODO and e.slid_source == e.hold_run
+    assert not os.path.exists(e.run_file)                                      # no cycle ran
+    again = _run(table, 2)                                                     # not held again
+    assert again.returncode == 0 and "slid at the mean load" in again.stdout and "hold until at rest" not in again.stdout
+    sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
+    collect = importlib.import_module("collect_results").collect
+    assert collect(e, e.hold_run, e.hold_record, "start of slid") > 0
+    os.remove(e.hold_run)                                                      # a fresh machine: the record only
+    e = entries([table], ROOT, results)[0]
+    assert e.status == MEAN_LOAD_SLIDE and e.slid_source == e.hold_record and e.source() is None
+    from catalog.mean_load_slide import hold_summary
+    m = hold_summary(e.hold_record)
+    assert m["slid"] and not m["at_rest"] and m["sim_t0"] >= 500 and m["mode"] == MEAN_LOAD_SLIDE
+    monkeypatch.setenv("GOUGE_TABLES", table)
+    monkeypatch.setenv("GOUGE_RESULTS", results)
+    monkeypatch.syspath_prepend(os.path.join(ROOT, "figures"))
+    regimes = importlib.import_module("regimes")
+    (row,) = regimes.rows("tiny")                                             # one draw, of that outcome
+    assert row["mode"] == MEAN_LOAD_SLIDE and row["frequency"] == 10 and row["cycles"] == 0

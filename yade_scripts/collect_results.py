@@ -5,7 +5,9 @@ Usage: /usr/bin/python3 yade_scripts/collect_results.py configs/sweeps/paper_dry
 again=1 rewrites the records whose run file is still here (after a change of analysis/study.py).
 Each record (catalog/records.py) holds the run's attributes and provenance, its summary
 (analysis.study.summarize on the full-resolution run) and its decimated series and profiles, with a
-checksum. Commit results/ after it: what is recorded is never run again. No YADE is started.
+checksum. A row whose start from rest slid at the mean load (status "mean-load slide") has no run of its
+own: the hold's run file is recorded instead, once for every row on it (catalog/mean_load_slide.py).
+Commit results/ after it: what is recorded is never run again. No YADE is started.
 """
 import os
 import sys
@@ -15,21 +17,21 @@ from bootstrap import ROOT, Option, flag, driver_options, preset  # noqa: E402
 
 from analysis.study import summarize  # noqa: E402
 from catalog import records  # noqa: E402
-from catalog.study import entries, tables_of  # noqa: E402
+from catalog.study import MEAN_LOAD_SLIDE, entries, tables_of  # noqa: E402
 from catalog.runfile import read_run  # noqa: E402
 
 OPTIONS = (Option("preset", preset, None, "every table of this preset's study (repeatable)", repeat=True),
            Option("again", flag, False, "rewrite the records whose run file is still here"))
 
 
-def collect(entry):
-    """Write the record of one complete run; returns its size [bytes]."""
-    attrs, s, prof = read_run(entry.run_file)
+def collect(entry, run_file=None, record=None, description=None):
+    """Write the record of one complete run (or of the hold its start slid in); returns its size [bytes]."""
+    attrs, s, prof = read_run(run_file or entry.run_file)
     summary = summarize(attrs, s, prof)
     attrs["study_table"] = os.path.relpath(entry.table, ROOT)
     attrs["study_line"] = entry.line
-    attrs["description"] = entry.description
-    return records.write_record(entry.record, attrs, s, prof, summary)
+    attrs["description"] = description or entry.description
+    return records.write_record(record or entry.record, attrs, s, prof, summary)
 
 
 def main(argv):
@@ -46,6 +48,11 @@ def main(argv):
         if e.status == "complete" or (again and e.status == "recorded" and os.path.exists(e.run_file)):
             size = collect(e)
             print("recorded %s (%.0f kB)" % (os.path.relpath(e.record, ROOT), size / 1e3))
+            n += 1
+        elif e.status == MEAN_LOAD_SLIDE and e.slid_source == e.hold_run and e.hold_record not in done:
+            done.add(e.hold_record)
+            size = collect(e, e.hold_run, e.hold_record, "start of %s: slid at the mean load" % e.description)
+            print("recorded %s (%.0f kB; the start slid at the mean load)" % (os.path.relpath(e.hold_record, ROOT), size / 1e3))
             n += 1
     print("%d new records" % n)
 

@@ -33,7 +33,7 @@ def main():
     except ConfigError as e:
         return "config error: %s" % e
     from engines import runner
-    from engines.start import StartError
+    from engines.start import StartError, StartSlides
     rec = records.record_path(os.path.join(ROOT, "results"), p.preset, run_name(p))
     if os.path.exists(rec) and not p.output.overwrite:
         print("run %s is recorded in %s: skipped" % (run_name(p), os.path.relpath(rec, ROOT)))
@@ -44,8 +44,8 @@ def main():
             print("scene ready: O.step() / O.run(); session objects in _gouge (p, layer, recorder, fluid)")
             return None
         runner.run(p, ROOT)
-    except runner.RunComplete as e:          # a rerun sweep skips what is done
-        print(e)
+    except (runner.RunComplete, StartSlides) as e:     # a rerun sweep skips what is done; a start that slid
+        print(e)                                        # at the mean load is the draw's outcome
     except (runner.RunLocked, StartError, OSError) as e:
         return "%s: %s" % (type(e).__name__, e)
     return 0

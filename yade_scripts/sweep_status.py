@@ -6,7 +6,8 @@ Usage: /usr/bin/python3 yade_scripts/sweep_status.py configs/sweeps/paper_dry.ta
 Prints one line per job (table line, description, status, run name) and per table the yade-batch
 command for the jobs left (dead, failed, missing: a dead run resumes from its checkpoint or starts
 again; live ones are never listed) with the worst-case CPU time of the jobs left, and the collect command
-for complete runs without a record.
+for complete runs without a record. A row whose start slid at the mean load ("mean-load slide") is done:
+that is its draw's outcome (catalog/mean_load_slide.py).
 No YADE is started.
 """
 import os
@@ -15,7 +16,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import ROOT, Option, driver_options, preset  # noqa: E402
 
-from catalog.study import TODO, entries, profile_ms, step_ms, tables_of  # noqa: E402
+from catalog.study import MEAN_LOAD_SLIDE, TODO, entries, profile_ms, step_ms, tables_of  # noqa: E402
 
 OPTIONS = (Option("preset", preset, None, "every table of this preset's study (repeatable)", repeat=True),)
 
@@ -34,10 +35,10 @@ def main(argv):
                 print("      " + e.error)
             total[e.status] = total.get(e.status, 0) + 1
         todo = [str(e.line) for e in rows if e.status in TODO]
-        done = sum(e.status == "recorded" for e in rows)
+        done = sum(e.status in ("recorded", MEAN_LOAD_SLIDE) for e in rows)
         rel = os.path.relpath(table, ROOT)
-        print("%s: %d/%d recorded, %d complete to collect, %d running, %d to run"
-              % (rel, done, len(rows), sum(e.status == "complete" for e in rows),
+        print("%s: %d/%d done (recorded, or their start slid at the mean load), %d complete to collect, %d running, "
+              "%d to run" % (rel, done, len(rows), sum(e.status == "complete" for e in rows),
                  sum(e.status == "running" for e in rows), len(todo)))
         cost = sum(e.max_cpu_hours(starts) for e in rows if e.status in TODO)
         left_h += cost
@@ -46,7 +47,7 @@ def main(argv):
                   % (cost, step_ms(rows[0].p.preset), profile_ms(rows[0].p.preset)))
             print("  run: yade-batch -j 2 --lines %s --log 'runs/logs/%s.%%.log' %s yade_scripts/run.py"
                   % (",".join(todo), os.path.splitext(os.path.basename(table))[0], rel))
-        if any(e.status == "complete" for e in rows):
+        if any(e.status == "complete" or (e.slid_source and e.slid_source == e.hold_run) for e in rows):
             print("  collect: /usr/bin/python3 yade_scripts/collect_results.py %s" % rel)
     print("all: " + ", ".join("%s %d" % kv for kv in sorted(total.items())))
     print("at most %.1f CPU-h left (catalog/study.py STEP_MS, PROFILE_MS; a failing cyclic run stops earlier)" % left_h)
