@@ -12,7 +12,8 @@ stress term enters as -d sigma'_yy/dy; we report each term as it appears in Eq. 
 """
 import numpy as np
 
-__all__ = ["momentum_terms", "mean_magnitudes", "pressure_profile", "stress_swing", "stress_wave"]
+__all__ = ["momentum_terms", "mean_magnitudes", "pressure_profile", "stress_swing", "stress_wave", "column_profile",
+           "column_fit"]
 
 
 def _ddy(f, y):
@@ -85,3 +86,38 @@ def stress_wave(t, sigma_yy, y, period, t_start, t_end):
     amp, phase = np.hypot(coef[0], coef[1]), np.unwrap(np.arctan2(coef[1], coef[0]))
     slope = np.polyfit(y, phase, 1)[0]
     return amp, phase, (w / abs(slope)) if slope != 0 else float("inf")
+
+
+def column_profile(s, h, omega, c, q):
+    """Complex sigma'_yy amplitude over the top's of a 1D column fixed at s = 0 and stress-loaded at s = h
+    [m], for a wave of phase speed c [m/s] and quality factor Q at omega [rad/s]: cos(k s) / cos(k h) with
+    k = (omega / c)(1 - i / 2Q) (attenuation alpha = omega / 2Qc; Q = inf: undamped, resonant at
+    omega h / c = pi/2, 3 pi/2, ...). Q = 1/(omega tau) for a Kelvin-Voigt (dashpot) solid of relaxation
+    time tau; a frequency-independent Q is a rate-independent (frictional, hysteretic) loss."""
+    k = (omega / c) * (1.0 - 0.5j / q)
+    return np.cos(k * np.asarray(s, float)) / np.cos(k * h)
+
+
+def column_fit(s, amp, phase, h, omega):
+    """(c [m/s], Q, rms misfit / top amplitude) of :func:`column_profile` fitted to a measured profile of
+    amplitude amp and phase [rad] (as :func:`stress_wave` returns) at heights s [m] above the fixed wall:
+    least squares over the complex amplitudes, a free complex factor, (k h, 1/Q) from a grid then refined.
+    NaNs when a value is missing."""
+    from scipy.optimize import minimize
+    s, amp, phase = (np.asarray(v, float) for v in (s, amp, phase))
+    if not (np.all(np.isfinite(amp)) and np.all(np.isfinite(phase))) or amp.size < 4:
+        return float("nan"), float("nan"), float("nan")
+    z = amp * np.exp(-1j * phase)
+
+    def misfit(x):                       # x = (k h, 1/Q): the best free factor C is linear least squares
+        m = column_profile(s, h, omega, omega * h / x[0], 1.0 / x[1]) if x[0] > 0 and x[1] > 0 else None
+        if m is None or not np.all(np.isfinite(m)):
+            return np.inf
+        cfac = np.vdot(m, z) / np.vdot(m, m)
+        return float(np.sum(np.abs(z - cfac * m) ** 2))
+
+    grid = [(kh, iq) for kh in np.linspace(0.1, 30.0, 300) for iq in np.geomspace(1e-3, 3.0, 40)]
+    best = min(grid, key=misfit)
+    res = minimize(misfit, best, method="Nelder-Mead", options=dict(xatol=1e-6, fatol=1e-14, maxiter=4000))
+    kh, iq = res.x
+    return float(omega * h / kh), float(1.0 / iq), float(np.sqrt(res.fun / s.size) / amp[-1])

@@ -8,6 +8,9 @@ deeper than the imposed one; a layer in which it swings less is shielded from th
 The table adds a fit of the forcing-frequency part of each slab (analysis/momentum.py ``stress_wave``): the
 amplitude ratio, the phase lag across the layer and the wave speed it gives, and from the dry runs at
 >= WAVE_FMIN the layer's quarter-wave frequency c / 4 h0 (a column fixed at the bottom, loaded at the top).
+For those runs it also fits that damped column to the whole complex profile (``column_fit``: phase speed c
+and quality factor Q) and prints the Q the contact dashpot alone would give, kn / (omega cn) (a
+Kelvin-Voigt solid; docs/results.md, "What damps the wave").
 
 Usage: /usr/bin/python3 figures/fig_stress_swing.py [preset=paper] [draws=1]   (also prints the table;
 draws=1: the fit for every dry draw at >= WAVE_FMIN too)
@@ -18,7 +21,8 @@ import numpy as np
 
 from common import WET_PAIRS, Missing, figure_options, index, load, per_frequency, plt, save, units_note
 from bootstrap import Option, flag  # noqa: E402 (common put the repository on sys.path)
-from analysis.momentum import stress_swing, stress_wave
+from analysis.momentum import column_fit, stress_swing, stress_wave
+from configs.params import Params
 from catalog.records import PRE_FAILURE_CYCLES
 
 FMIN = 100.0       # Hz: up to 200 Hz the swing is the imposed one (docs/results.md, "Mode III"): below, quasi-static
@@ -50,26 +54,40 @@ def wave_fit(attrs, prof):
     return stress_wave(prof["t"], prof["sigma_yy"], prof["y_centre"][-1], attrs["period"], *window(attrs, prof))
 
 
+def damped_column(attrs, prof, amp, phase):
+    """(c [m/s], Q, rms misfit) of the damped column fitted to the profile, and the dashpot's Q = kn/(omega cn)."""
+    w = 2.0 * np.pi / attrs["period"]
+    s = np.asarray(prof["y_centre"][-1], float) - attrs["y_bottom"]      # above the fixed wall's centre line
+    p = Params({k: v for k, v in attrs["config"].items() if "." in k}, attrs.get("preset", ""), [])
+    return column_fit(s, amp, phase, attrs["h0"], w) + (p.kn / (w * p.cn),)
+
+
 def every_draw(preset):
-    """Print the fit for every dry record at >= WAVE_FMIN (all packings, replicates, steps; tau = 0.2)."""
-    print("\n| f [Hz] | packing.replicate | dt/t_crit | fitted amplitude bottom / top | phase lag [rad] | wave speed [m/s] |")
-    print("|---|---|---|---|---|---|")
-    speeds = []
+    """Print the fits for every dry record at >= WAVE_FMIN (all packings, replicates, steps and tau)."""
+    print("\n| f [Hz] | tau/sigma0 | packing.replicate | dt/t_crit | fitted amplitude bottom / top | phase lag [rad] "
+          "| wave speed [m/s] | damped column: c [m/s] | Q | dashpot Q |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    speeds, qs = [], []
     for path, c in sorted(index(preset, replicates=True), key=lambda r: (r[1]["forcing.frequency"], r[1]["layer.seed"],
                                                                        r[1].get("start.replicate", 0))):
-        if c["forcing.kind"] != "cyclic_sigma" or c["forcing.frequency"] < WAVE_FMIN or c["load.tau_over_sigma0"] == 0:
+        if c["forcing.kind"] != "cyclic_sigma" or c["forcing.frequency"] < WAVE_FMIN:
             continue
         attrs, s, prof = load(path)
         if not prof or "sigma_yy" not in prof:
             continue
         amp, phase, speed = wave_fit(attrs, prof)
         if np.isfinite(speed):
-            speeds.append(speed)
-            print("| %g | %d.%d | %g | %.2f | %.2f | %.0f |" % (c["forcing.frequency"], c["layer.seed"],
-                  c.get("start.replicate", 0), c["numerics.dt_over_tcrit"], amp[0] / amp[-1], phase[-1] - phase[0], speed))
+            cc, q, _, q_dash = damped_column(attrs, prof, amp, phase)
+            if c["load.tau_over_sigma0"] > 0:
+                speeds.append(speed)
+                qs.append(q)
+            print("| %g | %g | %d.%d | %g | %.2f | %.2f | %.0f | %.0f | %.2f | %.1f |" % (
+                c["forcing.frequency"], c["load.tau_over_sigma0"], c["layer.seed"], c.get("start.replicate", 0),
+                c["numerics.dt_over_tcrit"], amp[0] / amp[-1], phase[-1] - phase[0], speed, cc, q, q_dash))
     if speeds:
-        print("\nwave speed over %d dry runs: %.0f +- %.0f m/s (range %.0f-%.0f)\n" % (
-            len(speeds), np.mean(speeds), np.std(speeds), min(speeds), max(speeds)))
+        print("\nwave speed over %d dry runs under shear: %.0f +- %.0f m/s (range %.0f-%.0f); damped column Q %.2f +- "
+              "%.2f (range %.2f-%.2f)\n" % (len(speeds), np.mean(speeds), np.std(speeds), min(speeds), max(speeds),
+                                            np.mean(qs), np.std(qs), min(qs), max(qs)))
 
 
 def main(preset):
@@ -77,8 +95,8 @@ def main(preset):
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), sharey=True)
     drawn, attrs = 0, None
     print("| protocol | f [Hz] | profiles | swing / imposed: bottom | mid-height | top | fitted amplitude bottom / top "
-          "| phase lag bottom - top [rad] | wave speed [m/s] |")
-    print("|---|---|---|---|---|---|---|---|---|")
+          "| phase lag bottom - top [rad] | wave speed [m/s] | damped column: c [m/s] | Q | dashpot Q |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     speeds = []
     for ax, (label, kind, amp) in zip(axes, PROTOCOLS):
         found = {f: p for f, p in per_frequency(runs, kind, preset, amp).items() if f >= FMIN}
@@ -92,8 +110,11 @@ def main(preset):
                 continue
             ax.plot(r, y, "o-", ms=3, color=cmap(k / max(len(found) - 1, 1)), label="%g Hz (%d profiles)" % (f, n))
             fit, phase, c = wave_fit(attrs, prof)
-            print("| %s | %g | %d | %.2f | %.2f | %.2f | %.2f | %.2f | %.0f |" % (
-                label, f, n, r[0], r[len(r) // 2], r[-1], fit[0] / fit[-1], phase[-1] - phase[0], c))
+            column = "| - | - | - |"                       # the column fits the dry layer only, where its phase runs
+            if kind == "cyclic_sigma" and f >= WAVE_FMIN:
+                column = "| %.0f | %.2f | %.1f |" % tuple(np.array(damped_column(attrs, prof, fit, phase))[[0, 1, 3]])
+            print("| %s | %g | %d | %.2f | %.2f | %.2f | %.2f | %.2f | %.0f %s" % (
+                label, f, n, r[0], r[len(r) // 2], r[-1], fit[0] / fit[-1], phase[-1] - phase[0], c, column))
             if kind == "cyclic_sigma" and f >= WAVE_FMIN and np.isfinite(c):
                 speeds.append((c, attrs["h0"], attrs["f_sim"] / f))
             drawn += 1

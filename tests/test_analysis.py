@@ -170,3 +170,15 @@ def test_a_hold_that_runs_to_its_cap_slid_and_one_cut_short_did_not():
     assert slid and slip == pytest.approx(2e-2) and rate == pytest.approx(2e-3 / VSTAR)
     assert not failure.hold_outcome(t[:600], x[:600], VSTAR, 1.0, 11.0)[0]
     assert failure.hold_outcome(t[:50], x[:50], VSTAR, 1.0, 11.0) == (False, 0.0, 0.0)   # still in its ramp
+
+
+@pytest.mark.parametrize("f,c,q", [(1000.0, 1800.0, 1.6), (5000.0, 1750.0, 2.4), (10000.0, 2000.0, 20.0)])
+def test_column_fit_recovers_the_speed_and_quality_factor_of_a_damped_column(f, c, q):
+    """A profile made by column_profile (23 slabs of a 0.47 m column, fixed at the bottom) gives back its
+    c and Q; the bottom/top ratio of an undamped column at its quarter-wave frequency diverges."""
+    h, w = 0.47, 2 * np.pi * f
+    s = np.linspace(0.01, 0.46, 23)
+    z = 3.0 * np.exp(0.4j) * momentum.column_profile(s, h, w, c, q)
+    got_c, got_q, rms = momentum.column_fit(s, np.abs(z), -np.angle(z), h, w)
+    assert got_c == pytest.approx(c, rel=1e-3) and got_q == pytest.approx(q, rel=1e-2) and rms < 1e-4
+    assert abs(momentum.column_profile(0.0, h, 2 * np.pi * c / (4 * h), c, 1e12)) > 1e6

@@ -148,3 +148,20 @@ def test_stress_swing_profile_is_over_the_imposed_amplitude_before_failure_or_th
     assert np.allclose(y, [0.0, 1.0]) and np.allclose(r, [2.0, 1.0], rtol=1e-3) and n == 301
     attrs["t_fail"] = float("nan")
     assert np.allclose(fig_stress_swing.swing_profile(attrs, prof)[1], [6.0, 3.0], rtol=1e-3)
+
+
+def test_damped_column_reads_its_q_from_the_profile_and_the_dashpot_q_from_the_contact_law(monkeypatch):
+    """A profile of a column with Q = 1.6 at 1 kHz gives Q = 1.6; the dashpot's Q is 1/(omega sqrt(2) zeta t0)
+    (cn = 2 zeta sqrt(kn m/2), kn = E d, t0 = sqrt(m/kn): physics/contact.py) for the config's grains."""
+    import numpy as np
+    from analysis.momentum import column_profile
+    monkeypatch.syspath_prepend(FIG_DIR)
+    import fig_stress_swing
+    p = tiny_params()
+    period, h, y_bottom = 1e-3, 0.47, 0.02
+    y = y_bottom + np.linspace(0.01, 0.46, 23)
+    z = column_profile(y - y_bottom, h, 2 * np.pi / period, 1800.0, 1.6)
+    attrs = dict(config=p.flat, preset=p.preset, period=period, h0=h, y_bottom=y_bottom)
+    c, q, rms, q_dash = fig_stress_swing.damped_column(attrs, dict(y_centre=[y]), np.abs(z), -np.angle(z))
+    assert c == pytest.approx(1800.0, rel=1e-3) and q == pytest.approx(1.6, rel=1e-2)
+    assert q_dash == pytest.approx(period / (2 * np.pi * np.sqrt(2.0) * p.damping_ratio * p.t0), rel=1e-9)
