@@ -12,8 +12,9 @@ For those runs it also fits that damped column to the whole complex profile (``c
 and quality factor Q) and prints the Q the contact dashpot alone would give, kn / (omega cn) (a
 Kelvin-Voigt solid; docs/results.md, "What damps the wave").
 
-Usage: /usr/bin/python3 figures/fig_stress_swing.py [preset=paper] [draws=1]   (also prints the table;
-draws=1: the fit for every dry draw at >= WAVE_FMIN too)
+Usage: /usr/bin/python3 figures/fig_stress_swing.py [preset=paper] [draws=1] [windows=1]   (also prints the
+table; draws=1: the fits for every dry draw at >= WAVE_FMIN too; windows=1: the damped column over windows
+of the dry runs at >= WAVE_FMIN that ran more than LONG_CYCLES cycles, before and after they stop slipping)
 """
 import sys
 
@@ -29,6 +30,8 @@ FMIN = 100.0       # Hz: up to 200 Hz the swing is the imposed one (docs/results
 WAVE_FMIN = 1000.0  # Hz: from here the lag across the layer is > 1 rad (1.5-2 at 1 kHz, same table): its slope
 #                     gives the wave speed; below it the phase is flat to 0.1 rad
 PROTOCOLS = (("dry", "cyclic_sigma", None), ("wet (i)", "cyclic_pressure", WET_PAIRS["i"]))
+LONG_CYCLES = 1000    # windows=1: runs this long (the run-through 10 kHz row: 3718 cycles) have windows to compare
+WINDOW_EDGES = (0, 10, 50, 200, 500, 1000, 2000, 3000)   # cycles; the run's end closes the last window
 
 
 def window(attrs, prof):
@@ -90,6 +93,30 @@ def every_draw(preset):
                                             np.mean(qs), np.std(qs), min(qs), max(qs)))
 
 
+def over_windows(preset):
+    """Print the damped column fitted over windows of cycles (WINDOW_EDGES) of each long dry run: does Q
+    change once the layer stops slipping? (A window needs >= 5 profiles; they need not fall in one period.)"""
+    print("\n| run | cycles | profiles | fitted bottom / top | c [m/s] | Q |")
+    print("|---|---|---|---|---|---|")
+    for path, c in index(preset, replicates=True):
+        if c["forcing.kind"] != "cyclic_sigma" or c["forcing.frequency"] < WAVE_FMIN:
+            continue
+        attrs, s, prof = load(path)
+        T, ramp = attrs["period"], attrs["ramp_time"]
+        n_cycles = (s["t"][-1] - ramp) / T
+        if not prof or "sigma_yy" not in prof or n_cycles < LONG_CYCLES:
+            continue
+        edges = [e for e in WINDOW_EDGES if e < n_cycles] + [n_cycles]
+        for c0, c1 in zip(edges[:-1], edges[1:]):
+            t0, t1 = ramp + c0 * T, ramp + c1 * T
+            amp, phase, speed = stress_wave(prof["t"], prof["sigma_yy"], prof["y_centre"][-1], T, t0, t1)
+            n = int(np.count_nonzero((prof["t"] >= t0) & (prof["t"] <= t1)))
+            if np.isfinite(speed):
+                cc, q, _, _ = damped_column(attrs, prof, amp, phase)
+                print("| %s | %.0f-%.0f | %d | %.2f | %.0f | %.2f |" % (attrs.get("description", c["forcing.frequency"]),
+                                                                     c0, c1, n, amp[0] / amp[-1], cc, q))
+
+
 def main(preset):
     runs = index(preset)
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.2), sharey=True)
@@ -137,10 +164,13 @@ def main(preset):
 
 if __name__ == "__main__":
     o = figure_options(sys.argv[1:], "fig_stress_swing.py",
-                       (Option("draws", flag, False, "also the fit for every dry draw at >= WAVE_FMIN"),))
+                       (Option("draws", flag, False, "also the fit for every dry draw at >= WAVE_FMIN"),
+                        Option("windows", flag, False, "also the damped column over windows of the long dry runs")))
     try:
         if o.draws:
             every_draw(o.preset)
+        if o.windows:
+            over_windows(o.preset)
         main(o.preset)
     except Missing as e:
         sys.exit("fig_stress_swing.py: %s" % e)
