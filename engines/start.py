@@ -33,14 +33,10 @@ from catalog.status import run_status
 from configs.starts import hold_params, state_dir
 from engines.yade_env import O
 
-__all__ = ["StartError", "StartSlides", "hold_params", "ensure_start", "perturb"]   # hold_params: configs/starts.py
+__all__ = ["StartSlides", "hold_params", "ensure_start", "perturb"]   # hold_params: configs/starts.py
 
 
-class StartError(RuntimeError):
-    """The start from rest could not be made (names the key to change)."""
-
-
-class StartSlides(StartError):
+class StartSlides(RuntimeError):
     """The start's hold slid at the cycle's mean load: the draw's outcome, no cycle to run."""
 
     def __init__(self, path, p):

@@ -33,7 +33,7 @@ def main():
     except ConfigError as e:
         return "config error: %s" % e
     from engines import runner
-    from engines.start import StartError, StartSlides
+    from engines.start import StartSlides
     rec = records.record_path(os.path.join(ROOT, "results"), p.preset, run_name(p))
     if os.path.exists(rec) and not p.output.overwrite:
         print("run %s is recorded in %s: skipped" % (run_name(p), os.path.relpath(rec, ROOT)))
@@ -44,9 +44,9 @@ def main():
             print("scene ready: O.step() / O.run(); session objects in _gouge (p, layer, recorder, fluid)")
             return None
         runner.run(p, ROOT)
-    except (runner.RunComplete, StartSlides) as e:     # a rerun sweep skips what is done; a start that slid
-        print(e)                                        # at the mean load is the draw's outcome
-    except (runner.RunLocked, StartError, OSError) as e:
+    except (runner.RunComplete, StartSlides) as e:   # done already, or no cycle: the start slid at the mean
+        print(e)                                      # load, which is the draw's outcome (engines/start.py)
+    except (runner.RunLocked, OSError) as e:
         return "%s: %s" % (type(e).__name__, e)
     return 0
 
