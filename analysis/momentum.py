@@ -89,7 +89,7 @@ def stress_wave(t, sigma_yy, y, period, t_start, t_end):
 
 
 def column_profile(s, h, omega, c, q):
-    """Complex sigma'_yy amplitude over the top's of a 1D column fixed at s = 0 and stress-loaded at s = h
+    """Complex sigma'_yy amplitude, over the top's, of a 1D column fixed at s = 0 and stress-loaded at s = h
     [m], for a wave of phase speed c [m/s] and quality factor Q at omega [rad/s]: cos(k s) / cos(k h) with
     k = (omega / c)(1 - i / 2Q) (attenuation alpha = omega / 2Qc; Q = inf: undamped, resonant at
     omega h / c = pi/2, 3 pi/2, ...). Q = 1/(omega tau) for a Kelvin-Voigt (dashpot) solid of relaxation
