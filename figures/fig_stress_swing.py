@@ -65,19 +65,25 @@ def damped_column(attrs, prof, amp, phase):
     return column_fit(s, amp, phase, attrs["h0"], w) + (p.kn / (w * p.cn),)
 
 
+def dry_wave_records(preset):
+    """(config, attrs, series, profiles) of every dry record at >= WAVE_FMIN with stress profiles (all
+    packings, replicates, steps and tau), by frequency, packing and replicate."""
+    for path, c in sorted(index(preset, replicates=True), key=lambda r: (r[1]["forcing.frequency"], r[1]["layer.seed"],
+                                                                       r[1].get("start.replicate", 0))):
+        if c["forcing.kind"] != "cyclic_sigma" or c["forcing.frequency"] < WAVE_FMIN:
+            continue
+        attrs, s, prof = load(path)
+        if prof and "sigma_yy" in prof:
+            yield c, attrs, s, prof
+
+
 def every_draw(preset):
     """Print the fits for every dry record at >= WAVE_FMIN (all packings, replicates, steps and tau)."""
     print("\n| f [Hz] | tau/sigma0 | packing.replicate | dt/t_crit | fitted amplitude bottom / top | phase lag [rad] "
           "| wave speed [m/s] | damped column: c [m/s] | Q | dashpot Q |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     speeds, qs = [], []
-    for path, c in sorted(index(preset, replicates=True), key=lambda r: (r[1]["forcing.frequency"], r[1]["layer.seed"],
-                                                                       r[1].get("start.replicate", 0))):
-        if c["forcing.kind"] != "cyclic_sigma" or c["forcing.frequency"] < WAVE_FMIN:
-            continue
-        attrs, s, prof = load(path)
-        if not prof or "sigma_yy" not in prof:
-            continue
+    for c, attrs, s, prof in dry_wave_records(preset):
         amp, phase, speed = wave_fit(attrs, prof)
         if np.isfinite(speed):
             cc, q, _, q_dash = damped_column(attrs, prof, amp, phase)
@@ -98,13 +104,10 @@ def over_windows(preset):
     change once the layer stops slipping? (A window needs >= 5 profiles; they need not fall in one period.)"""
     print("\n| run | cycles | profiles | fitted bottom / top | c [m/s] | Q |")
     print("|---|---|---|---|---|---|")
-    for path, c in index(preset, replicates=True):
-        if c["forcing.kind"] != "cyclic_sigma" or c["forcing.frequency"] < WAVE_FMIN:
-            continue
-        attrs, s, prof = load(path)
+    for c, attrs, s, prof in dry_wave_records(preset):
         T, ramp = attrs["period"], attrs["ramp_time"]
         n_cycles = (s["t"][-1] - ramp) / T
-        if not prof or "sigma_yy" not in prof or n_cycles < LONG_CYCLES:
+        if n_cycles < LONG_CYCLES:
             continue
         edges = [e for e in WINDOW_EDGES if e < n_cycles] + [n_cycles]
         for c0, c1 in zip(edges[:-1], edges[1:]):
