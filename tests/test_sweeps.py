@@ -115,6 +115,30 @@ def test_run_study_counts_runs_already_running_elsewhere(work_dir, tiny_packing)
     assert "start:" not in out, out
 
 
+def test_a_scheduler_sees_a_run_held_elsewhere_without_reading_every_row_again(work_dir):
+    """running_elsewhere counts a run whose lock another process holds; it reads the tables' rows once (their
+    run files), and again only after a table changes, so that a poll does not cost seconds of CPU."""
+    import importlib
+    from catalog.status import RunLock
+    sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
+    run_study = importlib.import_module("run_study")
+    table = _table(work_dir, "watch", [("a", 0.25, 1)])
+    (a,) = (e.run_file for e in entries([table], ROOT))
+    assert run_study.running_elsewhere([table], set()) == []
+    os.makedirs(os.path.dirname(a), exist_ok=True)
+    with RunLock(a):
+        assert run_study.running_elsewhere([table], set()) == [a]
+        assert run_study.running_elsewhere([table], {a}) == []            # the scheduler's own job
+    with open(table, "a") as f:                                          # a row added: read again
+        f.write("b configs/dry_cyclic.toml tiny %s %s 0.25 2\n" % (os.path.join(work_dir, "elsewhere_runs"),
+                                                                      os.path.join(work_dir, "packings")))
+    os.utime(table, (time.time() + 5, time.time() + 5))
+    (b,) = (e.run_file for e in entries([table], ROOT) if e.description == "b")
+    os.makedirs(os.path.dirname(b), exist_ok=True)
+    with RunLock(b):
+        assert run_study.running_elsewhere([table], set()) == [b]
+
+
 def test_two_schedulers_filling_at_once_start_one_job(work_dir, monkeypatch):
     """jobs=1 in two run_study schedulers filling in the same instant, each job slow to take its run lock
     (YADE's start-up): exactly one job starts (the scheduling lock, then the wait for the job's lock)."""

@@ -86,12 +86,27 @@ def jobs_left(tables):
     return out
 
 
+_WATCHED = {}
+
+
+def watched(tables):
+    """(run files, their folders) of the tables' rows, read again only when a table changes (its mtime):
+    reading every row's status (config, record check) takes seconds per poll over a study's tables."""
+    key = tuple((t, os.path.getmtime(t)) for t in tables)
+    if key not in _WATCHED:
+        runs = [e.run_file for e in entries(tables, ROOT)]
+        _WATCHED.clear()
+        _WATCHED[key] = runs, sorted({os.path.dirname(r) for r in runs})
+    return _WATCHED[key]
+
+
 def running_elsewhere(tables, mine):
     """Live runs other than this scheduler's in the folders the tables' runs go to: any table's, any
-    preset's, ad-hoc ones (they share the cores), plus the tables' own runs wherever they are."""
-    es = entries(tables, ROOT)
-    live = {r for folder in {os.path.dirname(e.run_file) for e in es} for r in live_runs(folder)}
-    live |= {e.run_file for e in es if e.status == "running"}
+    preset's, ad-hoc ones (they share the cores), plus the tables' own runs wherever they are (a run making
+    its start state holds its lock before its run file exists)."""
+    runs, folders = watched(tables)
+    live = {r for folder in folders for r in live_runs(folder)}
+    live |= {r for r in runs if lock_holder(r)}
     return sorted(live - set(mine))
 
 
