@@ -98,6 +98,24 @@ def column_profile(s, h, omega, c, q):
     return np.cos(k * np.asarray(s, float)) / np.cos(k * h)
 
 
+def column_from_ratio(ratio, h, omega, c_near, branches=12):
+    """(c [m/s], Q) of the column of :func:`column_profile` whose fixed wall sees ``ratio`` = complex
+    amplitude at s = 0 over the loaded top's (e.g. the bottom wall's stress swing over the imposed one, as
+    A exp(-i phase), phase the bottom's lag): 1/cos(k h) = ratio, k h = +-arccos(1/ratio) + 2 pi n, on the
+    branch whose c lies nearest c_near [m/s] (two wall values cannot tell the wavelengths apart). (nan, nan)
+    when no branch is a damped wave (Q > 0)."""
+    best = (float("nan"), float("nan"))
+    for n in range(branches):
+        for sign in (1.0, -1.0):
+            kh = sign * np.arccos(1.0 / complex(ratio)) + 2.0 * np.pi * n
+            if kh.real <= 0 or kh.imag >= 0:
+                continue
+            c, q = omega * h / kh.real, -kh.real / (2.0 * kh.imag)
+            if not np.isfinite(best[0]) or abs(c - c_near) < abs(best[0] - c_near):
+                best = (float(c), float(q))
+    return best
+
+
 def column_fit(s, amp, phase, h, omega):
     """(c [m/s], Q, rms misfit / top amplitude) of :func:`column_profile` fitted to a measured profile of
     amplitude amp and phase [rad] (as :func:`stress_wave` returns) at heights s [m] above the fixed wall:

@@ -259,7 +259,7 @@ class Params:
 
     @property
     def t0(self):
-        """Characteristic time d*sqrt(pi rho_s / 6E) [s] (Table 1): 3.63e-6 s for Table 1."""
+        """Characteristic time d*sqrt(pi rho_s / 6E) [s] (Table 1): 3.72e-6 s for its grains (docs/choices.md)."""
         return contact.t0(self.grains.d, self.grains.rho_s, self.grains.E)
 
     @property

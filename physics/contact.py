@@ -15,7 +15,8 @@ def sphere_mass(rho_s, d):
 
 
 def t0(d, rho_s, E):
-    """Characteristic time d sqrt(pi rho_s / 6E) [s] (Table 1): 3.63e-6 s for Table 1's grains."""
+    """Characteristic time d sqrt(pi rho_s / 6E) [s] (Table 1): 3.72e-6 s for Table 1's grains (the table prints
+    3.63e-6: docs/choices.md)."""
     return d * math.sqrt(math.pi * rho_s / (6.0 * E))
 
 

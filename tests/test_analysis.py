@@ -182,3 +182,15 @@ def test_column_fit_recovers_the_speed_and_quality_factor_of_a_damped_column(f, 
     got_c, got_q, rms = momentum.column_fit(s, np.abs(z), -np.angle(z), h, w)
     assert got_c == pytest.approx(c, rel=1e-3) and got_q == pytest.approx(q, rel=1e-2) and rms < 1e-4
     assert abs(momentum.column_profile(0.0, h, 2 * np.pi * c / (4 * h), c, 1e12)) > 1e6
+
+
+@pytest.mark.parametrize("f, c, q", [(1000.0, 1700.0, 1.6), (1000.0, 1750.0, 12.0), (10000.0, 1900.0, 2.3),
+                                     (10000.0, 2000.0, 12.0)])
+def test_column_from_ratio_reads_c_and_q_from_the_fixed_wall_alone(f, c, q):
+    """The fixed wall's complex amplitude over the top's, as column_profile gives it, inverts to the column's
+    c and Q on the branch nearest a guess within 15 % (at 10 kHz the layer holds ~2.5 wavelengths)."""
+    h, w = 0.487, 2 * np.pi * f
+    ratio = complex(momentum.column_profile(np.array([0.0]), h, w, c, q)[0])
+    got_c, got_q = momentum.column_from_ratio(ratio, h, w, c_near=1.15 * c)
+    assert got_c == pytest.approx(c, rel=1e-9) and got_q == pytest.approx(q, rel=1e-9)
+    assert all(np.isnan(momentum.column_from_ratio(1.0 + 0j, h, w, c)))       # no damped wave gives exactly 1
