@@ -6,6 +6,7 @@ dies with its process (kill -9 included), so a run file whose status is "running
 is *dead*: its next run resumes it from its checkpoint, or starts it again.
 """
 import fcntl
+import json
 import os
 import socket
 
@@ -73,6 +74,20 @@ def lock_holder(path):
         return None
     finally:
         os.close(fd)
+
+
+def checkpoint_progress(path):
+    """Simulated time [s] past its t = 0 that a run's newest checkpoint holds (``<run>.ckpt.json`` and its
+    folder's state.json, engines/checkpoint.py), or 0.0 without a readable one: what a resumed dead run
+    need not simulate again. Not verified against its checksums (the resume does that)."""
+    try:
+        with open(path + ".ckpt.json") as f:
+            folder = json.load(f)["folder"]
+        with open(os.path.join(os.path.dirname(path), folder, "state.json")) as f:
+            state = json.load(f)
+        return max(0.0, float(state["time"]) - float(state["t_start"]))
+    except (OSError, ValueError, KeyError, TypeError):
+        return 0.0
 
 
 def live_runs(folder):

@@ -23,7 +23,7 @@ from analysis.failure import MEAN_LOAD_SLIDE   # also the status of a row whose 
 from catalog import records
 from catalog.mean_load_slide import hold_files, slid_source
 from catalog.naming import run_name, run_path
-from catalog.status import run_status
+from catalog.status import checkpoint_progress, run_status
 
 __all__ = ["Entry", "MEAN_LOAD_SLIDE", "table_lines", "read_row", "entries", "TODO", "study_tables", "tables_of", "STEP_MS", "step_ms", "PROFILE_MS", "profile_ms"]
 
@@ -140,21 +140,28 @@ class Entry:
 
     def max_steps(self, starts_made=None):
         """DEM steps of the run if it never stops early (a failing cyclic run stops sooner, docs/analysis.md),
-        plus its start from rest if that is not made yet nor in ``starts_made`` (folders, updated here)."""
+        less what a dead run's checkpoint already holds, plus its start from rest if that is not made yet nor in ``starts_made`` (folders, updated here)."""
         p, starts_made = self.p, set() if starts_made is None else starts_made
-        steps = (p.ramp_time + p.duration) / p.dt
+        steps = self.time_left() / p.dt
         start = self.start_folder
         if start is not None and start not in starts_made and not os.path.exists(start):
             steps += (p.forcing.ramp_t0 + HOLD_T0) * p.t0 / p.dt
             starts_made.add(start)
         return steps
 
+    def time_left(self):
+        """Simulated time [s] the run has left if it never stops early: all of it, less what a dead run's
+        checkpoint already holds (it resumes from there)."""
+        p = self.p
+        done = checkpoint_progress(self.run_file) if self.status == "dead" else 0.0
+        return max(0.0, p.ramp_time + p.duration - done)
+
     def max_profiles(self):
         """y-profiles the run records if it never stops early (none in its start from rest)."""
         p = self.p
         if not p.profile_samples:
             return 0.0
-        return (p.ramp_time + p.duration) / (p.sample_steps * p.dt * p.profile_samples)
+        return self.time_left() / (p.sample_steps * p.dt * p.profile_samples)
 
     def max_cpu_hours(self, starts_made=None):
         """:meth:`max_steps` at this preset's STEP_MS and :meth:`max_profiles` at its PROFILE_MS

@@ -10,6 +10,7 @@ import time
 import numpy as np
 
 from catalog.runfile import read_run
+from catalog.status import checkpoint_progress
 from tests.conftest import ROOT
 
 ARGS = ["configs/wet_cyclic.toml", "preset=tiny", "forcing.frequency=10", "forcing.cycles=10",
@@ -40,12 +41,15 @@ def test_kill_and_resume_matches_uninterrupted_run(work_dir, tiny_packing):
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     _, part, _ = read_run(os.path.join(work_dir, "ckruns", "killed.h5"))   # readable after the kill
+    done = checkpoint_progress(os.path.join(work_dir, "ckruns", "killed.h5"))   # what the status tools subtract
     out = yade_run(work_dir, "killed")
     k = int(re.search(r"from checkpoint (\d+)", out).group(1))
     resumed = 20 * k                                # rows kept from the checkpoint (checkpoint_every=20)
     a, s, prof = read_run(os.path.join(work_dir, "ckruns", "killed.h5"))
     aw, sw, profw = read_run(os.path.join(work_dir, "ckruns", "whole.h5"))
     assert a["status"] == "complete" and resumed <= len(part["t"]) < len(sw["t"])
+    # the checkpoint's simulated time past t = 0 lies between its last kept row and the next one
+    assert s["t"][resumed - 1] - s["t"][0] <= done + 1e-12 < s["t"][resumed] - s["t"][0] + 1e-12 < sw["t"][-1]
     assert np.array_equal(s["t"], sw["t"]) and set(s) == set(sw)
     for key in ("vx_top", "y_top", "phi", "P_top", "reaction_n"):
         scale = np.max(np.abs(sw[key]))
@@ -56,6 +60,7 @@ def test_kill_and_resume_matches_uninterrupted_run(work_dir, tiny_packing):
         # as between any two runs differing at round-off (docs/accuracy.md, replicate): not compared
     assert prof["P_grid"].shape == profw["P_grid"].shape
     assert not os.path.exists(os.path.join(work_dir, "ckruns", "killed.h5.ckpt.json"))   # cleaned when done
+    assert checkpoint_progress(os.path.join(work_dir, "ckruns", "killed.h5")) == 0.0
     out = yade_run(work_dir, "killed")             # complete: skipped, file untouched
     assert "is complete" in out
     assert read_run(os.path.join(work_dir, "ckruns", "killed.h5"))[1]["t"].size == sw["t"].size
