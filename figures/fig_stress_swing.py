@@ -30,6 +30,10 @@ FMIN = 100.0       # Hz: up to 200 Hz the swing is the imposed one (docs/results
 WAVE_FMIN = 1000.0  # Hz: from here the lag across the layer is > 1 rad (1.5-2 at 1 kHz, same table): its slope
 #                     gives the wave speed; below it the phase is flat to 0.1 rad
 PROTOCOLS = (("dry", "cyclic_sigma", None), ("wet (i)", "cyclic_pressure", WET_PAIRS["i"]))
+STEADY_SKIP_CYCLES = 2.0  # the steady window starts this many periods after the forcing does: a column with Q ~ 10
+#                           is still building up its resonance over the first ~Q/pi cycles, and a fit over the
+#                           first 1-3 cycles (the pre-failure window of a run that fails in its second cycle) reads
+#                           that transient as a low Q (docs/results.md, "The 1 kHz Q was the start's transient")
 LONG_CYCLES = 1000    # windows=1: runs this long (the run-through 10 kHz row: 3718 cycles) have windows to compare
 WINDOW_EDGES = (0, 10, 50, 200, 500, 1000, 2000, 3000)   # cycles; the run's end closes the last window
 
@@ -39,6 +43,13 @@ def window(attrs, prof):
     t_fail = attrs.get("t_fail")
     t_end = float(t_fail) if t_fail is not None and np.isfinite(t_fail) else float(prof["t"][-1])
     return t_end - PRE_FAILURE_CYCLES * attrs["period"], t_end
+
+
+def steady_window(attrs, prof):
+    """(start, end) [s] from STEADY_SKIP_CYCLES periods after the forcing starts (attrs ramp_time) to the
+    record's last profile, or None when the record ends before that start."""
+    t0, t1 = attrs["ramp_time"] + STEADY_SKIP_CYCLES * attrs["period"], float(prof["t"][-1])
+    return (t0, t1) if t1 > t0 else None
 
 
 def swing_profile(attrs, prof):
@@ -78,25 +89,42 @@ def dry_wave_records(preset):
 
 
 def every_draw(preset):
-    """Print the fits for every dry record at >= WAVE_FMIN (all packings, replicates, steps and tau)."""
+    """Print the fits for every dry record at >= WAVE_FMIN (all packings, replicates, steps and tau), over the
+    pre-failure window (the figure's) and over the steady window (steady_window)."""
     print("\n| f [Hz] | tau/sigma0 | packing.replicate | dt/t_crit | fitted amplitude bottom / top | phase lag [rad] "
-          "| wave speed [m/s] | damped column: c [m/s] | Q | dashpot Q |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
-    speeds, qs = [], []
+          "| wave speed [m/s] | damped column: c [m/s] | Q | dashpot Q | steady window: cycles | profiles "
+          "| bottom / top | c [m/s] | Q |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    speeds, qs, steady_qs = [], [], []
     for c, attrs, s, prof in dry_wave_records(preset):
         amp, phase, speed = wave_fit(attrs, prof)
         if np.isfinite(speed):
             cc, q, _, q_dash = damped_column(attrs, prof, amp, phase)
+            steady = "| - | - | - | - | - |"
+            win = steady_window(attrs, prof)
+            if win is not None:
+                sa, sp, sv = stress_wave(prof["t"], prof["sigma_yy"], prof["y_centre"][-1], attrs["period"], *win)
+                if np.isfinite(sv):
+                    sc, sq, _, _ = damped_column(attrs, prof, sa, sp)
+                    n = int(np.count_nonzero((prof["t"] >= win[0]) & (prof["t"] <= win[1])))
+                    steady = "| %.0f-%.0f | %d | %.2f | %.0f | %.2f |" % (
+                        STEADY_SKIP_CYCLES, (win[1] - attrs["ramp_time"]) / attrs["period"], n, sa[0] / sa[-1], sc, sq)
+                    if c["load.tau_over_sigma0"] > 0:
+                        steady_qs.append(sq)
             if c["load.tau_over_sigma0"] > 0:
                 speeds.append(speed)
                 qs.append(q)
-            print("| %g | %g | %d.%d | %g | %.2f | %.2f | %.0f | %.0f | %.2f | %.1f |" % (
+            print("| %g | %g | %d.%d | %g | %.2f | %.2f | %.0f | %.0f | %.2f | %.1f %s" % (
                 c["forcing.frequency"], c["load.tau_over_sigma0"], c["layer.seed"], c.get("start.replicate", 0),
-                c["numerics.dt_over_tcrit"], amp[0] / amp[-1], phase[-1] - phase[0], speed, cc, q, q_dash))
+                c["numerics.dt_over_tcrit"], amp[0] / amp[-1], phase[-1] - phase[0], speed, cc, q, q_dash, steady))
     if speeds:
         print("\nwave speed over %d dry runs under shear: %.0f +- %.0f m/s (range %.0f-%.0f); damped column Q %.2f +- "
               "%.2f (range %.2f-%.2f)\n" % (len(speeds), np.mean(speeds), np.std(speeds), min(speeds), max(speeds),
                                             np.mean(qs), np.std(qs), min(qs), max(qs)))
+    if steady_qs:
+        print("damped column Q over the steady windows (from cycle %g to the record's end), %d dry runs under shear: "
+              "%.2f +- %.2f (range %.2f-%.2f)\n" % (STEADY_SKIP_CYCLES, len(steady_qs), np.mean(steady_qs),
+                                                    np.std(steady_qs), min(steady_qs), max(steady_qs)))
 
 
 def over_windows(preset):

@@ -165,3 +165,31 @@ def test_damped_column_reads_its_q_from_the_profile_and_the_dashpot_q_from_the_c
     c, q, rms, q_dash = fig_stress_swing.damped_column(attrs, dict(y_centre=[y]), np.abs(z), -np.angle(z))
     assert c == pytest.approx(1800.0, rel=1e-3) and q == pytest.approx(1.6, rel=1e-2)
     assert q_dash == pytest.approx(period / (2 * np.pi * np.sqrt(2.0) * p.damping_ratio * p.t0), rel=1e-9)
+
+
+def test_the_steady_window_reads_a_resonant_column_the_first_cycles_do_not(monkeypatch):
+    """A column with Q = 10 at 1 kHz whose resonance builds up from the imposed swing over the first cycle
+    (envelope 1 - exp(-t / 0.5 T)): over steady_window (from STEADY_SKIP_CYCLES periods on) the fit gives
+    Q = 10; over the first 1.3 cycles (the pre-failure window of a run failing in its second cycle) it reads
+    the build-up as a much lower Q."""
+    import numpy as np
+    from analysis.momentum import column_profile, stress_wave
+    monkeypatch.syspath_prepend(FIG_DIR)
+    import fig_stress_swing
+    p = tiny_params()
+    period, h, y_bottom, ramp = 1e-3, 0.47, 0.0, 0.0
+    w, s = 2 * np.pi / period, np.linspace(0.01, 0.46, 23)
+    z = column_profile(s, h, w, 1700.0, 10.0)
+    t = np.linspace(0.0, 12 * period, 12 * 40 + 1)
+    build = 1.0 - np.exp(-t / (0.5 * period))
+    zt = z[-1] + np.outer(build, z - z[-1])                     # the top swings from the start, the rest builds up
+    sig = 8e6 + 7e5 * np.real(zt * np.exp(1j * w * t)[:, None])
+    prof = dict(t=t, sigma_yy=sig, y_centre=np.tile(s, (t.size, 1)))
+    attrs = dict(config=p.flat, preset=p.preset, period=period, h0=h, y_bottom=y_bottom, ramp_time=ramp)
+    win = fig_stress_swing.steady_window(attrs, prof)
+    assert win == pytest.approx((fig_stress_swing.STEADY_SKIP_CYCLES * period, 12 * period))
+    amp, ph, _ = stress_wave(t, sig, s, period, *win)
+    assert fig_stress_swing.damped_column(attrs, prof | dict(y_centre=[s]), amp, ph)[1] == pytest.approx(10.0, rel=0.05)
+    amp, ph, _ = stress_wave(t, sig, s, period, 0.0, 1.3 * period)
+    assert fig_stress_swing.damped_column(attrs, prof | dict(y_centre=[s]), amp, ph)[1] < 6.0
+    assert fig_stress_swing.steady_window(attrs, dict(t=t[t < 1.5 * period])) is None
