@@ -140,7 +140,8 @@ class Entry:
 
     def max_steps(self, starts_made=None):
         """DEM steps of the run if it never stops early (a failing cyclic run stops sooner, docs/analysis.md),
-        less what a dead run's checkpoint already holds, plus its start from rest if that is not made yet nor in ``starts_made`` (folders, updated here)."""
+        less what a dead run's checkpoint already holds (:meth:`time_left`), plus its start from rest if
+        that is not made yet nor in ``starts_made`` (folders, updated here)."""
         p, starts_made = self.p, set() if starts_made is None else starts_made
         steps = self.time_left() / p.dt
         start = self.start_folder

@@ -33,7 +33,7 @@ PROTOCOLS = (("dry", "cyclic_sigma", None), ("wet (i)", "cyclic_pressure", WET_P
 STEADY_SKIP_CYCLES = 2.0  # the steady window starts this many periods after the forcing does: a column with Q ~ 10
 #                           is still building up its resonance over the first ~Q/pi cycles, and a fit over the
 #                           first 1-3 cycles (the pre-failure window of a run that fails in its second cycle) reads
-#                           that transient as a low Q (docs/results.md, "The 1 kHz Q was the start's transient")
+#                           that transient as a low Q (docs/results.md, "What damps the wave")
 LONG_CYCLES = 1000    # windows=1: runs this long (the run-through 10 kHz row: 3718 cycles) have windows to compare
 WINDOW_EDGES = (0, 10, 50, 200, 500, 1000, 2000, 3000)   # cycles; the run's end closes the last window
 
