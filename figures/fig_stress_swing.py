@@ -13,7 +13,8 @@ and quality factor Q) and prints the Q the contact dashpot alone would give, kn 
 Kelvin-Voigt solid; docs/results.md, "What damps the wave").
 
 Usage: /usr/bin/python3 figures/fig_stress_swing.py [preset=paper] [draws=1] [windows=1]   (also prints the
-table; draws=1: the fits for every dry draw at >= WAVE_FMIN too; windows=1: the damped column over windows
+table; draws=1: the fits for every dry draw at >= WAVE_FMIN too, over the pre-failure and the steady
+windows (steady_window); windows=1: the damped column over windows
 of the dry runs at >= WAVE_FMIN that ran more than LONG_CYCLES cycles, before and after they stop slipping)
 """
 import sys
