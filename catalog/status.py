@@ -76,12 +76,17 @@ def lock_holder(path):
         os.close(fd)
 
 
+def checkpoint_pointer(path):
+    """The file naming a run's newest checkpoint folder, ``<run>.ckpt.json`` (written by engines/checkpoint.py)."""
+    return path + ".ckpt.json"
+
+
 def checkpoint_progress(path):
     """Simulated time [s] past its t = 0 that a run's newest checkpoint holds (``<run>.ckpt.json`` and its
     folder's state.json, engines/checkpoint.py), or 0.0 without a readable one: what a resumed dead run
     need not simulate again. Not verified against its checksums (the resume does that)."""
     try:
-        with open(path + ".ckpt.json") as f:
+        with open(checkpoint_pointer(path)) as f:
             folder = json.load(f)["folder"]
         with open(os.path.join(os.path.dirname(path), folder, "state.json")) as f:
             state = json.load(f)

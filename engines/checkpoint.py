@@ -26,6 +26,7 @@ import time
 
 import numpy as np
 
+from catalog.status import checkpoint_pointer
 from engines.yade_env import O, wrapper as w
 
 __all__ = ["Checkpointer", "DiskFull", "latest", "remove_all", "MIN_FREE"]
@@ -63,8 +64,7 @@ def _verified(folder, k=None):
     return state
 
 
-def _pointer(run_path):
-    return run_path + ".ckpt.json"
+_pointer = checkpoint_pointer      # one naming convention for the writer and catalog/status.py
 
 
 def latest(run_path):
