@@ -14,6 +14,7 @@ words that are not theirs back, for configs.params to validate; ``*.table`` word
 """
 import os
 import re
+import time
 import tomllib
 import types
 
@@ -22,7 +23,7 @@ from configs.params import DEFAULT_PRESET, PRESETS
 ROOT = os.path.dirname(os.path.abspath(__file__))
 
 __all__ = ["ROOT", "Option", "OptionError", "parse_options", "driver_options", "preset", "integers", "flag",
-           "slurm_time", "DEFAULT_PRESET", "PRESET"]
+           "slurm_time", "clock", "positive", "DEFAULT_PRESET", "PRESET"]
 
 
 class OptionError(ValueError):
@@ -63,6 +64,30 @@ def slurm_time(text):
     if not re.fullmatch(r"(\d+-)?\d+(:\d\d){0,2}", text):
         raise ValueError("expected a SLURM time such as 02:00:00 or 1-00:00:00")
     return text
+
+
+def clock(text):
+    """A wall-clock moment ahead: HH:MM (today), or seconds since the epoch -> seconds since the epoch."""
+    text = str(text)
+    if re.fullmatch(r"\d+(\.\d*)?", text) and float(text) > 1e9:
+        t = float(text)
+    else:
+        m = re.fullmatch(r"(\d\d?):(\d\d)", text)
+        if not m:
+            raise ValueError("expected HH:MM or seconds since the epoch")
+        now = time.localtime()
+        t = time.mktime((now.tm_year, now.tm_mon, now.tm_mday, int(m.group(1)), int(m.group(2)), 0, 0, 0, -1))
+    if t <= time.time():
+        raise ValueError("lies in the past")
+    return t
+
+
+def positive(text):
+    """A number > 0."""
+    v = float(text)
+    if not v > 0:
+        raise ValueError("must be > 0")
+    return v
 
 
 PRESET = Option("preset", preset, DEFAULT_PRESET, "preset of configs/presets.toml")

@@ -3,7 +3,9 @@
 A run holds ``<run>.h5.lock`` (fcntl.flock, exclusive, non-blocking) for its whole life and writes its
 host and pid into it. A second process on the same run is refused at once, naming the holder. The lock
 dies with its process (kill -9 included), so a run file whose status is "running" and whose lock is free
-is *dead*: its next run resumes it from its checkpoint, or starts it again.
+is *dead*: its next run resumes it from its checkpoint, or starts it again. A run that stopped itself at a
+wall-clock deadline (``pause_at``: engines/checkpoint.py) is *paused*: status "paused", a checkpoint written
+at the stop, so its next run resumes it losing nothing.
 """
 import fcntl
 import json
@@ -14,7 +16,7 @@ from catalog.runfile import RunFileError, read_status
 
 __all__ = ["RunLocked", "RunLock", "lock_holder", "live_runs", "run_status", "STATUSES"]
 
-STATUSES = ("complete", "running", "dead", "failed", "unreadable", "missing")
+STATUSES = ("complete", "running", "paused", "dead", "failed", "unreadable", "missing")
 
 
 class RunLocked(RuntimeError):
@@ -104,13 +106,14 @@ def live_runs(folder):
 
 
 def run_status(path):
-    """One of STATUSES: 'running' is a live run (its lock held), 'dead' an unfinished one nobody runs."""
+    """One of STATUSES: 'running' is a live run (its lock held), 'dead' an unfinished one nobody runs,
+    'paused' one that stopped itself at its deadline after a checkpoint (a live one resuming it is 'running')."""
     if not os.path.exists(path):
         return "running" if lock_holder(path) else "missing"   # a live run still making its start state
     try:
         st = read_status(path)
     except RunFileError:
         return "running" if lock_holder(path) else "unreadable"
-    if st == "running" and not lock_holder(path):
-        return "dead"
+    if st in ("running", "paused"):
+        return "running" if lock_holder(path) else ("dead" if st == "running" else "paused")
     return st

@@ -27,7 +27,7 @@ from catalog.status import checkpoint_progress, run_status
 
 __all__ = ["Entry", "MEAN_LOAD_SLIDE", "table_lines", "read_row", "entries", "TODO", "study_tables", "tables_of", "STEP_MS", "step_ms", "PROFILE_MS", "profile_ms"]
 
-TODO = ("dead", "failed", "missing", "unreadable", "damaged record")   # what a sweep should (re)run
+TODO = ("paused", "dead", "failed", "missing", "unreadable", "damaged record")   # what a sweep should (re)run
 # ms per DEM step of one job with another on the second core (docs/performance.md, "Measured on the study's
 # own runs": 1.5-2.3 ms at paper, ~0.1 at small); the status tools' cost estimates only
 STEP_MS = {"paper": 1.5, "small": 0.1, "tiny": 0.1}
@@ -140,7 +140,7 @@ class Entry:
 
     def max_steps(self, starts_made=None):
         """DEM steps of the run if it never stops early (a failing cyclic run stops sooner, docs/analysis.md),
-        less what a dead run's checkpoint already holds (:meth:`time_left`), plus its start from rest if
+        less what a dead or paused run's checkpoint already holds (:meth:`time_left`), plus its start from rest if
         that is not made yet nor in ``starts_made`` (folders, updated here)."""
         p, starts_made = self.p, set() if starts_made is None else starts_made
         steps = self.time_left() / p.dt
@@ -151,11 +151,16 @@ class Entry:
         return steps
 
     def time_left(self):
-        """Simulated time [s] the run has left if it never stops early: all of it, less what a dead run's
-        checkpoint already holds (it resumes from there)."""
+        """Simulated time [s] the run has left if it never stops early: all of it, less what a dead or
+        paused run's checkpoint already holds (it resumes from there)."""
         p = self.p
-        done = checkpoint_progress(self.run_file) if self.status == "dead" else 0.0
+        done = checkpoint_progress(self.run_file) if self.status in ("dead", "paused") else 0.0
         return max(0.0, p.ramp_time + p.duration - done)
+
+    def progress(self):
+        """Fraction of its simulated time a dead or paused run's checkpoint holds (0 for other runs)."""
+        p = self.p
+        return 1.0 - self.time_left() / max(p.ramp_time + p.duration, 1e-300)
 
     def max_profiles(self):
         """y-profiles the run records if it never stops early (none in its start from rest)."""

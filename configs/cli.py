@@ -6,16 +6,37 @@ line number in ``$YADE_BATCH`` as ``table:line``): columns are config keys with 
 ``config`` (protocol TOML file(s), comma-separated, relative to the repository), ``preset`` and
 ``description`` (yade-batch's job name, ignored here). Table values override the command line.
 Driver options that are not config keys (RUN_OPTIONS, bootstrap.py): ``interactive=1`` (build the scene,
-do not run).
+do not run); ``pause_at=HH:MM`` (or seconds since the epoch; else $GOUGE_PAUSE_AT, which schedulers set) and
+``pause_after=<s>`` of wall clock from now: checkpoint and pause there, the same command resumes
+(engines/checkpoint.py).
 """
 import os
 
-from bootstrap import Option, OptionError, flag, parse_options
+import time
+
+from bootstrap import Option, OptionError, clock, flag, parse_options, positive
 from .params import ConfigError, load_params, parse_overrides, parse_value
 
-__all__ = ["read_table_row", "resolve", "RUN_OPTIONS"]
+__all__ = ["read_table_row", "resolve", "RUN_OPTIONS", "PAUSE_ENV", "PAUSE_MARGIN_S"]
 
-RUN_OPTIONS = (Option("interactive", flag, False, "build the scene, do not run; writes under runs/interactive/"),)
+PAUSE_ENV = "GOUGE_PAUSE_AT"      # seconds since the epoch (or HH:MM) at which a scheduler's run pauses
+PAUSE_MARGIN_S = 180.0            # s a schedule leaves between a run's pause deadline and its own end: one
+                                  # sample interval (paper preset, 1 Hz: 8.9 k steps, ~70 s on the slowest
+                                  # machine, docs/performance.md) and one checkpoint write (~1 s), with room
+RUN_OPTIONS = (Option("interactive", flag, False, "build the scene, do not run; writes under runs/interactive/"),
+               Option("pause_at", clock, None, "HH:MM (or s since the epoch): checkpoint and pause there"),
+               Option("pause_after", positive, None, "s of wall clock from now: checkpoint and pause then"))
+
+
+def pause_deadline(o, environ):
+    """The earliest of pause_at, now + pause_after and $GOUGE_PAUSE_AT [s since the epoch], or None."""
+    times = [t for t in (o.pause_at, o.pause_after and time.time() + o.pause_after) if t]
+    if environ.get(PAUSE_ENV):
+        try:
+            times.append(clock(environ[PAUSE_ENV]))
+        except ValueError as e:
+            raise ConfigError("$%s = %r: %s" % (PAUSE_ENV, environ[PAUSE_ENV], e)) from None
+    return min(times) if times else None
 
 
 def read_table_row(table_file, line):
@@ -43,7 +64,7 @@ def resolve(argv, root, environ=os.environ):
             files = [f for f in row.pop("config").split(",") if f]
         over.update({k: parse_value(v) for k, v in row.items()})
     files = [f if os.path.isabs(f) else os.path.join(root, f) for f in files]
-    flags = {"interactive": o.interactive}
+    flags = {"interactive": o.interactive, "pause_at": pause_deadline(o, environ)}
     p = load_params(files, over)
     if flags.get("interactive"):         # an interactive session never writes a study's run file
         p.flat["output.dir"] = os.path.join(p.output.dir, "interactive")

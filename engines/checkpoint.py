@@ -15,6 +15,13 @@ The recorder only requests a checkpoint; it is written by a PyRunner placed firs
 at the next step boundary (positions, time and iteration counter agree there; inside a step Newton has
 already moved the bodies but O.iter and O.time have not advanced, and a restart would be one step off).
 
+A run given a wall-clock deadline (``pause_at``, seconds since the epoch: run.py's ``pause_at=`` /
+``pause_after=``, or $GOUGE_PAUSE_AT, which run_study.py and slurm_array.py set) *pauses*: at the first
+sample past it, a checkpoint is written at the next step boundary, the run file's status becomes "paused"
+and the run stops. Its next run resumes it, losing nothing, so a run longer than a session or a SLURM
+time limit is done in pieces. The pause comes at most one sample interval plus one checkpoint write after
+the deadline (a schedule's deadline leaves configs/cli.py PAUSE_MARGIN_S for it).
+
 Resuming (engines.runner.build_run) loads the scene, rebuilds the engines with the run's original t_start,
 truncates the run file to the rows of the checkpoint, restores the recorder and fluid state, and sets the
 PyRunners' ``iterLast`` so that samples and couplings fall on the same iterations as without the kill.
@@ -92,26 +99,35 @@ def remove_all(run_path):
 
 
 class Checkpointer:
-    """Decides when to checkpoint (every ``every`` samples and/or ``seconds`` of wall clock) and writes."""
+    """Decides when to checkpoint (every ``every`` samples and/or ``seconds`` of wall clock, and once at
+    the ``pause_at`` deadline [s since the epoch], after which the run pauses) and writes."""
 
-    def __init__(self, run_path, every=0, seconds=0.0, k=0):
-        self.run_path, self.every, self.seconds, self.k = run_path, every, seconds, k
+    def __init__(self, run_path, every=0, seconds=0.0, k=0, pause_at=None):
+        self.run_path, self.every, self.seconds, self.k, self.pause_at = run_path, every, seconds, k, pause_at
+        self.pausing = False
         self._last = time.time()
         self.engine = w.PyRunner(command="_gouge.checkpointer.write(_gouge)", iterPeriod=1, dead=True,
                                  label="checkpoint")
 
     def request(self, n_samples):
         """Called after each sample: arm the step-boundary engine when a checkpoint is due."""
-        if (self.every and n_samples % self.every == 0) or (
-                self.seconds and time.time() - self._last >= self.seconds):
+        now = time.time()
+        self.pausing = self.pause_at is not None and now >= self.pause_at
+        if self.pausing or (self.every and n_samples % self.every == 0) or (
+                self.seconds and now - self._last >= self.seconds):
             self.engine.dead = False
 
     def write(self, session):
-        """The engine's command: checkpoint now; on a full disk stop the run with the error kept in
-        session.error (the driver reports it; what was written stays)."""
+        """The engine's command: checkpoint now, then pause the run if its deadline has passed (run file
+        status "paused", session.paused); on a full disk stop the run with the error kept in session.error
+        (the driver reports it; what was written stays)."""
         self.engine.dead = True
         try:
             self.save(session)
+            if self.pausing:
+                session.runfile.set_attrs(status="paused")
+                session.paused = True
+                O.pause()
         except OSError as e:
             session.error = str(e)
             O.pause()

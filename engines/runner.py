@@ -63,8 +63,9 @@ def _set_threads(n):
             e.ompThreads = n
 
 
-def build_run(p, root=REPO, log=print, path=None):
+def build_run(p, root=REPO, log=print, path=None, pause_at=None):
     """Load the run's initial state and install the protocol's engines; returns the session namespace.
+    ``pause_at`` [s since the epoch]: checkpoint and pause there (engines/checkpoint.py).
 
     Steps: lock the run file (refused if another process holds it); resume from its checkpoint, or
     load the packing (preparing it if missing) and, for cyclic runs starting from rest, the shared start
@@ -74,7 +75,7 @@ def build_run(p, root=REPO, log=print, path=None):
     path = path or run_path(p, root)
     lock = RunLock(path).acquire()
     try:
-        return _build(p, root, log, path, lock)
+        return _build(p, root, log, path, lock, pause_at)
     except BaseException:
         lock.release()
         raise
@@ -128,18 +129,19 @@ def _provenance(p, root, layer, meta, pack_path, path, n_sample, start_meta, flu
     return attrs
 
 
-def _build(p, root, log, path, lock):
+def _build(p, root, log, path, lock, pause_at=None):
     # 2. the initial state: checkpoint, or packing (+ start from rest)
     layer, meta, pack_path, folder, state, start_meta, start_fluid = _initial_state(p, root, log, path)
     t_start = state["t_start"] if state else O.time
-    session = types.SimpleNamespace(p=p, layer=layer, meta=meta, fluid=None, recorder=None, t_start=t_start, lock=lock)
+    session = types.SimpleNamespace(p=p, layer=layer, meta=meta, fluid=None, recorder=None, t_start=t_start, lock=lock,
+                                    paused=False)
     builtins._gouge = session
     # 3. the engines: pore fluid (wet), recorder's sampling, checkpoints, wall loads
     extra = [_pore_fluid(session, folder, state, start_meta, start_fluid)] if p.wet else []
     n_sample = p.sample_steps
     extra.append(w.PyRunner(command="_gouge.recorder.sample()", iterPeriod=n_sample, label="recorder"))
     ckpt = checkpoint.Checkpointer(path, p.output.checkpoint_every, p.output.checkpoint_s,
-                                   k=state["k"] if state else 0)
+                                   k=state["k"] if state else 0, pause_at=pause_at)
     session.checkpointer = ckpt
     scene.install_engines(p, layer, extra, t_start=t_start, first=[ckpt.engine])  # PyRunners fire at step 1
     # 4. a resumed run: the next sample and coupling on the iterations they would have had without the kill
@@ -160,9 +162,10 @@ def _build(p, root, log, path, lock):
     return session
 
 
-def run_session(p, root=REPO, log=print, path=None):
-    """Build and run the scene to its end; returns the session (its scene left in O, lock released)."""
-    s = build_run(p, root, log, path)
+def run_session(p, root=REPO, log=print, path=None, pause_at=None):
+    """Build and run the scene to its end, or to its pause at ``pause_at`` [s since the epoch] (then
+    session.paused); returns the session (its scene left in O, lock released)."""
+    s = build_run(p, root, log, path, pause_at)
     log("running %s: %d gouge grains, dt = %.3g t0, %.4g s of simulated time (%.3g steps)"
         % (os.path.basename(s.runfile.path), len(s.layer.gouge), p.dt / p.t0, p.ramp_time + p.duration,
            (p.ramp_time + p.duration) / p.dt))
@@ -177,7 +180,11 @@ def run_session(p, root=REPO, log=print, path=None):
     if error:
         s.lock.release()
         raise OSError(error)
-    if not s.recorder.done:
+    if s.paused:
+        log("paused %s at t = %.4g s (%.1f%%), checkpoint %d: the same command resumes it"
+            % (os.path.basename(s.runfile.path), O.time - s.t_start, 100 * (O.time - s.t_start)
+               / max(p.ramp_time + p.duration, 1e-300), s.checkpointer.k))
+    elif not s.recorder.done:
         s.recorder.finish("failed")
     elif run_status(s.runfile.path) == "complete":
         checkpoint.remove_all(s.runfile.path)
@@ -185,6 +192,6 @@ def run_session(p, root=REPO, log=print, path=None):
     return s
 
 
-def run(p, root=REPO, log=print, path=None):
-    """Build and run the scene to its end; returns the run-file path."""
-    return run_session(p, root, log, path).runfile.path
+def run(p, root=REPO, log=print, path=None, pause_at=None):
+    """Build and run the scene to its end (or its pause at ``pause_at``); returns the run-file path."""
+    return run_session(p, root, log, path, pause_at).runfile.path

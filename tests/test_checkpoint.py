@@ -10,15 +10,15 @@ import time
 import numpy as np
 
 from catalog.runfile import read_run
-from catalog.status import checkpoint_progress
+from catalog.status import checkpoint_progress, run_status
 from tests.conftest import ROOT
 
 ARGS = ["configs/wet_cyclic.toml", "preset=tiny", "forcing.frequency=10", "forcing.cycles=10",
         "output.checkpoint_every=20", "output.checkpoint_s=0", "output.min_sample_t0=1"]
 
 
-def yade_run(work_dir, name, wait=True):
-    cmd = ["yade", "-n", "-x", os.path.join(ROOT, "yade_scripts", "run.py")] + ARGS + [
+def yade_run(work_dir, name, wait=True, extra=()):
+    cmd = ["yade", "-n", "-x", os.path.join(ROOT, "yade_scripts", "run.py")] + ARGS + list(extra) + [
         "output.dir=" + os.path.join(work_dir, "ckruns"), "output.name=" + name,
         "output.packing_dir=" + os.path.join(work_dir, "packings")]
     env = dict(os.environ, OMP_NUM_THREADS="1")
@@ -64,3 +64,41 @@ def test_kill_and_resume_matches_uninterrupted_run(work_dir, tiny_packing):
     out = yade_run(work_dir, "killed")             # complete: skipped, file untouched
     assert "is complete" in out
     assert read_run(os.path.join(work_dir, "ckruns", "killed.h5"))[1]["t"].size == sw["t"].size
+
+
+def test_a_run_paused_at_its_deadline_resumes_losing_nothing(work_dir, tiny_packing):
+    """pause_after= (run_study's and SLURM's $GOUGE_PAUSE_AT): checkpoint, status "paused", stop; the same
+    command resumes from exactly there, and the run ends as an uninterrupted one does."""
+    whole = os.path.join(work_dir, "ckruns", "whole.h5")
+    if not os.path.exists(whole):
+        yade_run(work_dir, "whole")
+    aw, sw, _ = read_run(whole)
+    t = time.time()
+    yade_run(work_dir, "startup", extra=["forcing.cycles=0.05"])     # YADE's start-up and the scene's build
+    startup = time.time() - t
+    path = os.path.join(work_dir, "ckruns", "paused.h5")
+    out = yade_run(work_dir, "paused", extra=["pause_after=%.1f" % (startup + 0.4 * aw["wall_seconds"])])
+    assert "paused paused.h5" in out, out
+    assert run_status(path) == "paused"                                # what sweep_status and run_study see
+    a, part, _ = read_run(path)
+    assert a["status"] == "paused" and 0 < len(part["t"]) < len(sw["t"])
+    done = checkpoint_progress(path)
+    # the pause's checkpoint holds every row written: nothing is simulated twice
+    assert part["t"][-1] - part["t"][0] <= done + 1e-12 < part["t"][-1] - part["t"][0] + 2 * (sw["t"][1] - sw["t"][0])
+    out = yade_run(work_dir, "paused")
+    assert "resuming paused.h5" in out
+    a, s, _ = read_run(path)
+    assert a["status"] == "complete" and np.array_equal(s["t"], sw["t"])
+    n = len(part["t"])
+    for key in ("vx_top", "y_top", "phi", "P_top"):
+        assert np.array_equal(s[key][:n], sw[key][:n]), key
+    assert a["steps"] == aw["steps"]                                   # the step count runs on across the pause
+
+
+def test_a_pause_deadline_in_the_past_is_refused_before_anything_runs(work_dir):
+    env = dict(os.environ, GOUGE_PAUSE_AT="%.0f" % (time.time() - 60))
+    cmd = ["yade", "-n", "-x", os.path.join(ROOT, "yade_scripts", "run.py")] + ARGS + [
+        "output.dir=" + os.path.join(work_dir, "ckruns"), "output.name=never"]
+    out = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=ROOT, timeout=120)
+    assert out.returncode != 0 and "GOUGE_PAUSE_AT" in out.stderr and "past" in out.stderr
+    assert not os.path.exists(os.path.join(work_dir, "ckruns", "never.h5"))

@@ -1,5 +1,6 @@
 """The config rejects bad input with a message naming the key, before any simulation time is spent."""
 import math
+import time
 
 import pytest
 
@@ -79,7 +80,18 @@ def test_batch_row_and_command_line(tmp_path):
     p, flags = resolve(["forcing.cycles=2"], ROOT, environ={"YADE_BATCH": "%s:4" % table})
     assert p.forcing.kind == "cyclic_pressure" and p.forcing.frequency == 50 and p.forcing.cycles == 2
     p, flags = resolve(["configs/dry_cyclic.toml", "preset=tiny", "interactive=1"], ROOT, environ={})
-    assert flags == {"interactive": 1} and p.forcing.kind == "cyclic_sigma"
+    assert flags == {"interactive": 1, "pause_at": None} and p.forcing.kind == "cyclic_sigma"
+    # a pause deadline: the earliest of pause_at, pause_after and $GOUGE_PAUSE_AT; a bad or past one is refused
+    soon = time.time() + 600
+    _, flags = resolve(["configs/dry_cyclic.toml", "preset=tiny", "pause_after=60"], ROOT,
+                       environ={"GOUGE_PAUSE_AT": "%.0f" % soon})
+    assert abs(flags["pause_at"] - (time.time() + 60)) < 5
+    _, flags = resolve(["configs/dry_cyclic.toml", "preset=tiny"], ROOT, environ={"GOUGE_PAUSE_AT": "%.0f" % soon})
+    assert flags["pause_at"] == round(soon)
+    for argv, env, key in ((["pause_after=-1"], {}, "pause_after"), (["pause_at=9am"], {}, "pause_at"),
+                           ([], {"GOUGE_PAUSE_AT": "%.0f" % (time.time() - 1)}, "GOUGE_PAUSE_AT")):
+        with pytest.raises(ConfigError, match=key):
+            resolve(["configs/dry_cyclic.toml", "preset=tiny"] + argv, ROOT, environ=env)
 
 
 def test_unknown_preparation_or_wall_kind_is_refused_naming_the_key():

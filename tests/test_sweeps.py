@@ -153,7 +153,7 @@ def test_two_schedulers_filling_at_once_start_one_job(work_dir, monkeypatch):
            "os.makedirs(os.path.dirname(sys.argv[1]), exist_ok=True); lock = RunLock(sys.argv[1]).acquire(); "
            "time.sleep(3.0)" % ROOT)
     started = []
-    monkeypatch.setattr(run_study, "launch", lambda e, line: started.append(e.description) or
+    monkeypatch.setattr(run_study, "launch", lambda e, line, pause_at: started.append(e.description) or
                         subprocess.Popen([sys.executable, "-c", job, e.run_file]))
     o = types.SimpleNamespace(jobs=1)
     go = threading.Barrier(2)
@@ -170,6 +170,31 @@ def test_two_schedulers_filling_at_once_start_one_job(work_dir, monkeypatch):
     for t in threads:
         t.join(timeout=60)
     assert len(started) == 1, started
+
+
+def test_run_study_starts_a_piece_of_a_long_job_only_with_pieces_and_after_those_that_fit(work_dir, monkeypatch):
+    """A job over the budget is started with pieces=1 alone, after the jobs that fit; every job gets the
+    budget's end less PAUSE_MARGIN_S as its pause deadline ($GOUGE_PAUSE_AT)."""
+    import importlib
+    import types
+    from configs.cli import PAUSE_MARGIN_S
+    sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
+    run_study = importlib.import_module("run_study")
+    table = _table(work_dir, "pieces", [("long", 0.25, 1), ("short", 0.25, 2)])
+    es = {e.description: e for e in entries([table], ROOT)}
+    started = []
+    monkeypatch.setattr(run_study, "launch", lambda e, line, pause_at: started.append((e.description, pause_at))
+                        or subprocess.Popen([sys.executable, "-c", "pass"]))
+    t_end = time.time() + 3600
+    for pieces, want in ((False, ["short"]), (True, ["short", "long"])):
+        started.clear()
+        todo = [(es["long"], 5.0, None), (es["short"], 0.5, None)]          # worst cases [h]: 5 over a 1 h budget
+        running = {}
+        run_study.fill(types.SimpleNamespace(jobs=2, pieces=pieces), [table], todo, running, t_end)
+        for p in running:
+            p.wait()
+        assert [d for d, _ in started] == want
+        assert all(abs(t - (t_end - PAUSE_MARGIN_S)) < 1e-6 for _, t in started)
 
 
 def test_run_study_finds_a_row_that_a_rewritten_table_moved(work_dir):
@@ -214,7 +239,7 @@ def test_run_study_mine_caps_its_own_jobs_below_jobs(work_dir, monkeypatch):
     run_study = importlib.import_module("run_study")
     table = _table(work_dir, "mine", [("a", 0.25, 1), ("b", 0.25, 2)])
     started = []
-    monkeypatch.setattr(run_study, "launch", lambda e, line: started.append(e.description) or
+    monkeypatch.setattr(run_study, "launch", lambda e, line, pause_at: started.append(e.description) or
                         subprocess.Popen([sys.executable, "-c", "pass"]))
     monkeypatch.setattr(run_study, "until_locked", lambda proc, e: proc.wait())
     running = {}

@@ -13,6 +13,8 @@ rest (engines/start.py). One HDF5 file per run goes to runs/ (name: catalog/nami
 its lock, so a second process on it is refused. Runs checkpoint every output.checkpoint_s of wall
 clock; the same command after a kill resumes from the last checkpoint (or starts again without one); a
 run that is complete, or whose record is in results/, is skipped (output.overwrite=true runs it again).
+``pause_at=HH:MM`` / ``pause_after=<s>`` (or $GOUGE_PAUSE_AT, set by run_study.py and slurm_array.py):
+checkpoint and stop there with status "paused"; the same command resumes it, losing nothing.
 Cost: ~0.1 ms per DEM step at preset small (~250 grains), ~1.1 ms at paper (~2300 grains).
 """
 import os
@@ -43,7 +45,7 @@ def main():
             runner.build_run(p, ROOT)
             print("scene ready: O.step() / O.run(); session objects in _gouge (p, layer, recorder, fluid)")
             return None
-        runner.run(p, ROOT)
+        runner.run(p, ROOT, pause_at=flags["pause_at"])
     except (runner.RunComplete, StartSlides) as e:   # done already, or no cycle: the start slid at the mean
         print(e)                                      # load, which is the draw's outcome (engines/start.py)
     except (runner.RunLocked, OSError) as e:

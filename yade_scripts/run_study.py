@@ -1,14 +1,19 @@
 """Run what is left of a study, across its tables, a few jobs at a time, within a wall-clock budget.
 
 Usage: /usr/bin/python3 yade_scripts/run_study.py preset=paper [jobs=2] [mine=1] [hours=2.5 | until=HH:MM]
-           [slowdown=1] [order=cost] [only=<description>] [plan=1]
+           [slowdown=1] [order=cost] [pieces=0] [only=<description>] [plan=1]
        /usr/bin/python3 yade_scripts/run_study.py configs/sweeps/paper_dry.table configs/sweeps/paper_tau0.table
 The jobs are the dead, failed and missing lines of the tables (catalog/study.py TODO), each run as
 yade-batch would run it (``YADE_BATCH=<table>:<line> yade -n -x yade_scripts/run.py``, one OpenMP thread,
 log in runs/logs/<table>.<line>.log), so a recorded or complete run is skipped and a dead one resumes.
 A job is started only if its worst case (no early stop: ``Entry.max_cpu_hours``: catalog/study.py) ends
 within ``hours`` of the start (or by ``until``), so a session's runs finish inside it (on a slower machine,
-``slowdown`` scales the worst cases: docs/performance.md, "This machine"); two jobs that need the same start
+``slowdown`` scales the worst cases: docs/performance.md, "This machine"). Every job is given the end of
+the budget less PAUSE_MARGIN_S (configs/cli.py) as its pause deadline ($GOUGE_PAUSE_AT, engines/checkpoint.py): one that
+runs slower than its worst case checkpoints and pauses instead of being killed with the session.
+``pieces=1`` also starts the jobs that do not fit, once none that fits is left for a free core: each runs
+until the deadline, pauses, and the next session's run_study resumes it where it stopped (its worst case
+shrinks by what its checkpoint holds), so a run longer than any session is done over several. Two jobs that need the same start
 from rest that is not made yet never run at once (one would wait on the other's lock). ``order=cost``
 starts the cheapest first, ``order=long`` the dearest first (fills a budget best: the short jobs fill the gaps
 the long ones leave), ``order=table`` keeps the tables' order. ``only=<description>`` (repeatable, the table's
@@ -28,8 +33,9 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
-from bootstrap import ROOT, Option, driver_options, flag, preset  # noqa: E402
-from catalog.status import live_runs, lock_holder  # noqa: E402
+from bootstrap import ROOT, Option, clock, driver_options, flag, positive, preset  # noqa: E402
+from catalog.status import live_runs, lock_holder, run_status  # noqa: E402
+from configs.cli import PAUSE_ENV, PAUSE_MARGIN_S  # noqa: E402
 from catalog.study import TODO, entries, table_lines, tables_of  # noqa: E402
 
 
@@ -43,35 +49,17 @@ def _order(text):
     return text
 
 
-def _clock(text):
-    """HH:MM today -> seconds since the epoch (must lie ahead)."""
-    try:
-        hh, mm = (int(v) for v in str(text).split(":"))
-        now = time.localtime()
-        t = time.mktime((now.tm_year, now.tm_mon, now.tm_mday, hh, mm, 0, 0, 0, -1))
-    except (ValueError, OverflowError):
-        raise ValueError("expected HH:MM") from None
-    if t <= time.time():
-        raise ValueError("lies in the past")
-    return t
-
-
-def _positive(text):
-    v = float(text)
-    if not v > 0:
-        raise ValueError("must be > 0")
-    return v
-
-
 OPTIONS = (Option("preset", preset, None, "every table of this preset's study (repeatable)", repeat=True),
            Option("jobs", int, 2, "jobs at once (one core each), counting live runs in the tables' run folders"),
            Option("mine", int, 0, "at most this many of those jobs this scheduler's own (0: all jobs): two studies "
                   "sharing the cores, e.g. mine=1 for one, mine=0 for the other"),
            Option("hours", float, 2.5, "wall-clock budget: a job starts only if its worst case ends within it"),
-           Option("until", _clock, None, "HH:MM today by which every job must end (instead of hours)"),
-           Option("slowdown", _positive, 1.0, "this machine's ms/step over catalog/study.py STEP_MS (benchmarks/"
+           Option("until", clock, None, "HH:MM today by which every job must end (instead of hours)"),
+           Option("slowdown", positive, 1.0, "this machine's ms/step over catalog/study.py STEP_MS (benchmarks/"
                   "step_cost.py against docs/performance.md): the worst cases are scaled by it"),
            Option("order", _order, "cost", "cost: cheapest first; long: dearest first; table: the tables' order"),
+           Option("pieces", flag, False, "also start jobs that do not fit, to pause at the budget's end and resume "
+                  "in the next session (after those that fit)"),
            Option("only", str, None, "run only the line with this description (repeatable)", repeat=True),
            Option("poll", float, 30.0, "seconds between looks at the jobs (reading every run's status takes ~1 s)"),
            Option("plan", flag, False, "print the jobs that would run, and exit"))
@@ -141,11 +129,12 @@ def current_line(e):
     return next((i for i, row in table_lines(e.table) if row == e.row), None)
 
 
-def launch(e, line):
+def launch(e, line, pause_at):
     stem = os.path.splitext(os.path.basename(e.table))[0]
     log = os.path.join(ROOT, "runs", "logs", "%s.%d.log" % (stem, line))
     os.makedirs(os.path.dirname(log), exist_ok=True)
     env = dict(os.environ, YADE_BATCH="%s:%d" % (e.table, line), OMP_NUM_THREADS="1", DISPLAY="")
+    env[PAUSE_ENV] = "%.0f" % pause_at
     with open(log, "w") as f:
         # a session of its own: Linux's autogroup scheduler shares the CPU between sessions, so jobs of one
         # session would split one share against another session's job (docs/performance.md)
@@ -167,7 +156,10 @@ def _fill(o, tables, todo, running, t_end):
     mine = getattr(o, "mine", 0) or o.jobs
     while len(running) + others < o.jobs and len(running) < mine:
         left_h = (t_end - time.time()) / 3600
-        pick = next((j for j in todo if j[1] <= left_h and not (_unmade(j[2]) and j[2] in busy)), None)
+        free = [j for j in todo if not (_unmade(j[2]) and j[2] in busy)]
+        pick = next((j for j in free if j[1] <= left_h), None)
+        if pick is None and getattr(o, "pieces", False) and t_end - time.time() > 2 * PAUSE_MARGIN_S:
+            pick = next(iter(free), None)           # a piece of a longer job: it pauses at the deadline
         if pick is None:
             break
         todo.remove(pick)
@@ -177,11 +169,12 @@ def _fill(o, tables, todo, running, t_end):
             print("%s skip: %s:%d (%s): the table no longer has this row" % (
                 time.strftime("%H:%M"), os.path.basename(e.table), e.line, e.description), flush=True)
             continue
-        proc = launch(e, line)
+        proc = launch(e, line, t_end - PAUSE_MARGIN_S)
         running[proc] = (e, start)
         busy.add(start)
-        print("%s start: %s:%d (%s), at most %.2f h" % (time.strftime("%H:%M"), os.path.basename(e.table),
-                                                       line, e.description, h), flush=True)
+        print("%s start: %s:%d (%s), at most %.2f h%s" % (time.strftime("%H:%M"), os.path.basename(e.table),
+                                                         line, e.description, h, "" if h <= left_h else
+                                                         ": a piece, pausing at the deadline"), flush=True)
         until_locked(proc, e)
     return others
 
@@ -203,7 +196,8 @@ def main(argv):
     if o.plan:
         for e, h, _ in todo:
             print("%-28s %4d %-26s at most %5.2f h%s" % (os.path.basename(e.table), e.line, e.description, h,
-                                                          "" if h <= hours else "  (over the budget: not started)"))
+                                                          "" if h <= hours else "  (over the budget: a piece)"
+                                                          if o.pieces else "  (over the budget: not started)"))
         print("%d jobs, at most %.1f CPU-h" % (len(todo), sum(h for _, h, _ in todo)))
         return
     t_end = o.until or time.time() + o.hours * 3600
@@ -212,8 +206,9 @@ def main(argv):
         for p in [p for p in running if p.poll() is not None]:
             e, _ = running.pop(p)
             done.append((e, p.returncode))
-            print("%s done: %s:%d (%s), exit %d" % (time.strftime("%H:%M"), os.path.basename(e.table), e.line,
-                                                    e.description, p.returncode), flush=True)
+            print("%s %s: %s:%d (%s), exit %d" % (time.strftime("%H:%M"), "paused" if run_status(e.run_file)
+                                                  == "paused" else "done", os.path.basename(e.table), e.line,
+                                                  e.description, p.returncode), flush=True)
         others = fill(o, tables, todo, running, t_end) if len(running) < o.jobs and todo else 0
         if not running and not others:
             break

@@ -4,8 +4,8 @@ to run next. Reads results/ (the committed records) as well as runs/, so it work
 Usage: /usr/bin/python3 yade_scripts/sweep_status.py configs/sweeps/paper_dry.table [...]
        /usr/bin/python3 yade_scripts/sweep_status.py preset=paper        # every table of the study
 Prints one line per job (table line, description, status, run name) and per table the yade-batch
-command for the jobs left (dead, failed, missing: a dead run resumes from its checkpoint or starts
-again; live ones are never listed) with the worst-case CPU time of the jobs left, and the collect command
+command for the jobs left (paused, dead, failed, missing: a paused or dead run resumes from its checkpoint,
+whose share of the run is shown, or starts again; live ones are never listed) with the worst-case CPU time of the jobs left, and the collect command
 for complete runs without a record. A row whose start slid at the mean load ("mean-load slide") is done:
 that is its draw's outcome (catalog/mean_load_slide.py).
 No YADE is started.
@@ -30,7 +30,10 @@ def main(argv):
     for table in tables:
         rows = entries([table], ROOT)
         for e in rows:
-            print("%4d %-24s %-15s %s" % (e.line, e.description, e.status, e.name))
+            status = e.status
+            if status in ("dead", "paused") and e.progress() > 0:
+                status += " %.0f%%" % (100 * e.progress())     # what its checkpoint holds: it resumes there
+            print("%4d %-24s %-15s %s" % (e.line, e.description, status, e.name))
             if e.error:
                 print("      " + e.error)
             total[e.status] = total.get(e.status, 0) + 1
