@@ -13,7 +13,7 @@ stress term enters as -d sigma'_yy/dy; we report each term as it appears in Eq. 
 import numpy as np
 
 __all__ = ["momentum_terms", "mean_magnitudes", "pressure_profile", "stress_swing", "stress_wave", "column_profile",
-           "column_fit"]
+           "column_fit", "column_over_window"]
 
 
 def _ddy(f, y):
@@ -139,3 +139,18 @@ def column_fit(s, amp, phase, h, omega):
     res = minimize(misfit, best, method="Nelder-Mead", options=dict(xatol=1e-6, fatol=1e-14, maxiter=4000))
     kh, iq = res.x
     return float(omega * h / kh), float(1.0 / iq), float(np.sqrt(res.fun / s.size) / amp[-1])
+
+
+def column_over_window(attrs, prof, t_start, t_end):
+    """The damped column (:func:`column_fit`) of a run's sigma'_yy profiles over t_start <= t <= t_end [s]:
+    dict(profiles, ratio = fitted amplitude bottom slab / top slab, c [m/s], Q, misfit), with heights taken
+    above the fixed wall (attrs y_bottom), the layer height attrs h0 and the run's period; NaNs with fewer
+    than 5 profiles."""
+    t = np.asarray(prof["t"], float)
+    y = np.asarray(prof["y_centre"][-1], float)
+    amp, phase, speed = stress_wave(t, prof["sigma_yy"], y, attrs["period"], t_start, t_end)
+    n = int(np.count_nonzero((t >= t_start) & (t <= t_end)))
+    if not np.isfinite(speed):
+        return dict(profiles=n, ratio=float("nan"), c=float("nan"), Q=float("nan"), misfit=float("nan"))
+    c, q, mis = column_fit(y - attrs["y_bottom"], amp, phase, attrs["h0"], 2.0 * np.pi / attrs["period"])
+    return dict(profiles=n, ratio=float(amp[0] / amp[-1]), c=c, Q=q, misfit=mis)

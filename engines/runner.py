@@ -162,10 +162,18 @@ def _build(p, root, log, path, lock, pause_at=None):
     return session
 
 
-def run_session(p, root=REPO, log=print, path=None, pause_at=None):
+def run_session(p, root=REPO, log=print, path=None, pause_at=None, prepare=None):
     """Build and run the scene to its end, or to its pause at ``pause_at`` [s since the epoch] (then
-    session.paused); returns the session (its scene left in O, lock released)."""
+    session.paused); ``prepare(session)`` is called once the scene is built, before the first step (a
+    probe that changes the scene: yade_scripts/loss_probe.py). Returns the session (its scene left in O,
+    lock released)."""
     s = build_run(p, root, log, path, pause_at)
+    if prepare is not None:
+        try:
+            prepare(s)
+        except BaseException:
+            s.lock.release()
+            raise
     log("running %s: %d gouge grains, dt = %.3g t0, %.4g s of simulated time (%.3g steps)"
         % (os.path.basename(s.runfile.path), len(s.layer.gouge), p.dt / p.t0, p.ramp_time + p.duration,
            (p.ramp_time + p.duration) / p.dt))

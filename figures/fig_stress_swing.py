@@ -23,7 +23,7 @@ import numpy as np
 
 from common import WET_PAIRS, Missing, figure_options, index, load, per_frequency, plt, save, units_note
 from bootstrap import Option, flag  # noqa: E402 (common put the repository on sys.path)
-from analysis.momentum import column_fit, stress_swing, stress_wave
+from analysis.momentum import column_fit, column_over_window, stress_swing, stress_wave
 from configs.params import Params
 from catalog.records import PRE_FAILURE_CYCLES
 
@@ -140,13 +140,11 @@ def over_windows(preset):
             continue
         edges = [e for e in WINDOW_EDGES if e < n_cycles] + [n_cycles]
         for c0, c1 in zip(edges[:-1], edges[1:]):
-            t0, t1 = ramp + c0 * T, ramp + c1 * T
-            amp, phase, speed = stress_wave(prof["t"], prof["sigma_yy"], prof["y_centre"][-1], T, t0, t1)
-            n = int(np.count_nonzero((prof["t"] >= t0) & (prof["t"] <= t1)))
-            if np.isfinite(speed):
-                cc, q, _, _ = damped_column(attrs, prof, amp, phase)
+            fit = column_over_window(attrs, prof, ramp + c0 * T, ramp + c1 * T)
+            if np.isfinite(fit["Q"]):
                 print("| %s | %.0f-%.0f | %d | %.2f | %.0f | %.2f |" % (attrs.get("description", c["forcing.frequency"]),
-                                                                     c0, c1, n, amp[0] / amp[-1], cc, q))
+                                                                     c0, c1, fit["profiles"], fit["ratio"], fit["c"],
+                                                                     fit["Q"]))
 
 
 def main(preset):

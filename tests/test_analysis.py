@@ -184,6 +184,27 @@ def test_column_fit_recovers_the_speed_and_quality_factor_of_a_damped_column(f, 
     assert abs(momentum.column_profile(0.0, h, 2 * np.pi * c / (4 * h), c, 1e12)) > 1e6
 
 
+def test_column_over_window_reads_a_run_s_profiles_between_two_times():
+    """Profiles of a damped column (c, Q) sampled 20 times a period, plus a mean load and a drift, whose
+    amplitude changes after t = 5 periods: each window gives back its own c and Q and counts its profiles."""
+    f, h, y_bottom = 10000.0, 0.47, 0.012
+    period, w = 1.0 / f, 2 * np.pi * f
+    s = np.linspace(0.01, 0.46, 23)
+    t = np.arange(0.0, 10 * period, period / 20)
+    z1 = 5e4 * momentum.column_profile(s, h, w, 1950.0, 2.9)
+    z2 = 5e4 * momentum.column_profile(s, h, w, 1900.0, 8.0)
+    z = np.where((t < 5 * period)[:, None], z1[None, :], z2[None, :])
+    sig = 8e5 + 1e3 * t[:, None] / period + np.real(z * np.exp(1j * w * t)[:, None])
+    prof = dict(t=t, sigma_yy=sig, y_centre=np.tile(s + y_bottom, (t.size, 1)))
+    attrs = dict(period=period, y_bottom=y_bottom, h0=h)
+    first = momentum.column_over_window(attrs, prof, 0.0, 4.99 * period)
+    second = momentum.column_over_window(attrs, prof, 5 * period, 10 * period)
+    assert first["c"] == pytest.approx(1950.0, rel=1e-3) and first["Q"] == pytest.approx(2.9, rel=1e-2)
+    assert second["c"] == pytest.approx(1900.0, rel=1e-3) and second["Q"] == pytest.approx(8.0, rel=1e-2)
+    assert first["profiles"] == 100 and second["ratio"] == pytest.approx(abs(z2[0]) / abs(z2[-1]), rel=1e-6)
+    assert np.isnan(momentum.column_over_window(attrs, prof, 0.0, 3 * period / 20)["Q"])   # 4 profiles: too few
+
+
 @pytest.mark.parametrize("f, c, q", [(1000.0, 1700.0, 1.6), (1000.0, 1750.0, 12.0), (10000.0, 1900.0, 2.3),
                                      (10000.0, 2000.0, 12.0)])
 def test_column_from_ratio_reads_c_and_q_from_the_fixed_wall_alone(f, c, q):
