@@ -173,8 +173,9 @@ def test_two_schedulers_filling_at_once_start_one_job(work_dir, monkeypatch):
 
 
 def test_run_study_starts_a_piece_of_a_long_job_only_with_pieces_and_after_those_that_fit(work_dir, monkeypatch):
-    """A job over the budget is started with pieces=1 alone, after the jobs that fit; every job gets the
-    budget's end less PAUSE_MARGIN_S as its pause deadline ($GOUGE_PAUSE_AT)."""
+    """A job over the budget is started with pieces=1 alone, after the jobs that fit, and only once its start
+    from rest is made (what comes before a run's first step cannot pause); every job gets the budget's end
+    less PAUSE_MARGIN_S as its pause deadline ($GOUGE_PAUSE_AT)."""
     import importlib
     import types
     from configs.cli import PAUSE_MARGIN_S
@@ -186,9 +187,11 @@ def test_run_study_starts_a_piece_of_a_long_job_only_with_pieces_and_after_those
     monkeypatch.setattr(run_study, "launch", lambda e, line, pause_at: started.append((e.description, pause_at))
                         or subprocess.Popen([sys.executable, "-c", "pass"]))
     t_end = time.time() + 3600
-    for pieces, want in ((False, ["short"]), (True, ["short", "long"])):
+    made, unmade = os.path.join(work_dir, "pieces_start.state"), os.path.join(work_dir, "pieces_none.state")
+    os.makedirs(made, exist_ok=True)
+    for pieces, start, want in ((False, made, ["short"]), (True, made, ["short", "long"]), (True, unmade, ["short"])):
         started.clear()
-        todo = [(es["long"], 5.0, None), (es["short"], 0.5, None)]          # worst cases [h]: 5 over a 1 h budget
+        todo = [(es["long"], 5.0, start), (es["short"], 0.5, None)]         # worst cases [h]: 5 over a 1 h budget
         running = {}
         run_study.fill(types.SimpleNamespace(jobs=2, pieces=pieces), [table], todo, running, t_end)
         for p in running:

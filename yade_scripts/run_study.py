@@ -11,8 +11,8 @@ within ``hours`` of the start (or by ``until``), so a session's runs finish insi
 ``slowdown`` scales the worst cases: docs/performance.md, "This machine"). Every job is given the end of
 the budget less PAUSE_MARGIN_S (configs/cli.py) as its pause deadline ($GOUGE_PAUSE_AT, engines/checkpoint.py): one that
 runs slower than its worst case checkpoints and pauses instead of being killed with the session.
-``pieces=1`` also starts the jobs that do not fit, once none that fits is left for a free core: each runs
-until the deadline, pauses, and the next session's run_study resumes it where it stopped (its worst case
+``pieces=1`` also starts the jobs that do not fit, once none that fits is left for a free core, if their
+start from rest is made (``_pausable``): each runs until the deadline, pauses, and the next session's run_study resumes it where it stopped (its worst case
 shrinks by what its checkpoint holds), so a run longer than any session is done over several. Two jobs that need the same start
 from rest that is not made yet never run at once (one would wait on the other's lock). ``order=cost``
 starts the cheapest first, ``order=long`` the dearest first (fills a budget best: the short jobs fill the gaps
@@ -123,6 +123,13 @@ def _unmade(start):
     return start is not None and not os.path.exists(start)
 
 
+def _pausable(start):
+    """A job may run as a piece once its start from rest is made: what a job does before its first step (the
+    packing, the start) cannot pause, and a session's end would lose it. The start is made from the packing,
+    so it proves that exists too; a job without a start from rest (thresholds, ramp starts) runs only whole."""
+    return start is not None and os.path.exists(start)
+
+
 def current_line(e):
     """The line of e's table that holds e's row now (a table rewritten since the jobs were listed moves its
     rows: make_sweeps), or None if the row is gone."""
@@ -159,7 +166,7 @@ def _fill(o, tables, todo, running, t_end):
         free = [j for j in todo if not (_unmade(j[2]) and j[2] in busy)]
         pick = next((j for j in free if j[1] <= left_h), None)
         if pick is None and getattr(o, "pieces", False) and t_end - time.time() > 2 * PAUSE_MARGIN_S:
-            pick = next(iter(free), None)           # a piece of a longer job: it pauses at the deadline
+            pick = next((j for j in free if _pausable(j[2])), None)   # a piece of a longer job: pauses at the deadline
         if pick is None:
             break
         todo.remove(pick)
