@@ -150,6 +150,15 @@ class Entry:
             starts_made.add(start)
         return steps
 
+    def start_cpu_hours(self):
+        """Worst case [CPU-h, at STEP_MS] of making this job's start from rest, 0 if it is made or the job
+        has none: the part of a job that cannot pause (engines/checkpoint.py)."""
+        start = self.start_folder
+        if start is None or os.path.exists(start):
+            return 0.0
+        p = self.p
+        return (p.forcing.ramp_t0 + HOLD_T0) * p.t0 / p.dt * step_ms(p.preset) / 3.6e6
+
     def time_left(self):
         """Simulated time [s] the run has left if it never stops early: all of it, less what a dead or
         paused run's checkpoint already holds (it resumes from there)."""

@@ -173,27 +173,35 @@ def test_two_schedulers_filling_at_once_start_one_job(work_dir, monkeypatch):
 
 
 def test_run_study_starts_a_piece_of_a_long_job_only_with_pieces_and_after_those_that_fit(work_dir, monkeypatch):
-    """A job over the budget is started with pieces=1 alone, after the jobs that fit, and only once its start
-    from rest is made (what comes before a run's first step cannot pause); every job gets the budget's end
-    less PAUSE_MARGIN_S as its pause deadline ($GOUGE_PAUSE_AT)."""
+    """A job over the budget is started with pieces=1 alone, after the jobs that fit, and only if the part
+    before its first step (its start from rest, maybe a packing: it cannot pause) ends within the budget;
+    every job gets the budget's end less PAUSE_MARGIN_S as its pause deadline ($GOUGE_PAUSE_AT)."""
     import importlib
     import types
     from configs.cli import PAUSE_MARGIN_S
     sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
     run_study = importlib.import_module("run_study")
     table = _table(work_dir, "pieces", [("long", 0.25, 1), ("short", 0.25, 2)])
+    with open(table) as f:                       # a packing folder of its own: no other test makes its start
+        text = f.read().replace(os.path.join(work_dir, "packings"), os.path.join(work_dir, "pieces_packings"))
+    with open(table, "w") as f:
+        f.write(text)
     es = {e.description: e for e in entries([table], ROOT)}
     started = []
     monkeypatch.setattr(run_study, "launch", lambda e, line, pause_at: started.append((e.description, pause_at))
                         or subprocess.Popen([sys.executable, "-c", "pass"]))
     t_end = time.time() + 3600
-    made, unmade = os.path.join(work_dir, "pieces_start.state"), os.path.join(work_dir, "pieces_none.state")
-    os.makedirs(made, exist_ok=True)
-    for pieces, start, want in ((False, made, ["short"]), (True, made, ["short", "long"]), (True, unmade, ["short"])):
+    made = es["long"].start_folder
+    assert made is not None and es["long"].start_cpu_hours() > 0            # the table's start is not made yet
+    prefix_h = es["long"].start_cpu_hours() * (1 + run_study.PACKING_OVER_START)
+    # (pieces, hours the part before the first step takes on this machine (slowdown), jobs started); budget 1 h
+    cases = ((False, 0.5, ["short"]), (True, 2.0, ["short"]), (True, 0.5, ["short", "long"]))
+    for pieces, prefix_takes_h, want in cases:
         started.clear()
-        todo = [(es["long"], 5.0, start), (es["short"], 0.5, None)]         # worst cases [h]: 5 over a 1 h budget
+        todo = [(es["long"], 5.0, made), (es["short"], 0.5, None)]          # worst cases [h]: 5 over the budget
         running = {}
-        run_study.fill(types.SimpleNamespace(jobs=2, pieces=pieces), [table], todo, running, t_end)
+        o = types.SimpleNamespace(jobs=2, pieces=pieces, slowdown=prefix_takes_h / prefix_h)
+        run_study.fill(o, [table], todo, running, t_end)
         for p in running:
             p.wait()
         assert [d for d, _ in started] == want

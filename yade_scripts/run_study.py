@@ -12,7 +12,7 @@ within ``hours`` of the start (or by ``until``), so a session's runs finish insi
 the budget less PAUSE_MARGIN_S (configs/cli.py) as its pause deadline ($GOUGE_PAUSE_AT, engines/checkpoint.py): one that
 runs slower than its worst case checkpoints and pauses instead of being killed with the session.
 ``pieces=1`` also starts the jobs that do not fit, once none that fits is left for a free core, if their
-start from rest is made (``_pausable``): each runs until the deadline, pauses, and the next session's run_study resumes it where it stopped (its worst case
+part before its first step (its start from rest, maybe its packing) fits (``_pausable``): each runs until the deadline, pauses, and the next session's run_study resumes it where it stopped (its worst case
 shrinks by what its checkpoint holds), so a run longer than any session is done over several. Two jobs that need the same start
 from rest that is not made yet never run at once (one would wait on the other's lock). ``order=cost``
 starts the cheapest first, ``order=long`` the dearest first (fills a budget best: the short jobs fill the gaps
@@ -41,6 +41,7 @@ from catalog.study import TODO, entries, table_lines, tables_of  # noqa: E402
 
 ORDERS = ("cost", "long", "table")
 LAUNCH_WAIT_S = 120.0   # s a launched job may take to hold its run lock (YADE's start-up: ~5 s here)
+PACKING_OVER_START = 3.2   # a packing's steps over a start's (paper: ~290 k against ~90 k, docs/performance.md)
 
 
 def _order(text):
@@ -123,11 +124,14 @@ def _unmade(start):
     return start is not None and not os.path.exists(start)
 
 
-def _pausable(start):
-    """A job may run as a piece once its start from rest is made: what a job does before its first step (the
-    packing, the start) cannot pause, and a session's end would lose it. The start is made from the packing,
-    so it proves that exists too; a job without a start from rest (thresholds, ramp starts) runs only whole."""
-    return start is not None and os.path.exists(start)
+def _pausable(e, left_h, slowdown):
+    """A job may run as a piece if what it does before its first step, which cannot pause (its start from
+    rest and maybe its packing), ends within left_h [h]: a session's end would lose it. A made start proves
+    its packing exists; an unmade one is given PACKING_OVER_START more for a packing that may be missing. A
+    job without a start from rest (thresholds, ramp starts) runs only whole."""
+    if e.start_folder is None:
+        return False
+    return e.start_cpu_hours() * slowdown * (1.0 + PACKING_OVER_START) <= left_h
 
 
 def current_line(e):
@@ -166,7 +170,7 @@ def _fill(o, tables, todo, running, t_end):
         free = [j for j in todo if not (_unmade(j[2]) and j[2] in busy)]
         pick = next((j for j in free if j[1] <= left_h), None)
         if pick is None and getattr(o, "pieces", False) and t_end - time.time() > 2 * PAUSE_MARGIN_S:
-            pick = next((j for j in free if _pausable(j[2])), None)   # a piece of a longer job: pauses at the deadline
+            pick = next((j for j in free if _pausable(j[0], left_h, o.slowdown)), None)   # a piece: pauses at the deadline
         if pick is None:
             break
         todo.remove(pick)
@@ -204,7 +208,8 @@ def main(argv):
         for e, h, _ in todo:
             print("%-28s %4d %-26s at most %5.2f h%s" % (os.path.basename(e.table), e.line, e.description, h,
                                                           "" if h <= hours else "  (over the budget: a piece)"
-                                                          if o.pieces else "  (over the budget: not started)"))
+                                                          if o.pieces and _pausable(e, hours, o.slowdown) else
+                                                          "  (over the budget: not started)"))
         print("%d jobs, at most %.1f CPU-h" % (len(todo), sum(h for _, h, _ in todo)))
         return
     t_end = o.until or time.time() + o.hours * 3600
