@@ -30,8 +30,19 @@ def yade_run(work_dir, name, wait=True, extra=()):
     return proc
 
 
+_WHOLE = {}
+
+
+def whole_run(work_dir):
+    """The uninterrupted run both tests compare with, made once: (attrs, series, profiles)."""
+    if work_dir not in _WHOLE:
+        yade_run(work_dir, "whole")
+        _WHOLE[work_dir] = read_run(os.path.join(work_dir, "ckruns", "whole.h5"))
+    return _WHOLE[work_dir]
+
+
 def test_kill_and_resume_matches_uninterrupted_run(work_dir, tiny_packing):
-    yade_run(work_dir, "whole")
+    whole_run(work_dir)
     proc = yade_run(work_dir, "killed", wait=False)
     pointer = os.path.join(work_dir, "ckruns", "killed.h5.ckpt.json")
     t0 = time.time()
@@ -69,10 +80,7 @@ def test_kill_and_resume_matches_uninterrupted_run(work_dir, tiny_packing):
 def test_a_run_paused_at_its_deadline_resumes_losing_nothing(work_dir, tiny_packing):
     """pause_after= (run_study's and SLURM's $GOUGE_PAUSE_AT): checkpoint, status "paused", stop; the same
     command resumes from exactly there, and the run ends as an uninterrupted one does."""
-    whole = os.path.join(work_dir, "ckruns", "whole.h5")
-    if not os.path.exists(whole):
-        yade_run(work_dir, "whole")
-    aw, sw, _ = read_run(whole)
+    aw, sw, _ = whole_run(work_dir)                                    # (it made the start from rest)
     t = time.time()
     yade_run(work_dir, "startup", extra=["forcing.cycles=0.05"])     # YADE's start-up and the scene's build
     startup = time.time() - t
