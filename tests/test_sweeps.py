@@ -206,6 +206,15 @@ def test_run_study_starts_a_piece_of_a_long_job_only_with_pieces_and_after_those
             p.wait()
         assert [d for d, _ in started] == want
         assert all(abs(t - (t_end - PAUSE_MARGIN_S)) < 1e-6 for _, t in started)
+    # a job without a start from rest (a threshold ramp) is a piece only once it has a checkpoint (paused)
+    ramp = types.SimpleNamespace(status="paused", run_file=os.path.join(work_dir, "pieces_ramp.h5"), start_folder=None)
+    assert not run_study._pausable(ramp, 1.0, 1.0)
+    with open(ramp.run_file + ".ckpt.json", "w") as f:
+        f.write('{"k": 1, "folder": "pieces_ramp.h5.ckpt-1"}')
+    os.makedirs(ramp.run_file + ".ckpt-1", exist_ok=True)
+    with open(os.path.join(ramp.run_file + ".ckpt-1", "state.json"), "w") as f:
+        f.write('{"time": 2.5, "t_start": 0.5}')
+    assert run_study._pausable(ramp, 1.0, 1.0)
 
 
 def test_run_study_finds_a_row_that_a_rewritten_table_moved(work_dir):

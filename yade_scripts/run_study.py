@@ -8,12 +8,14 @@ yade-batch would run it (``YADE_BATCH=<table>:<line> yade -n -x yade_scripts/run
 log in runs/logs/<table>.<line>.log), so a recorded or complete run is skipped and a dead one resumes.
 A job is started only if its worst case (no early stop: ``Entry.max_cpu_hours``: catalog/study.py) ends
 within ``hours`` of the start (or by ``until``), so a session's runs finish inside it (on a slower machine,
-``slowdown`` scales the worst cases: docs/performance.md, "This machine"). Every job is given the end of
-the budget less PAUSE_MARGIN_S (configs/cli.py) as its pause deadline ($GOUGE_PAUSE_AT, engines/checkpoint.py): one that
-runs slower than its worst case checkpoints and pauses instead of being killed with the session.
-``pieces=1`` also starts the jobs that do not fit, once none that fits is left for a free core, if their
-part before its first step (its start from rest, maybe its packing) fits (``_pausable``): each runs until the deadline, pauses, and the next session's run_study resumes it where it stopped (its worst case
-shrinks by what its checkpoint holds), so a run longer than any session is done over several. Two jobs that need the same start
+``slowdown`` scales the worst cases: docs/performance.md, "This machine"). Every job is given the end
+of the budget less PAUSE_MARGIN_S (configs/cli.py) as its pause deadline ($GOUGE_PAUSE_AT,
+engines/checkpoint.py): one that runs slower than its worst case checkpoints and pauses instead of being
+killed with the session. ``pieces=1`` also starts the jobs that do not fit, once none that fits is left
+for a free core, if the part before their first step (start from rest, maybe packing) fits or they have a
+checkpoint (``_pausable``): each runs until the deadline, pauses, and the next session's run_study resumes
+it where it stopped (its worst case shrinks by what its checkpoint holds), so a run longer than any
+session is done over several. Two jobs that need the same start
 from rest that is not made yet never run at once (one would wait on the other's lock). ``order=cost``
 starts the cheapest first, ``order=long`` the dearest first (fills a budget best: the short jobs fill the gaps
 the long ones leave), ``order=table`` keeps the tables' order. ``only=<description>`` (repeatable, the table's
@@ -34,7 +36,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import ROOT, Option, clock, driver_options, flag, positive, preset  # noqa: E402
-from catalog.status import live_runs, lock_holder, run_status  # noqa: E402
+from catalog.status import checkpoint_progress, live_runs, lock_holder, run_status  # noqa: E402
 from configs.cli import PAUSE_ENV, PAUSE_MARGIN_S  # noqa: E402
 from catalog.study import TODO, entries, table_lines, tables_of  # noqa: E402
 
@@ -128,7 +130,10 @@ def _pausable(e, left_h, slowdown):
     """A job may run as a piece if what it does before its first step, which cannot pause (its start from
     rest and maybe its packing), ends within left_h [h]: a session's end would lose it. A made start proves
     its packing exists; an unmade one is given PACKING_OVER_START more for a packing that may be missing. A
-    job without a start from rest (thresholds, ramp starts) runs only whole."""
+    job without a start from rest (thresholds, ramp starts) runs only whole, unless it has a checkpoint to
+    resume from (a paused or dead run: it is past its first step)."""
+    if e.status in ("paused", "dead") and checkpoint_progress(e.run_file) > 0:
+        return True
     if e.start_folder is None:
         return False
     return e.start_cpu_hours() * slowdown * (1.0 + PACKING_OVER_START) <= left_h
