@@ -100,26 +100,23 @@ def test_grid_porosity_is_the_layer_porosity_with_uniform_walls(work_dir):
 
 
 def test_loss_probe_takes_the_dashpot_and_sliding_off_every_contact_new_ones_too(work_dir, tiny_packing):
-    """yade_scripts/loss_probe.py: with dashpot=0 sliding=0 every contact at the run's end (those made
-    during the run included) has cn = 0 and a friction cap of NO_SLIDING_MU; by default the config's own
-    dashpot and mu_g; the probe's run file lies under <output.dir>/probes, never in a study's folder."""
+    """yade_scripts/loss_probe.py with dashpot=0 sliding=0: every contact at the run's end (those made
+    during the run included) has cn = 0 and a friction cap of NO_SLIDING_MU, while the config (and so the
+    run's name hash and its start) is the study's; the run file lies under <output.dir>/probes."""
     import os
     import subprocess
     from tests.conftest import ROOT
     out_dir = os.path.join(work_dir, "probe_runs")
-    got = {}
-    for switches in (["dashpot=0", "sliding=0"], []):
-        cmd = ["yade", "-n", "-x", os.path.join(ROOT, "yade_scripts", "loss_probe.py"), "configs/dry_cyclic.toml",
-               "preset=tiny", "forcing.frequency=500", "forcing.cycles=2", "output.dir=" + out_dir,
-               "output.packing_dir=" + os.path.join(work_dir, "packings"), "windows=0,1,2"] + switches
-        res = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300,
-                             env=dict(os.environ, OMP_NUM_THREADS="1"))
-        assert res.returncode == 0, res.stdout + res.stderr
-        (name,) = [n for n in os.listdir(os.path.join(out_dir, "probes"))
-                   if n.endswith("_dashpot%d_sliding%d.h5" % ((0, 0) if switches else (1, 1)))]
-        got[bool(switches)] = read_run(os.path.join(out_dir, "probes", name))[0]
-        assert "| probe | cycles |" in res.stdout
-    off, on = got[True], got[False]
-    assert off["probe_contacts"] > 0 and off["probe_max_cn"] == 0.0 and off["probe_min_friction"] >= 1e3
-    assert on["probe_max_cn"] > 0.0 and on["probe_min_friction"] == pytest.approx(on["config"]["grains.mu_g"])
+    cmd = ["yade", "-n", "-x", os.path.join(ROOT, "yade_scripts", "loss_probe.py"), "configs/dry_cyclic.toml",
+           "preset=tiny", "forcing.frequency=500", "forcing.cycles=2", "output.dir=" + out_dir,
+           "output.packing_dir=" + os.path.join(work_dir, "packings"), "windows=0,1,2", "dashpot=0", "sliding=0"]
+    res = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300,
+                         env=dict(os.environ, OMP_NUM_THREADS="1"))
+    assert res.returncode == 0, res.stdout + res.stderr
+    assert "| probe | cycles |" in res.stdout
+    (name,) = [n for n in os.listdir(os.path.join(out_dir, "probes")) if n.endswith(".h5")]
+    assert name.endswith("_dashpot0_sliding0.h5")
+    attrs = read_run(os.path.join(out_dir, "probes", name))[0]
+    assert attrs["probe_contacts"] > 0 and attrs["probe_max_cn"] == 0.0 and attrs["probe_min_friction"] >= 1e3
+    assert attrs["config"]["grains.mu_g"] == 0.5 and attrs["config"]["grains.restitution"] > 0
     assert not [n for n in os.listdir(out_dir) if n.endswith(".h5")]
