@@ -11,7 +11,6 @@ do not run); ``pause_at=HH:MM`` (or seconds since the epoch; else $GOUGE_PAUSE_A
 (engines/checkpoint.py).
 """
 import os
-
 import time
 
 from bootstrap import Option, OptionError, clock, flag, parse_options, positive

@@ -170,11 +170,11 @@ def _fill(o, tables, todo, running, t_end):
     busy = {start for _, start in running.values() if _unmade(start)}   # a start being made
     others = len(running_elsewhere(tables, {e.run_file for e, _ in running.values()}))
     mine = getattr(o, "mine", 0) or o.jobs
-    while len(running) + others < o.jobs and len(running) < mine:
-        left_h = (t_end - time.time()) / 3600
+    while len(running) + others < o.jobs and len(running) < mine and t_end - time.time() > 2 * PAUSE_MARGIN_S:
+        left_h = (t_end - time.time()) / 3600    # (a job's pause deadline, t_end - PAUSE_MARGIN_S, lies ahead)
         free = [j for j in todo if not (_unmade(j[2]) and j[2] in busy)]
         pick = next((j for j in free if j[1] <= left_h), None)
-        if pick is None and getattr(o, "pieces", False) and t_end - time.time() > 2 * PAUSE_MARGIN_S:
+        if pick is None and getattr(o, "pieces", False):
             pick = next((j for j in free if _pausable(j[0], left_h, o.slowdown)), None)   # a piece: pauses at the deadline
         if pick is None:
             break
