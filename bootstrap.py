@@ -69,7 +69,7 @@ def slurm_time(text):
 def clock(text):
     """A wall-clock moment ahead: HH:MM (today), or seconds since the epoch -> seconds since the epoch."""
     text = str(text)
-    if re.fullmatch(r"\d+(\.\d*)?", text) and float(text) > 1e9:
+    if re.fullmatch(r"\d+(\.\d*)?", text):
         t = float(text)
     else:
         m = re.fullmatch(r"(\d\d?):(\d\d)", text)

@@ -118,5 +118,6 @@ def test_loss_probe_takes_the_dashpot_and_sliding_off_every_contact_new_ones_too
     assert name.endswith("_dashpot0_sliding0.h5")
     attrs = read_run(os.path.join(out_dir, "probes", name))[0]
     assert attrs["probe_contacts"] > 0 and attrs["probe_max_cn"] == 0.0 and attrs["probe_min_friction"] >= 1e3
+    assert 0.0 < attrs["probe_max_ft_over_fn"] < attrs["probe_min_friction"]     # no contact reached its cap
     assert attrs["config"]["grains.mu_g"] == 0.5 and attrs["config"]["grains.restitution"] > 0
     assert not [n for n in os.listdir(out_dir) if n.endswith(".h5")]

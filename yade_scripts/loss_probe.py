@@ -10,7 +10,7 @@ Usage (config words as for run.py; the command of docs/results.md's table):
         forcing.frequency=10000 forcing.cycles=100 ... dashpot=0 sliding=1 [windows=2,10,30,60,100]
 ``dashpot=0``: the normal dashpot of every contact, present and future, is removed (cn = 0; cs is 0
 already). ``sliding=0``: the Coulomb cap of every contact is raised to NO_SLIDING_MU fn, which no contact
-reaches, so contacts stick (elastic tangential springs only). A complete probe is not run again: its fit is
+reaches (the run records the largest |ft|/fn), so contacts stick (elastic tangential springs only). A complete probe is not run again: its fit is
 printed from the file.
 """
 import os
@@ -22,8 +22,8 @@ from bootstrap import ROOT, Option, OptionError, flag, integers, parse_options  
 OPTIONS = (Option("dashpot", flag, True, "keep the contacts' normal dashpot (0: cn = 0)"),
            Option("sliding", flag, True, "keep Coulomb sliding at contacts (0: cap raised to NO_SLIDING_MU fn)"),
            Option("windows", integers, [2, 10, 30, 60, 100], "cycle edges of the fit windows"))
-NO_SLIDING_MU = 1e3    # tangential cap / fn: with ks = kn/2 a contact would need a tangential spring 2000x its
-#                        normal overlap to slide, while the layer's cycles shear contacts by far less
+NO_SLIDING_MU = 1e3    # tangential cap / fn, far above mu_g = 0.5 (Table 1): the run records the largest
+#                        |ft|/fn its contacts reach (probe_max_ft_over_fn), which must stay below it
 
 
 def switch_off(dashpot, sliding):
@@ -44,13 +44,16 @@ def switch_off(dashpot, sliding):
 
 
 def contacts_at_end(dashpot, sliding):
-    """The probe's provenance: what was switched off, and the largest cn [N s/m] and smallest friction
-    coefficient over the contacts at the run's end (new contacts included: the materials carry the change)."""
+    """The probe's provenance: what was switched off, and over the contacts at the run's end (new ones
+    included: the materials carry the change) the largest cn [N s/m], the smallest friction coefficient and
+    the largest |ft|/fn (how near a contact came to its cap)."""
     from engines.yade_env import O
     real = [i.phys for i in O.interactions if i.isReal]
+    ratios = [ph.shearForce.norm() / ph.normalForce.norm() for ph in real if ph.normalForce.norm() > 0]
     return dict(probe_dashpot=int(dashpot), probe_sliding=int(sliding), probe_contacts=len(real),
                 probe_max_cn=max((ph.cn for ph in real), default=0.0),
-                probe_min_friction=min((ph.tangensOfFrictionAngle for ph in real), default=0.0))
+                probe_min_friction=min((ph.tangensOfFrictionAngle for ph in real), default=0.0),
+                probe_max_ft_over_fn=max(ratios, default=0.0))
 
 
 def fit_table(path, edges):

@@ -5,8 +5,8 @@ Usage: /usr/bin/python3 yade_scripts/sweep_status.py configs/sweeps/paper_dry.ta
        /usr/bin/python3 yade_scripts/sweep_status.py preset=paper        # every table of the study
 Prints one line per job (table line, description, status, run name) and per table the yade-batch
 command for the jobs left (paused, dead, failed, missing: a paused or dead run resumes from its checkpoint,
-whose share of the run is shown, or starts again; live ones are never listed) with the worst-case CPU time of the jobs left, and the collect command
-for complete runs without a record. A row whose start slid at the mean load ("mean-load slide") is done:
+whose share of the run is shown, or starts again; live ones are never listed) with the worst-case CPU time
+of the jobs left, and the collect command for complete runs without a record. A row whose start slid at the mean load ("mean-load slide") is done:
 that is its draw's outcome (catalog/mean_load_slide.py).
 No YADE is started.
 """
