@@ -8,14 +8,16 @@ import pytest
 from tests.conftest import ROOT, tiny_params
 
 FIG_DIR = os.path.join(ROOT, "figures")
-COLS = "description config preset forcing.frequency forcing.cycles load.tau_over_sigma0 output.dir output.packing_dir numerics.dt_over_tcrit output.stress_profiles"
+COLS = "description config preset forcing.frequency forcing.cycles load.tau_over_sigma0 output.dir output.packing_dir numerics.dt_over_tcrit output.stress_profiles forcing.ramp_t0"
+RAMP_T0 = 1000.0   # t0, the starts' ramp to the mean load: a tenth of base.toml's, as the starts (dt-specific at
+                   # >= 1 kHz) took 3/4 of this fixture's 210 s; only the plumbing is checked here
 
 
 def _row(desc, proto, f, runs, packs, tau=0.2, cycles=1.0):
     p = tiny_params()
     steps = 1.0 / (f * p.time_scale) / p.dt
     dt = round(p.numerics.dt_over_tcrit * min(1.0, steps / 60), 5)      # as yade_scripts/make_sweeps.py
-    return "%s configs/%s tiny %g %g %g %s %s %g true" % (desc, proto, f, cycles, tau, runs, packs, dt)
+    return "%s configs/%s tiny %g %g %g %s %s %g true %g" % (desc, proto, f, cycles, tau, runs, packs, dt, RAMP_T0)
 
 
 @pytest.fixture(scope="module")

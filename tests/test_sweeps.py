@@ -93,7 +93,11 @@ def test_run_study_runs_what_is_left_within_its_budget(work_dir, tiny_packing):
     assert past.returncode != 0 and "until = '00:00': lies in the past" in past.stderr
     out = subprocess.run(cmd + ["jobs=2", "hours=1", "poll=1"], cwd=ROOT, env=ENV, capture_output=True, text=True)
     assert "2 jobs ran (0 failed)" in out.stdout, out.stdout + out.stderr
-    assert {e.status for e in entries([table], ROOT)} == {"complete"}      # both, sharing one start
+    es = entries([table], ROOT)
+    assert {e.status for e in es} == {"complete"}      # both, sharing one start
+    logs = [os.path.join(os.path.dirname(e.run_file), "logs", "study.%d.log" % e.line) for e in es]
+    assert all("status complete" in open(f).read() for f in logs)     # each job's log beside its run file,
+    assert not os.path.exists(os.path.join(ROOT, "runs", "logs", "study.2.log"))   # not in the repository's
     bad = subprocess.run(cmd + ["order=newest"], cwd=ROOT, env=ENV, capture_output=True, text=True)
     assert bad.returncode != 0 and "order = 'newest'" in bad.stderr
 

@@ -5,7 +5,8 @@ Usage: /usr/bin/python3 yade_scripts/run_study.py preset=paper [jobs=2] [mine=1]
        /usr/bin/python3 yade_scripts/run_study.py configs/sweeps/paper_dry.table configs/sweeps/paper_tau0.table
 The jobs are the dead, failed and missing lines of the tables (catalog/study.py TODO), each run as
 yade-batch would run it (``YADE_BATCH=<table>:<line> yade -n -x yade_scripts/run.py``, one OpenMP thread,
-log in runs/logs/<table>.<line>.log), so a recorded or complete run is skipped and a dead one resumes.
+log in logs/<table>.<line>.log beside its run file: runs/logs for the studies), so a recorded or complete
+run is skipped and a dead one resumes.
 A job is started only if its worst case (no early stop: ``Entry.max_cpu_hours``: catalog/study.py) ends
 within ``hours`` of the start (or by ``until``), so a session's runs finish inside it (on a slower machine,
 ``slowdown`` scales the worst cases: docs/performance.md, "This machine"). Every job is given the end
@@ -147,7 +148,7 @@ def current_line(e):
 
 def launch(e, line, pause_at):
     stem = os.path.splitext(os.path.basename(e.table))[0]
-    log = os.path.join(ROOT, "runs", "logs", "%s.%d.log" % (stem, line))
+    log = os.path.join(os.path.dirname(e.run_file), "logs", "%s.%d.log" % (stem, line))   # beside the run files
     os.makedirs(os.path.dirname(log), exist_ok=True)
     env = dict(os.environ, YADE_BATCH="%s:%d" % (e.table, line), OMP_NUM_THREADS="1", DISPLAY="")
     env[PAUSE_ENV] = "%.0f" % pause_at

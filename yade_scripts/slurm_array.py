@@ -49,10 +49,11 @@ def main(argv):
     if len(o.tables) != 1:
         sys.exit(__doc__)
     table, time_limit = o.tables[0], o.time
-    todo = [str(e.line) for e in entries([table], ROOT) if e.status in TODO]
+    left = [e for e in entries([table], ROOT) if e.status in TODO]
+    todo = [str(e.line) for e in left]
     if not todo:
         sys.exit("no job of %s is left to run (see yade_scripts/sweep_status.py %s)" % (table, os.path.relpath(table, ROOT)))
-    logs = os.path.join(ROOT, "runs", "logs")
+    logs = os.path.join(os.path.dirname(left[0].run_file), "logs")   # beside the run files, as run_study.py
     os.makedirs(logs, exist_ok=True)
     sys.stdout.write(TEMPLATE.format(name=os.path.splitext(os.path.basename(table))[0], lines=",".join(todo),
                                      time=time_limit, root=ROOT, table=table, logs=logs, pause_env=PAUSE_ENV,
