@@ -25,21 +25,26 @@ from catalog.mean_load_slide import hold_files, slid_source
 from catalog.naming import run_name, run_path
 from catalog.status import checkpoint_progress, run_status
 
-__all__ = ["Entry", "MEAN_LOAD_SLIDE", "table_lines", "read_row", "entries", "TODO", "study_tables", "tables_of", "STEP_MS", "step_ms", "PROFILE_MS", "profile_ms"]
+__all__ = ["Entry", "MEAN_LOAD_SLIDE", "table_lines", "read_row", "entries", "TODO", "study_tables", "tables_of",
+           "STEP_MS", "WET_OVER_DRY", "step_ms", "PROFILE_MS", "profile_ms"]
 
 TODO = ("paused", "dead", "failed", "missing", "unreadable", "damaged record")   # what a sweep should (re)run
 # ms per DEM step of one job with another on the second core (docs/performance.md, "Measured on the study's
 # own runs": 1.5-2.3 ms at paper, ~0.1 at small); the status tools' cost estimates only
 STEP_MS = {"paper": 1.5, "small": 0.1, "tiny": 0.1}
+# a wet step over a dry one (docs/performance.md, "Session 11": 1.39 with step_cost at paper scale, 1.38 in
+# the study's own 1 Hz runs side by side, 1.40 at small): STEP_MS is a dry step's
+WET_OVER_DRY = 1.4
 # ms per y-profile with its stress profile (docs/performance.md, "Profiles": 12 at paper with two jobs
 # on the 2 cores, 2 at small; ~7 measured in a 10 kHz run): ~10 % of a 1 kHz run, 40-50 % at 5-10 kHz, where
 # a profile comes every 8-13 steps
 PROFILE_MS = {"paper": 12.0, "small": 2.0, "tiny": 2.0}
 
 
-def step_ms(preset):
-    """ms per DEM step the status tools assume for a preset (STEP_MS; a preset not listed: small's)."""
-    return STEP_MS.get(preset, STEP_MS["small"])
+def step_ms(preset, wet=False):
+    """ms per DEM step the status tools assume for a preset (STEP_MS; a preset not listed: small's), a wet
+    scene's WET_OVER_DRY times a dry one's."""
+    return STEP_MS.get(preset, STEP_MS["small"]) * (WET_OVER_DRY if wet else 1.0)
 
 
 def profile_ms(preset):
@@ -157,7 +162,7 @@ class Entry:
         if start is None or os.path.exists(start):
             return 0.0
         p = self.p
-        return (p.forcing.ramp_t0 + HOLD_T0) * p.t0 / p.dt * step_ms(p.preset) / 3.6e6
+        return (p.forcing.ramp_t0 + HOLD_T0) * p.t0 / p.dt * step_ms(p.preset, p.wet) / 3.6e6
 
     def time_left(self):
         """Simulated time [s] the run has left if it never stops early: all of it, less what a dead or
@@ -179,9 +184,10 @@ class Entry:
         return self.time_left() / (p.sample_steps * p.dt * p.profile_samples)
 
     def max_cpu_hours(self, starts_made=None):
-        """:meth:`max_steps` at this preset's STEP_MS and :meth:`max_profiles` at its PROFILE_MS
-        [CPU-hours]: the worst case of running this job."""
-        ms = self.max_steps(starts_made) * step_ms(self.p.preset) + self.max_profiles() * profile_ms(self.p.preset)
+        """:meth:`max_steps` at this preset's :func:`step_ms` (dry or wet) and :meth:`max_profiles` at its
+        PROFILE_MS [CPU-hours]: the worst case of running this job."""
+        p = self.p
+        ms = self.max_steps(starts_made) * step_ms(p.preset, p.wet) + self.max_profiles() * profile_ms(p.preset)
         return ms / 3.6e6
 
 

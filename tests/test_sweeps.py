@@ -7,6 +7,7 @@ import sys
 import time
 
 import numpy as np
+import pytest
 
 from catalog.study import entries
 from catalog.runfile import read_run
@@ -324,3 +325,18 @@ def test_a_start_that_slides_at_the_mean_load_is_an_outcome_kept_by_its_record(w
     regimes = importlib.import_module("regimes")
     (row,) = regimes.rows("tiny")                                             # one draw, of that outcome
     assert row["mode"] == MEAN_LOAD_SLIDE and row["frequency"] == 10 and row["cycles"] == 0
+
+
+def test_a_wet_jobs_worst_case_counts_a_wet_step(work_dir):
+    """catalog.study: a wet row's worst case is WET_OVER_DRY times a dry row's per DEM step (a wet step is
+    measured 1.38-1.40 x a dry one, docs/performance.md), so a scheduler's budget holds the wet runs too."""
+    from catalog.study import WET_OVER_DRY, profile_ms
+    table = os.path.join(work_dir, "wet_cost.table")
+    common = "tiny %s %s 1 10" % (os.path.join(work_dir, "wet_cost_runs"), os.path.join(work_dir, "packings"))
+    with open(table, "w") as f:
+        f.write("description config preset output.dir output.packing_dir forcing.cycles forcing.frequency\n")
+        f.write("dry configs/dry_cyclic.toml %s\nwet configs/wet_cyclic.toml %s\n" % (common, common))
+    es = {e.description: e for e in entries([table], ROOT)}
+    per_step = {k: (e.max_cpu_hours() - e.max_profiles() * profile_ms("tiny") / 3.6e6) / e.max_steps() for k, e in es.items()}
+    assert es["wet"].p.wet and not es["dry"].p.wet
+    assert per_step["wet"] / per_step["dry"] == pytest.approx(WET_OVER_DRY)

@@ -46,14 +46,15 @@ def main(argv):
         cost = sum(e.max_cpu_hours(starts) for e in rows if e.status in TODO)
         left_h += cost
         if todo:
-            print("  at most %.1f CPU-h left (%g ms/step, %g ms/profile, no early stop; shared starts counted once)"
-                  % (cost, step_ms(rows[0].p.preset), profile_ms(rows[0].p.preset)))
+            print("  at most %.1f CPU-h left (%g ms/step dry, %g wet, %g ms/profile, no early stop; shared starts "
+                  "counted once)" % (cost, step_ms(rows[0].p.preset), step_ms(rows[0].p.preset, wet=True),
+                                     profile_ms(rows[0].p.preset)))
             print("  run: yade-batch -j 2 --lines %s --log 'runs/logs/%s.%%.log' %s yade_scripts/run.py"
                   % (",".join(todo), os.path.splitext(os.path.basename(table))[0], rel))
         if any(e.status == "complete" or (e.slid_source and e.slid_source == e.hold_run) for e in rows):
             print("  collect: /usr/bin/python3 yade_scripts/collect_results.py %s" % rel)
     print("all: " + ", ".join("%s %d" % kv for kv in sorted(total.items())))
-    print("at most %.1f CPU-h left (catalog/study.py STEP_MS, PROFILE_MS; a failing cyclic run stops earlier)" % left_h)
+    print("at most %.1f CPU-h left (catalog/study.py STEP_MS, WET_OVER_DRY, PROFILE_MS; a failing cyclic run stops earlier)" % left_h)
 
 
 if __name__ == "__main__":
