@@ -337,6 +337,7 @@ def test_a_wet_jobs_worst_case_counts_a_wet_step(work_dir):
         f.write("description config preset output.dir output.packing_dir forcing.cycles forcing.frequency\n")
         f.write("dry configs/dry_cyclic.toml %s\nwet configs/wet_cyclic.toml %s\n" % (common, common))
     es = {e.description: e for e in entries([table], ROOT)}
-    per_step = {k: (e.max_cpu_hours() - e.max_profiles() * profile_ms("tiny") / 3.6e6) / e.max_steps() for k, e in es.items()}
+    per_step = {k: (e.max_cpu_hours() - e.max_profiles() * profile_ms("tiny") / 3.6e6) / e.max_steps()
+                for k, e in es.items()}                                     # CPU-h per DEM step
     assert es["wet"].p.wet and not es["dry"].p.wet
     assert per_step["wet"] / per_step["dry"] == pytest.approx(WET_OVER_DRY)

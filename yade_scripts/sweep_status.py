@@ -54,7 +54,8 @@ def main(argv):
         if any(e.status == "complete" or (e.slid_source and e.slid_source == e.hold_run) for e in rows):
             print("  collect: /usr/bin/python3 yade_scripts/collect_results.py %s" % rel)
     print("all: " + ", ".join("%s %d" % kv for kv in sorted(total.items())))
-    print("at most %.1f CPU-h left (catalog/study.py STEP_MS, WET_OVER_DRY, PROFILE_MS; a failing cyclic run stops earlier)" % left_h)
+    print("at most %.1f CPU-h left (catalog/study.py STEP_MS, WET_OVER_DRY, PROFILE_MS; a failing cyclic run "
+          "stops earlier)" % left_h)
 
 
 if __name__ == "__main__":
