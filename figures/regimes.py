@@ -4,7 +4,9 @@ Writes results/<preset>/regimes.csv (protocol, pair, loads: the threshold the lo
 sliding or first slip (the _loadcriterion table), mean load, frequency, packing, replicate, start, mode, onset
 [t0], onset [cycles], max V/V*, first-cycle max rate/V*, phi0, phi_f, cycles run, record) from the
 records (or complete run files) of every table of the study, replicates included, and prints per
-protocol and frequency the number of draws and the probability of each mode with a 95 % Wilson interval.
+protocol and frequency the number of draws and the probability of each mode with a 95 % Wilson interval,
+then the map beside the paper's (paper_map: the study's draws per frequency, every step pooled, against
+physics/paper.py MODE_BANDS_HZ).
 A draw whose start slid at the mean load, before any cycle, is a row of mode "mean-load slide" (its record:
 the hold's; catalog/mean_load_slide.py), counted among the draws.
 
@@ -18,6 +20,7 @@ import sys
 from common import ROOT, WET_PAIRS, figure_options, index, load, summarize  # noqa: E402
 from bootstrap import Option  # noqa: E402 (common put the repository on sys.path)
 from analysis.failure import MEAN_LOAD_SLIDE  # noqa: E402
+from physics.paper import paper_mode  # noqa: E402
 from catalog.mean_load_slide import hold_summary  # noqa: E402
 
 MODES = ("non-failure", "I", "II", "III", MEAN_LOAD_SLIDE)   # the last: its start slid before any cycle
@@ -27,6 +30,7 @@ FIELDS = ("protocol", "pair", "loads", "mean", "frequency", "dt", "packing", "re
           "onset_cycles", "vmax", "vmax_rate", "first_cycle_vmax", "slip_cycles", "last_slip_cycle", "quiet_cycles",
           "phi0", "phi_f", "cycles", "record")
 THRESHOLD_FACTORS = (0.5, 1.0, 2.0, 5.0)   # failure.velocity_over_vstar x these: does a mode hinge on it?
+SHORT = {"non-failure": "nf", "I": "I", "II": "II", "III": "III", MEAN_LOAD_SLIDE: "slide"}   # the map's cells
 
 
 def wilson(k, n, z=1.96):
@@ -130,6 +134,53 @@ def main(preset, out=None):
     return rs
 
 
+def map_rows(rs):
+    """The study's draws that the map beside the paper's counts: start from rest, loads from continuous
+    sliding, under the stop rule, replicates perturbed before their hold (not on the shared start, which
+    barely decorrelates); every step pooled (docs/results.md, "The time step": 0.075-0.3 t_crit give the
+    same outcome statistics)."""
+    return [r for r in rs if r["start"] == "rest" and r["loads"] == "sliding" and r["stop_rule"]
+            and r["perturb"] != "cycle"]
+
+
+def _column(key):
+    protocol, pair, tau0 = key
+    return protocol + (" (%s)" % pair if pair else "") + (", tau = 0" if tau0 else "")
+
+
+def paper_map(rs):
+    """Markdown lines: per frequency, the paper's mode (physics/paper.py paper_mode) and each forcing's draws
+    (map_rows) as mode counts, with P(the paper's mode) [95 % Wilson] where the paper states one (sheared
+    layers at its band frequencies); the last row: the draws agreeing with the paper, per forcing."""
+    cells = {}
+    for r in map_rows(rs):
+        cells.setdefault(r["frequency"], {}).setdefault((r["protocol"], r["pair"], r["tau0"]), []).append(r["mode"])
+    keys = sorted({k for c in cells.values() for k in c}, key=lambda k: (k[2], k[0], k[1]))
+    out = ["| f [Hz] | paper (Sec. 3.1) | " + " | ".join(_column(k) for k in keys) + " |",
+           "|---|---|" + "---|" * len(keys)]
+    agree = {k: [0, 0] for k in keys}
+    for f in sorted(cells):
+        want = paper_mode(f)
+        row = []
+        for k in keys:
+            modes = cells[f].get(k)
+            if not modes:
+                row.append("-")
+                continue
+            text = ", ".join("%d %s" % (modes.count(m), SHORT[m]) for m in MODES if m in modes)
+            if want and not k[2]:
+                n, hit = len(modes), modes.count(want)
+                lo, hi = wilson(hit, n)
+                text += "; P = %.2f [%.2f, %.2f]" % (hit / n, lo, hi)
+                agree[k][0] += hit
+                agree[k][1] += n
+            row.append(text)
+        out.append("| %g | %s | %s |" % (f, want or "-", " | ".join(row)))
+    out.append("| all | agree with the paper | " + " | ".join("%d of %d" % tuple(agree[k]) if not k[2] else "-"
+                                                              for k in keys) + " |")
+    return out
+
+
 def threshold_sensitivity(rs):
     """Per protocol and frequency: the fraction of draws whose windowed slip rate ever exceeds the failure
     threshold times each THRESHOLD_FACTORS (failure = the windowed net slip rate above it, docs/analysis.md)."""
@@ -168,5 +219,8 @@ def shakedown(rs):
 if __name__ == "__main__":
     o = figure_options(sys.argv[1:], "regimes.py", [Option("out", str, None, "CSV path (default results/<preset>/regimes.csv)")])
     rs = main(o.preset, o.out)
+    print("\nthe map beside the paper's (draws: packings and replicates perturbed before their hold; nf: non-failure;"
+          " P: of the paper's mode):\n")
+    print("\n".join(paper_map(rs)))
     threshold_sensitivity(rs)
     shakedown(rs)

@@ -4,10 +4,23 @@ Only what the code compares against or builds a study from; the scene's own phys
 config (configs/base.toml, configs/presets.toml cite Table 1 for their values).
 """
 
-__all__ = ["PHI0", "PAIRS", "FREQUENCIES", "NON_FAILURE_WINDOW_HZ", "SIGMA_FAIL_OVER_SIGMA0"]
+__all__ = ["PHI0", "PAIRS", "FREQUENCIES", "NON_FAILURE_WINDOW_HZ", "SIGMA_FAIL_OVER_SIGMA0", "MODE_BANDS_HZ",
+           "paper_mode"]
 
 PHI0 = 0.185                            # initial porosity of the layer, Table 1
 PAIRS = {"i": 0.07, "ii": 0.05}         # Delta P / sigma0 (= Delta sigma_n / sigma0) of the two pairs, Sec. 2.2
 FREQUENCIES = (0.5, 1, 5, 10, 30, 50, 100, 200, 500, 1000, 5000, 10000)   # Hz, Sec. 2.2
 NON_FAILURE_WINDOW_HZ = (30, 200)       # "non-failure window" (~30-200 Hz): abstract, Sec. 3.1, Fig. 4
 SIGMA_FAIL_OVER_SIGMA0 = (0.67, 0.70)   # quasi-static sigma'_n at failure, "tau = 0.2 sigma0 ~ 70 % of strength", Sec. 2.2
+
+# the paper's regime map, Sec. 3.1 (its bold headings): (mode, lowest Hz, highest Hz) of its study frequencies;
+# "Mode I ... (f ~ 0.5-1 Hz)", "Mode II ... (f ~ 5-10 Hz)", "Non-failure window ... (f ~ 30-200 Hz)",
+# "Mode III ... (f >= 500 Hz)"; the same for both protocols and both pairs ("Both protocols produce the same
+# response", conclusion 5)
+MODE_BANDS_HZ = (("I", 0.5, 1.0), ("II", 5.0, 10.0), ("non-failure", 30.0, 200.0), ("III", 500.0, float("inf")))
+
+
+def paper_mode(frequency_hz):
+    """The paper's mode of a sheared layer at a frequency [Hz] (MODE_BANDS_HZ), None between its bands (e.g.
+    20 Hz). Its tau = 0 runs (Sec. 4.2, Fig. 9) compare dilation only: no mode is stated for them."""
+    return next((m for m, lo, hi in MODE_BANDS_HZ if lo <= frequency_hz <= hi), None)
