@@ -1,35 +1,69 @@
 """Fig. 4: maximum slip velocity V/V* against frequency: wet pair (i) blue, pair (ii) red, dry green;
 the paper's non-failure window 30-200 Hz as a dashed box; the failure threshold dotted.
 
+The lines join the main packing's draw (replicate 0 of the lowest seed); the small markers are the other
+draws the regime map counts (figures/regimes.py map_rows: other packings and replicates perturbed before
+their hold), so the spread between draws shows at the replicated frequencies. A marker is filled where its
+run failed (any mode), open where it did not: max |V| is the instantaneous top-wall velocity (the paper's
+ordinate), failure the windowed net slip rate above the threshold (docs/analysis.md), so an open marker
+can lie above the line.
+
 Usage: /usr/bin/python3 figures/fig4_vmax.py [preset=small]
 """
 
-from common import WET_PAIRS, index, load, Missing, per_frequency, plt, save, script
+import os
+
+from common import ROOT, USED, WET_PAIRS, index, load, Missing, per_frequency, plt, save, script
 from common import summarize
 from configs import load_params
 from physics.paper import NON_FAILURE_WINDOW_HZ
+from regimes import map_rows, rows
+
+FORCINGS = {"wet (i)": ("b", "cyclic_pressure", "wet", "i"), "wet (ii)": ("r", "cyclic_pressure", "wet", "ii"),
+            "dry": ("g", "cyclic_sigma", "dry", "")}      # label: colour, forcing.kind, regimes protocol, pair
 
 
 def curve(runs, kind, preset, amplitude=None):
-    return [(f, summarize(*load(p))["vmax"]) for f, p in per_frequency(runs, kind, preset, amplitude).items()]
+    """[(f, vmax, failed, record)] of the main packing's draw per frequency."""
+    out = []
+    for f, p in per_frequency(runs, kind, preset, amplitude).items():
+        m = summarize(*load(p))
+        out.append((f, m["vmax"], m["mode"] != "non-failure", p))
+    return out
 
 
 def main(preset):
     runs = index(preset)
-    curves = {"wet (i)": ("b", curve(runs, "cyclic_pressure", preset, WET_PAIRS["i"])),
-              "wet (ii)": ("r", curve(runs, "cyclic_pressure", preset, WET_PAIRS["ii"])),
-              "dry": ("g", curve(runs, "cyclic_sigma", preset))}
+    curves = {label: (col, curve(runs, kind, preset, WET_PAIRS[pair] if pair else None))
+              for label, (col, kind, _, pair) in FORCINGS.items()}
     if not any(c for _, c in curves.values()):
         raise Missing("missing runs: any cyclic sweep of preset %s" % preset)
-    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    on_line = {os.path.relpath(p, ROOT) for _, pts in curves.values() for *_, p in pts}
+    read = len(USED)
+    draws = [r for r in map_rows(rows(preset)) if not r["tau0"] and r["record"] not in on_line]
+    del USED[read:]                                  # rows() read every record of the study: list those drawn
+    USED.extend(os.path.join(ROOT, r["record"]) for r in draws)
+    fig, ax = plt.subplots(figsize=(7.5, 4.6))
     for label, (col, pts) in curves.items():
-        if pts:
-            ax.loglog(*zip(*pts), "o-", color=col, label=label)
+        if not pts:
+            continue
+        f, v, failed, _ = zip(*pts)
+        ax.loglog(f, v, "-", color=col, label=label)
+        for fk, vk, ok in zip(f, v, failed):
+            ax.plot(fk, vk, "o", color=col, mfc=col if ok else "none")
+        _, _, protocol, pair = FORCINGS[label]
+        mine = [r for r in draws if r["protocol"] == protocol and r["pair"] == pair]
+        for r in mine:
+            ax.plot(r["frequency"] * (1.08 if pair == "i" else 0.93 if pair == "ii" else 1.0), r["vmax"], "o",
+                    ms=3.5, color=col, alpha=0.7, mfc=col if r["mode"] != "non-failure" else "none")
+    ax.plot([], [], "ko", ms=3.5, alpha=0.7, label="other draws (packings, replicates)")
+    ax.plot([], [], "ko", mfc="none", label="open: non-failure")
     ax.axvspan(*NON_FAILURE_WINDOW_HZ, fill=False, ls="--", ec="k", label="paper non-failure window")
     v_fail = load_params([], {"preset": preset}).failure.velocity_over_vstar
-    ax.axhline(v_fail, color="k", ls=":", lw=0.8, label="failure threshold (failure.velocity_over_vstar)")
-    ax.set(xlabel="frequency [Hz] (paper-equivalent)", ylabel=r"$\max V/V^*$", title="preset " + preset)
-    ax.legend(fontsize=8)
+    ax.axhline(v_fail, color="k", ls=":", lw=0.8, label="failure threshold (windowed net slip rate)")
+    ax.set(xlabel="frequency [Hz] (paper-equivalent)", ylabel=r"$\max |V|/V^*$, $V^* = d/t_0$",
+           title="preset %s: %d draws on the lines, %d more" % (preset, len(on_line), len(draws)))
+    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
     fig.tight_layout()
     save(fig, "fig4_vmax_" + preset)
 
