@@ -6,7 +6,7 @@ draws the regime map counts (figures/regimes.py map_rows: other packings and rep
 their hold), so the spread between draws shows at the replicated frequencies. A marker is filled where its
 run failed (any mode), open where it did not: max |V| is the instantaneous top-wall velocity (the paper's
 ordinate), failure the windowed net slip rate above the threshold (docs/analysis.md), so an open marker
-can lie above the line.
+can lie above the line. A cross: a draw whose start slid at the mean load (its hold's max |V|, no cycle).
 
 Usage: /usr/bin/python3 figures/fig4_vmax.py [preset=small]
 """
@@ -17,10 +17,11 @@ from common import ROOT, USED, WET_PAIRS, index, load, Missing, per_frequency, p
 from common import summarize
 from configs import load_params
 from physics.paper import NON_FAILURE_WINDOW_HZ
-from regimes import map_rows, rows
+from regimes import MEAN_LOAD_SLIDE, map_rows, rows
 
 FORCINGS = {"wet (i)": ("b", "cyclic_pressure", "wet", "i"), "wet (ii)": ("r", "cyclic_pressure", "wet", "ii"),
             "dry": ("g", "cyclic_sigma", "dry", "")}      # label: colour, forcing.kind, regimes protocol, pair
+SIDE = {"i": 1.08, "ii": 0.93, "": 1.0}       # display only: a pair's draws set beside the dry ones (x factor)
 
 
 def curve(runs, kind, preset, amplitude=None):
@@ -45,19 +46,21 @@ def main(preset):
     USED.extend(os.path.join(ROOT, r["record"]) for r in draws)
     fig, ax = plt.subplots(figsize=(7.5, 4.6))
     for label, (col, pts) in curves.items():
-        if not pts:
-            continue
-        f, v, failed, _ = zip(*pts)
-        ax.loglog(f, v, "-", color=col, label=label)
+        f, v, failed, _ = zip(*pts) if pts else ((), (), (), ())
+        ax.plot(f, v, "-", color=col, label=label)          # (a forcing without a main-packing draw: its label)
         for fk, vk, ok in zip(f, v, failed):
             ax.plot(fk, vk, "o", color=col, mfc=col if ok else "none")
         _, _, protocol, pair = FORCINGS[label]
-        mine = [r for r in draws if r["protocol"] == protocol and r["pair"] == pair]
-        for r in mine:
-            ax.plot(r["frequency"] * (1.08 if pair == "i" else 0.93 if pair == "ii" else 1.0), r["vmax"], "o",
-                    ms=3.5, color=col, alpha=0.7, mfc=col if r["mode"] != "non-failure" else "none")
+        for r in (r for r in draws if r["protocol"] == protocol and r["pair"] == pair):
+            slid = r["mode"] == MEAN_LOAD_SLIDE                  # its max |V| is the hold's, before any cycle
+            ax.plot(r["frequency"] * SIDE[pair], r["vmax"],
+                    "x" if slid else "o", ms=3.5, color=col, alpha=0.7,
+                    mfc=col if r["mode"] != "non-failure" else "none")
+    ax.set(xscale="log", yscale="log")
     ax.plot([], [], "ko", ms=3.5, alpha=0.7, label="other draws (packings, replicates)")
     ax.plot([], [], "ko", mfc="none", label="open: non-failure")
+    if any(r["mode"] == MEAN_LOAD_SLIDE for r in draws):
+        ax.plot([], [], "kx", ms=3.5, label="x: slid at the mean load, before any cycle")
     ax.axvspan(*NON_FAILURE_WINDOW_HZ, fill=False, ls="--", ec="k", label="paper non-failure window")
     v_fail = load_params([], {"preset": preset}).failure.velocity_over_vstar
     ax.axhline(v_fail, color="k", ls=":", lw=0.8, label="failure threshold (windowed net slip rate)")
