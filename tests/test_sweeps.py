@@ -92,6 +92,8 @@ def test_run_study_runs_what_is_left_within_its_budget(work_dir, tiny_packing):
     assert slow.returncode == 0 and slow.stdout.count("over the budget") == 2     # a slower machine: nothing fits
     past = subprocess.run(cmd + ["plan=1", "until=00:00"], cwd=ROOT, env=ENV, capture_output=True, text=True)
     assert past.returncode != 0 and "until = '00:00': lies in the past" in past.stderr
+    held = subprocess.run(cmd + ["hours=1e-6", "poll=1"], cwd=ROOT, env=ENV, capture_output=True, text=True)
+    assert held.stdout.count("over the budget") == 3 and "pieces=1 runs it" in held.stdout   # said at the start
     out = subprocess.run(cmd + ["jobs=2", "hours=1", "poll=1"], cwd=ROOT, env=ENV, capture_output=True, text=True)
     assert "2 jobs ran (0 failed)" in out.stdout, out.stdout + out.stderr
     es = entries([table], ROOT)
@@ -211,6 +213,9 @@ def test_run_study_starts_a_piece_of_a_long_job_only_with_pieces_and_after_those
             p.wait()
         assert [d for d, _ in started] == want
         assert all(abs(t - (t_end - PAUSE_MARGIN_S)) < 1e-6 for _, t in started)
+        jobs = [(es["long"], 5.0, made), (es["short"], 0.5, None)]
+        held = [e.description for e, _, _ in run_study.over_budget(jobs, 1.0, o)]
+        assert held == ([] if "long" in want else ["long"])             # said at once: not started, not waiting
     # a job without a start from rest (a threshold ramp) is a piece only once it has a checkpoint (paused)
     ramp = types.SimpleNamespace(status="paused", run_file=os.path.join(work_dir, "pieces_ramp.h5"), start_folder=None)
     assert not run_study._pausable(ramp, 1.0, 1.0)

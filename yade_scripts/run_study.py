@@ -140,6 +140,12 @@ def _pausable(e, left_h, slowdown):
     return e.start_cpu_hours() * slowdown * (1.0 + PACKING_OVER_START) <= left_h
 
 
+def over_budget(todo, hours, o):
+    """The jobs of ``todo`` that cannot start within ``hours`` [h] left: worst case longer and, with
+    ``o.pieces``, not pausable either (said at once, so a job held back is not mistaken for one waiting)."""
+    return [j for j in todo if j[1] > hours and not (o.pieces and _pausable(j[0], hours, o.slowdown))]
+
+
 def current_line(e):
     """The line of e's table that holds e's row now (a table rewritten since the jobs were listed moves its
     rows: make_sweeps), or None if the row is gone."""
@@ -219,6 +225,10 @@ def main(argv):
         print("%d jobs, at most %.1f CPU-h" % (len(todo), sum(h for _, h, _ in todo)))
         return
     t_end = o.until or time.time() + o.hours * 3600
+    for e, h, _ in over_budget(todo, hours, o):
+        print("%s over the budget: %s:%d (%s), at most %.3g h > %.3g h left: not started%s" % (
+            time.strftime("%H:%M"), os.path.basename(e.table), e.line, e.description, h, hours,
+            "" if o.pieces else " (pieces=1 runs it as a piece, pausing at the deadline)"), flush=True)
     running, done = {}, []
     while todo or running:
         for p in [p for p in running if p.poll() is not None]:
