@@ -6,7 +6,7 @@ sliding or first slip (the _loadcriterion table), mean load, frequency, packing,
 records (or complete run files) of every table of the study, replicates included, and prints per
 protocol and frequency the number of draws and the probability of each mode with a 95 % Wilson interval,
 then the map beside the paper's (paper_map: the study's draws per frequency, every step pooled, against
-physics/paper.py MODE_BANDS_HZ).
+physics/paper.py MODE_BANDS_HZ; as rows of counts and probabilities in results/<preset>/regime_map.csv).
 A draw whose start slid at the mean load, before any cycle, is a row of mode "mean-load slide" (its record:
 the hold's; catalog/mean_load_slide.py), counted among the draws.
 
@@ -99,14 +99,11 @@ def _perturbed_at(c):
 def main(preset, out=None):
     rs = rows(preset)
     out = out or os.path.join(ROOT, "results", preset, "regimes.csv")
-    os.makedirs(os.path.dirname(out), exist_ok=True)
-    with open(out + ".part", "w", newline="") as f:
-        w = csv.DictWriter(f, FIELDS)
-        w.writeheader()
-        for r in rs:
-            w.writerow({k: ("%.6g" % v if isinstance(v, float) else v) for k, v in r.items() if k in FIELDS})
-    os.replace(out + ".part", out)
-    print("wrote %s (%d runs)\n" % (os.path.relpath(out, ROOT), len(rs)))
+    write_csv(out, FIELDS, rs)
+    cells = os.path.join(os.path.dirname(out), "regime_map.csv")
+    write_csv(cells, MAP_FIELDS, map_cells(rs))
+    print("wrote %s (%d runs) and %s (the map beside the paper's)\n" % (os.path.relpath(out, ROOT), len(rs),
+                                                                      os.path.relpath(cells, ROOT)))
     runs_s = sum(r["seconds"] for r in rs if r["seconds"] == r["seconds"])
     holds = {r["start_state"]: r["hold_seconds"] for r in rs if r["start_state"]}
     holds_s = sum(v for v in holds.values() if v == v)
@@ -148,14 +145,35 @@ def _column(key):
     return protocol + (" (%s)" % pair if pair else "") + (", tau = 0" if tau0 else "")
 
 
-def paper_map(rs):
-    """Markdown lines: per frequency, the paper's mode (physics/paper.py paper_mode) and each forcing's draws
-    (map_rows) as mode counts, with P(the paper's mode) [95 % Wilson] where the paper states one (sheared
-    layers at its band frequencies); the last row: the draws agreeing with the paper, per forcing."""
-    cells = {}
+MAP_FIELDS = ("protocol", "pair", "tau0", "frequency", "paper_mode", "draws", "mode", "count", "p", "ci_lo", "ci_hi")
+
+
+def map_cells(rs):
+    """The map beside the paper's as rows (MAP_FIELDS): per forcing (protocol, pair, tau0), frequency and mode
+    of MODES, the count of draws (map_rows) and its probability with a 95 % Wilson interval; paper_mode: the
+    paper's mode of a sheared layer at that frequency (physics/paper.py paper_mode), "" where none is stated."""
+    groups = {}
     for r in map_rows(rs):
-        cells.setdefault(r["frequency"], {}).setdefault((r["protocol"], r["pair"], r["tau0"]), []).append(r["mode"])
-    keys = sorted({k for c in cells.values() for k in c}, key=lambda k: (k[2], k[0], k[1]))
+        groups.setdefault((r["protocol"], r["pair"], r["tau0"], r["frequency"]), []).append(r["mode"])
+    out = []
+    for (protocol, pair, tau0, f), modes in sorted(groups.items()):
+        n = len(modes)
+        for m in MODES:
+            lo, hi = wilson(modes.count(m), n)
+            out.append(dict(protocol=protocol, pair=pair, tau0=tau0, frequency=f,
+                            paper_mode="" if tau0 else paper_mode(f) or "", draws=n, mode=m, count=modes.count(m),
+                            p=modes.count(m) / n, ci_lo=lo, ci_hi=hi))
+    return out
+
+
+def paper_map(rs):
+    """Markdown lines of map_cells: per frequency, the paper's mode and each forcing's draws as mode counts,
+    with P(the paper's mode) [95 % Wilson] where the paper states one; the last row: the draws agreeing
+    with the paper, per forcing."""
+    cells = {}
+    for c in map_cells(rs):
+        cells.setdefault(c["frequency"], {}).setdefault((c["protocol"], c["pair"], c["tau0"]), {})[c["mode"]] = c
+    keys = sorted({k for by in cells.values() for k in by}, key=lambda k: (k[2], k[0], k[1]))
     out = ["| f [Hz] | paper (Sec. 3.1) | " + " | ".join(_column(k) for k in keys) + " |",
            "|---|---|" + "---|" * len(keys)]
     agree = {k: [0, 0] for k in keys}
@@ -163,22 +181,33 @@ def paper_map(rs):
         want = paper_mode(f)
         row = []
         for k in keys:
-            modes = cells[f].get(k)
-            if not modes:
+            by_mode = cells[f].get(k)
+            if not by_mode:
                 row.append("-")
                 continue
-            text = ", ".join("%d %s" % (modes.count(m), SHORT[m]) for m in MODES if m in modes)
-            if want and not k[2]:
-                n, hit = len(modes), modes.count(want)
-                lo, hi = wilson(hit, n)
-                text += "; P = %.2f [%.2f, %.2f]" % (hit / n, lo, hi)
-                agree[k][0] += hit
-                agree[k][1] += n
+            text = ", ".join("%d %s" % (c["count"], SHORT[m]) for m, c in by_mode.items() if c["count"])
+            stated = next(iter(by_mode.values()))["paper_mode"]      # "" for tau = 0 and between the bands
+            hit = by_mode[stated] if stated else None
+            if hit:
+                text += "; P = %.2f [%.2f, %.2f]" % (hit["p"], hit["ci_lo"], hit["ci_hi"])
+                agree[k][0] += hit["count"]
+                agree[k][1] += hit["draws"]
             row.append(text)
         out.append("| %g | %s | %s |" % (f, want or "-", " | ".join(row)))
     out.append("| all | agree with the paper | " + " | ".join("%d of %d" % tuple(agree[k]) if not k[2] else "-"
                                                               for k in keys) + " |")
     return out
+
+
+def write_csv(path, fields, rows):
+    """rows (dicts) into a CSV at path, written beside it first (a killed write leaves the old file)."""
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path + ".part", "w", newline="") as f:
+        w = csv.DictWriter(f, fields)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("%.6g" % v if isinstance(v, float) else v) for k, v in r.items() if k in fields})
+    os.replace(path + ".part", path)
 
 
 def threshold_sensitivity(rs):

@@ -110,7 +110,7 @@ def test_the_map_beside_the_papers_counts_its_draws_and_their_agreement(monkeypa
     perturbed on the shared start and the comparison rows left out, P(the paper's mode) only where the paper
     states one for a sheared layer (physics/paper.py MODE_BANDS_HZ: I at 1 Hz, III at 1 kHz, none at 20 Hz)."""
     monkeypatch.syspath_prepend(FIG_DIR)
-    from regimes import paper_map
+    from regimes import MODES, map_cells, paper_map
 
     def draw(protocol, pair, f, mode, tau0=False, **kw):
         return dict(dict(protocol=protocol, pair=pair, frequency=f, mode=mode, tau0=tau0, start="rest",
@@ -125,6 +125,12 @@ def test_the_map_beside_the_papers_counts_its_draws_and_their_agreement(monkeypa
     assert twenty == "| 20 | - | 1 I | - | - |"                       # the paper states no mode at 20 Hz
     assert kilo == "| 1000 | III | - | 1 III; P = 1.00 [0.21, 1.00] | 1 I |"
     assert agree == "| all | agree with the paper | 1 of 2 | 1 of 1 | - |"
+    cells = {(c["protocol"], c["tau0"], c["frequency"], c["mode"]): c for c in map_cells(rs)}   # regime_map.csv
+    assert len(cells) == 4 * len(MODES)                       # every mode of each (forcing, frequency), zeros too
+    one = cells[("dry", False, 1, "I")]
+    assert (one["paper_mode"], one["draws"], one["count"], one["p"]) == ("I", 2, 1, 0.5)
+    assert abs(one["ci_lo"] - 0.0945) < 1e-3 and abs(one["ci_hi"] - 0.9055) < 1e-3        # Wilson, n = 2
+    assert cells[("wet", True, 1000, "I")]["paper_mode"] == "" and cells[("dry", False, 20, "I")]["paper_mode"] == ""
 
 
 def test_fig7_takes_a_twin_only_on_the_same_trajectory(monkeypatch):
