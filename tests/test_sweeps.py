@@ -227,6 +227,30 @@ def test_run_study_starts_a_piece_of_a_long_job_only_with_pieces_and_after_those
     assert run_study._pausable(ramp, 1.0, 1.0)
 
 
+def test_run_study_skips_a_job_another_scheduler_took_since_it_listed_it(work_dir, monkeypatch, capsys):
+    """Two schedulers list the same rows at their start: when one comes to launch a row the other runs (or
+    ran to completion) since, it skips it with a line saying so instead of launching a run its lock refuses."""
+    import importlib
+    import types
+    from catalog.status import RunLock
+    sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
+    run_study = importlib.import_module("run_study")
+    table = _table(work_dir, "taken", [("a", 0.25, 1), ("b", 0.25, 2)])
+    es = {e.description: e for e in entries([table], ROOT)}
+    started = []
+    monkeypatch.setattr(run_study, "launch", lambda e, line, pause_at: started.append(e.description)
+                        or subprocess.Popen([sys.executable, "-c", "pass"]))
+    os.makedirs(os.path.dirname(es["a"].run_file), exist_ok=True)
+    todo = [(es["a"], 0.1, None), (es["b"], 0.1, None)]
+    running = {}
+    with RunLock(es["a"].run_file):                                     # "a" taken by another scheduler
+        run_study.fill(types.SimpleNamespace(jobs=3, pieces=False, slowdown=1.0), [table], todo, running,
+                       time.time() + 3600)
+    for p in running:
+        p.wait()
+    assert started == ["b"] and "skip: taken.table:2 (a): running elsewhere" in capsys.readouterr().out
+
+
 def test_run_study_finds_a_row_that_a_rewritten_table_moved(work_dir):
     """make_sweeps may rewrite a table while run_study works through it: a job runs the row it listed."""
     import importlib

@@ -192,6 +192,11 @@ def _fill(o, tables, todo, running, t_end):
             print("%s skip: %s:%d (%s): the table no longer has this row" % (
                 time.strftime("%H:%M"), os.path.basename(e.table), e.line, e.description), flush=True)
             continue
+        now = run_status(e.run_file)
+        if now in ("running", "complete"):      # another scheduler took it since this one listed its jobs
+            print("%s skip: %s:%d (%s): %s elsewhere" % (time.strftime("%H:%M"), os.path.basename(e.table),
+                                                       e.line, e.description, now), flush=True)
+            continue
         proc = launch(e, line, t_end - PAUSE_MARGIN_S)
         running[proc] = (e, start)
         busy.add(start)
