@@ -3,8 +3,8 @@
 The tables it replaces are found by their header lines (HEADERS: the P(mode) table, the map beside
 the paper's, the threshold sensitivity table, the shakedown table): in the document the first table with
 a header (later ones belong to other presets or older sweeps), in regimes.py's output the only one; the
-cost line is the last line starting "cost:" above the P(mode) table. Prose around them is left alone: read it again after
-the tables change.
+cost line is the last line starting "cost:" above the P(mode) table. Prose around them is left alone:
+read it again after the tables change.
 
 Usage: /usr/bin/python3 figures/update_results_doc.py preset=paper [doc=docs/results.md]
 """

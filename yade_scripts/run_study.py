@@ -222,11 +222,11 @@ def main(argv):
     if o.order != "table":
         todo.sort(key=lambda j: j[1], reverse=o.order == "long")
     if o.plan:
+        held = {id(e) for e, _, _ in over_budget(todo, hours, o)}
         for e, h, _ in todo:
             print("%-28s %4d %-26s at most %5.2f h%s" % (os.path.basename(e.table), e.line, e.description, h,
-                                                          "" if h <= hours else "  (over the budget: a piece)"
-                                                          if o.pieces and _pausable(e, hours, o.slowdown) else
-                                                          "  (over the budget: not started)"))
+                                                          "" if h <= hours else "  (over the budget: not started)"
+                                                          if id(e) in held else "  (over the budget: a piece)"))
         print("%d jobs, at most %.1f CPU-h" % (len(todo), sum(h for _, h, _ in todo)))
         return
     t_end = o.until or time.time() + o.hours * 3600
