@@ -162,6 +162,24 @@ def test_slides_table_reads_the_load_at_slide_and_arrest(monkeypatch):
     assert abs(s0 - 0.72) < 2e-3 and abs(s1 - 0.72) < 5e-3 and abs(dur - 0.359) < 3e-3 and abs(vmax - 1e-2) < 1e-3
 
 
+def test_tau0_drift_tells_a_lasting_drift_from_a_one_window_step(monkeypatch):
+    """A wall creeping at 3e-4 V* reads 3e-4 V* over every window and its drift in d; a single step of
+    3e-4 d inside one period reads step/(k T V*) over W = k T: above v_th at W = T, below at W = 10 T.
+    A window longer than the forcing gives None."""
+    import numpy as np
+    monkeypatch.syspath_prepend(FIG_DIR)
+    import tau0_drift
+    T, t0, vstar = 3.0, 1.0, 1.0                          # d = V* t0 = 1
+    t = np.arange(0.0, 200 * T, T / 6)
+    attrs = dict(config={}, vstar=vstar, period=T, ramp_time=0.0, t0=t0)
+    drift, per_period, peaks, _ = tau0_drift.drift_row(attrs, dict(t=t, x_top=-3e-4 * t), windows=(1, 10, 100, 300))
+    assert abs(drift + 3e-4 * t[-1]) < 1e-12 and abs(per_period - 6) < 1e-9
+    assert np.allclose(peaks[:3], 3e-4) and peaks[3] is None
+    step = np.where(t >= 100 * T + 1.0, 3e-4, 0.0)
+    _, _, peaks, at = tau0_drift.drift_row(attrs, dict(t=t, x_top=step), windows=(1, 10))
+    assert abs(peaks[0] - 1e-4) < 1e-12 and abs(peaks[1] - 1e-5) < 1e-12 and 100 <= at[0] <= 101
+
+
 def test_stress_swing_profile_is_over_the_imposed_amplitude_before_failure_or_the_end(monkeypatch):
     """Slabs swinging 2x, 1x the imposed 0.07 sigma0 in the 3 periods before the onset read 2 and 1; with
     no onset (t_fail NaN, as records store it) the window is the last 3 periods."""

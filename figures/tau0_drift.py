@@ -1,0 +1,76 @@
+"""Markdown table of the τ = 0 controls' net drift of the top wall, and of their windowed net slip rate over
+windows of 1 to 100 forcing periods (docs/results.md, "The τ = 0 controls that count as failing").
+
+With no shear stress imposed, a τ = 0 layer has no reason to slip in either direction; a drift is a property
+of its packing. The failure criterion reads the net slip over W = min(T, failure.window_t0) (docs/analysis.md):
+v_th over one period is a net slip of v_th (T/t0) d, 3e-4 d at T = 3 t0 (the small preset's 10 kHz). The
+table tells a one-window event (above v_th at W = T only) from a drift that lasts (above at W ≫ T).
+
+Each row reads the run file when it is on this machine and complete (full resolution), else the results
+record (series decimated: its samples per period are printed; a window below ~2 samples is not resolved).
+
+Usage: /usr/bin/python3 figures/tau0_drift.py preset=paper
+"""
+import sys
+
+import numpy as np
+
+from common import ROOT, figure_options, index, load, summarize, tables  # noqa: E402
+from analysis import failure  # noqa: E402
+from catalog.runfile import read_run  # noqa: E402
+from catalog.status import run_status  # noqa: E402
+from catalog.study import entries  # noqa: E402
+
+WINDOWS_T = (1, 3, 10, 30, 100)   # windows [forcing periods] the table reads the net slip rate over
+
+
+def full_resolution(preset):
+    """{record or run-file path: complete run file on this machine} of the study's τ = 0 cyclic jobs."""
+    return {e.source(): e.run_file for e in entries(tables(preset), ROOT)
+            if e.p.load.tau_over_sigma0 == 0 and run_status(e.run_file) == "complete"}
+
+
+def drift_row(attrs, s, windows=WINDOWS_T):
+    """(net drift over the forcing [d], samples per period, [max |windowed rate|/V* at W = k T for k in
+    windows, None where W is longer than the forcing], [cycle of that max]): attrs and s of a cyclic run."""
+    t, x = np.asarray(s["t"], float), np.asarray(s["x_top"], float)
+    period, vstar, ramp = attrs["period"], attrs["vstar"], attrs["ramp_time"]
+    d = vstar * attrs["t0"]                                   # V* = d / t0 (Table 1)
+    after = t >= ramp
+    drift = (x[after][-1] - x[after][0]) / d
+    per_period = period / float(np.median(np.diff(t)))
+    peaks, at = [], []
+    for k in windows:
+        if k * period > t[-1] - ramp:
+            peaks.append(None)
+            at.append(None)
+            continue
+        r = np.nan_to_num(np.abs(failure.windowed_slip_rate(t, x, k * period)) / vstar) * after
+        i = int(np.argmax(r))
+        peaks.append(float(r[i]))
+        at.append((t[i] - ramp) / period)
+    return drift, per_period, peaks, at
+
+
+def main(preset):
+    full = full_resolution(preset)
+    runs = [(p, c) for p, c in index(preset) if c["load.tau_over_sigma0"] == 0
+            and c["forcing.kind"].startswith("cyclic")]
+    print("| protocol | f [Hz] | packing | mode | cycles | drift [d] | samples a period | "
+          + " | ".join("W = %d T" % k for k in WINDOWS_T) + " | read from |")
+    print("|" + "---|" * (8 + len(WINDOWS_T)))
+    for path, c in sorted(runs, key=lambda r: (r[1]["forcing.kind"], r[1]["forcing.frequency"])):
+        src = full.get(path, path)
+        attrs, s, prof = load(src) if src == path else read_run(src)
+        summ = summarize(*load(path))
+        drift, per_period, peaks, at = drift_row(attrs, s)
+        print("| %s | %g | %d | %s | %.0f | %+.2e | %.1f | %s | %s |" % (
+            "wet (i)" if c["forcing.kind"] == "cyclic_pressure" else "dry", c["forcing.frequency"],
+            c["layer.seed"], summ["mode"], summ["cycles"], drift, per_period,
+            " | ".join("-" if v is None else "%.1e (cycle %.0f)" % (v, k) for v, k in zip(peaks, at)),
+            "run file" if src != path else "record"))
+    print("\nrates: max |net slip over W| / (W V*) after the ramp; v_th = %g" % c["failure.velocity_over_vstar"])
+
+
+if __name__ == "__main__":
+    main(figure_options(sys.argv[1:], "tau0_drift").preset)
