@@ -1,19 +1,41 @@
 """Fig. 2: periodicity and wet-dry delay at 1 Hz: V/V* wet (solid) and dry (dotted) over P/E (red) and
-sigma_n/E (green); the delay (analysis.failure.wet_dry_delay) is printed on the figure.
+sigma_n/E (green); the delay (analysis.failure.wet_dry_delay) is printed on each panel.
+
+One panel per 1 Hz pair of packing 1: the study's (loads 0.02 sigma0 below the packing's threshold,
+docs/choices.md) and, once both of its rows are run, the pair at the paper's literal loads
+(configs/sweeps/<preset>_literal.table: dry mean 0.75 sigma0, wet P0 0.25 sigma0), where the dry layer
+fails, as the paper's Fig. 2 does. The panels are two pairs of runs, never one pair mixed from both.
 
 Usage: /usr/bin/python3 figures/fig2_delay.py [preset=small]
 """
 
-from common import WET_PAIRS, find, load, plt, require, save, script
+from common import WET_PAIRS, find, index, load, plt, require, save, script
 from analysis.failure import wet_dry_delay
 
+LITERAL = "_literal.table"
 
-def main(preset):
-    r = require({"dry": find("cyclic_sigma", preset, 1.0), "wet": find("cyclic_pressure", preset, 1.0, WET_PAIRS["i"])})
-    ad, sd, _ = load(r["dry"])
-    aw, sw, _ = load(r["wet"])
+
+def pairs(preset, runs=None, study=None):
+    """[(label, dry path, wet path)]: the paper's-loads pair if both of its 1 Hz rows are run, then the
+    study's pair (Missing if either of the study's is absent). runs: index(preset, replicates=True);
+    study: index(preset) (both read here if None)."""
+    runs = index(preset, replicates=True) if runs is None else runs
+    literal = [(p, c) for p, c in runs if any(t.endswith(LITERAL) for t in c["study_tables"])]
+    out = []
+    d, w = (find("cyclic_sigma", preset, 1.0, runs=literal),
+            find("cyclic_pressure", preset, 1.0, WET_PAIRS["i"], runs=literal))
+    if d and w:
+        out.append(("the paper's loads", d, w))
+    main_ = require({"dry": find("cyclic_sigma", preset, 1.0, runs=study),
+                     "wet": find("cyclic_pressure", preset, 1.0, WET_PAIRS["i"], runs=study)})
+    return out + [("the study's loads", main_["dry"], main_["wet"])]
+
+
+def panel(ax, label, dry, wet):
+    """One pair's V/V* (left axis) and loads over E (right axis), titled with its delay."""
+    ad, sd, _ = load(dry)
+    aw, sw, _ = load(wet)
     E = ad["config"]["grains.E"]
-    fig, ax = plt.subplots(figsize=(8, 3.8))
     ax.plot(sw["t"] / aw["t0"], sw["vx_top"] / aw["vstar"], "k-", label="wet")
     ax.plot(sd["t"] / ad["t0"], sd["vx_top"] / ad["vstar"], "k:", label="dry")
     ax.set(xlabel=r"$t/t_0$", ylabel=r"$V/V^*$")
@@ -23,8 +45,17 @@ def main(preset):
     ax2.set_ylabel(r"$P/E$ (red), $\sigma_n/E$ (green)")
     delay = wet_dry_delay((sd["t"], sd["vx_top"], sd["reaction_n"], ad["ramp_time"]),
                           (sw["t"], sw["vx_top"], sw["reaction_n"], aw["ramp_time"]), ad["period"])
-    ax.set_title("1 Hz: wet slip delayed by %.0f t0 (%.2f T)" % (delay / ad["t0"], delay / ad["period"]))
+    ax.set_title("1 Hz, %s (dry mean %.3g $\\sigma_0$, wet $P_0$ %.3g $\\sigma_0$): wet slip delayed by %.0f t0 "
+                 "(%.2f T)" % (label, ad["config"]["forcing.mean_over_sigma0"], aw["config"]["forcing.mean_over_sigma0"],
+                               delay / ad["t0"], delay / ad["period"]), fontsize=9)
     ax.legend(loc="upper left")
+
+
+def main(preset):
+    found = pairs(preset)
+    fig, axes = plt.subplots(len(found), 1, figsize=(8, 3.8 * len(found)), squeeze=False)
+    for ax, (label, dry, wet) in zip(axes[:, 0], found):
+        panel(ax, label, dry, wet)
     fig.tight_layout()
     save(fig, "fig2_delay_" + preset)
 
