@@ -30,6 +30,7 @@ FIELDS = ("protocol", "pair", "loads", "mean", "frequency", "dt", "packing", "re
           "onset_cycles", "vmax", "vmax_rate", "first_cycle_vmax", "slip_cycles", "last_slip_cycle", "quiet_cycles",
           "phi0", "phi_f", "cycles", "record")
 THRESHOLD_FACTORS = (0.5, 1.0, 2.0, 5.0)   # failure.velocity_over_vstar x these: does a mode hinge on it?
+STUDY_TABLES = tuple("_%s.table" % k for k in ("dry", "wet_i", "wet_ii", "tau0", "thresholds", "injection"))  # issue 10 §2
 SHORT = {"non-failure": "nf", "I": "I", "II": "II", "III": "III", MEAN_LOAD_SLIDE: "slide"}   # the map's cells
 
 
@@ -58,7 +59,7 @@ def _row(c, m, path, a):
                 slip_cycles=m.get("slip_cycles"), last_slip_cycle=m.get("last_slip_cycle"),
                 quiet_cycles=m.get("quiet_cycles"), stop_rule=c["failure.stop_cycles"] > 0,
                 phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"),
-                record=os.path.relpath(path, ROOT), seconds=m.get("seconds"),
+                record=os.path.relpath(path, ROOT), seconds=m.get("seconds"), tables=c.get("study_tables", []),
                 start_state=a.get("start_state", ""), hold_seconds=a.get("hold_seconds", float("nan")))
 
 
@@ -77,6 +78,65 @@ def rows(preset):
                         dict(start_state=os.path.relpath(path, ROOT), hold_seconds=m["seconds"])))
     return sorted(out, key=lambda r: (r["protocol"], r["pair"], r["tau0"], r["start"], r["frequency"], r["dt"],
                                       r["packing"], r["replicate"]))
+
+
+def part_of(table):
+    """"study" (the paper's protocols, controls, thresholds, injection), "replicates" (the draws reported on
+    top of the study's cost, issue 10) or "comparison" (dt check, shakedown, literal loads, ...)."""
+    if table.endswith("_replicates.table"):
+        return "replicates"
+    return "study" if table.endswith(STUDY_TABLES) else "comparison"
+
+
+def cost_by_table(preset, rs):
+    """{table: [runs, run seconds, starts made, their seconds]}: every recorded run of the study's tables (the
+    cyclic rows rs, and the thresholds and injection runs, read here) under the first table naming it, each
+    making of a shared start (start_makings) under the table of the first row (rs order) that used it;
+    costs as the runs recorded them."""
+    out = {}
+
+    def add(table, i, seconds):
+        cell = out.setdefault(os.path.basename(table), [0, 0.0, 0, 0.0])
+        cell[i] += 1
+        cell[i + 1] += seconds if seconds == seconds else 0.0        # NaN: no recorded cost
+
+    made = set(start_makings(rs))
+    for r in rs:
+        table = r["tables"][0] if r["tables"] else "?"
+        if r["seconds"] is not None:
+            add(table, 0, r["seconds"])
+        if (r["start_state"], r["hold_seconds"]) in made:
+            made.discard((r["start_state"], r["hold_seconds"]))
+            add(table, 2, r["hold_seconds"])
+    for path, c in index(preset, replicates=True):
+        if c["forcing.kind"] not in CYCLIC:
+            add(c["study_tables"][0], 0, load(path)[0].get("wall_seconds", float("nan")))
+    return out
+
+
+def start_makings(rs):
+    """[(start state, seconds)] once per making of a shared start: a start lost with its machine is made
+    again (other seconds), and each making cost its own; rows that loaded a made start carry its seconds."""
+    out = []
+    for r in rs:
+        if r["start_state"] and (r["start_state"], r["hold_seconds"]) not in out:
+            out.append((r["start_state"], r["hold_seconds"]))
+    return out
+
+
+def print_cost(costs):
+    """Markdown table of cost_by_table, then the study's, the replicates' and the comparisons' totals."""
+    print("cost by table (each run once, under the first table naming it; each making of a shared start under its "
+          "first run's):\n")
+    print("| table | part | runs | CPU-h | starts | CPU-h |")
+    print("|---|---|---|---|---|---|")
+    parts = {}
+    for table in sorted(costs, key=lambda t: (part_of(t) != "study", part_of(t), t)):
+        n, sec, k, hold = costs[table]
+        parts[part_of(table)] = parts.get(part_of(table), 0.0) + (sec + hold) / 3600
+        print("| %s | %s | %d | %.2f | %d | %.2f |" % (table, part_of(table), n, sec / 3600, k, hold / 3600))
+    print("\ntotal: the study %.2f CPU-h, the replicates on top %.2f, the comparisons %.2f (packings, 5-8 min "
+          "each, not recorded)\n" % tuple(parts.get(k, 0.0) for k in ("study", "replicates", "comparison")))
 
 
 def _loads(c):
@@ -105,10 +165,12 @@ def main(preset, out=None):
     print("wrote %s (%d runs) and %s (the map beside the paper's)\n" % (os.path.relpath(out, ROOT), len(rs),
                                                                       os.path.relpath(cells, ROOT)))
     runs_s = sum(r["seconds"] for r in rs if r["seconds"] == r["seconds"])
-    holds = {r["start_state"]: r["hold_seconds"] for r in rs if r["start_state"]}
-    holds_s = sum(v for v in holds.values() if v == v)
-    print("cost: %.2f CPU-hours in %d cyclic runs (their own wall time) + %.2f in %d shared starts (%d starts without a "
-          "recorded cost)\n" % (runs_s / 3600, len(rs), holds_s / 3600, len(holds), sum(v != v for v in holds.values())))
+    made = start_makings(rs)
+    holds_s = sum(v for _, v in made if v == v)
+    print("cost: %.2f CPU-hours in %d cyclic runs (their own wall time) + %.2f in %d makings of %d shared starts (%d "
+          "without a recorded cost)\n" % (runs_s / 3600, len(rs), holds_s / 3600, len(made), len({k for k, _ in made}),
+                                           sum(v != v for _, v in made)))
+    print_cost(cost_by_table(preset, rs))
     groups = {}
     for r in (r for r in rs if r["stop_rule"]):       # a row run through repeats a stopped row's draw
         draw = "cycle" if r["perturb"] == "cycle" else "hold"     # "cycle" replicates barely decorrelate

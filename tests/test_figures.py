@@ -133,6 +133,28 @@ def test_the_map_beside_the_papers_counts_its_draws_and_their_agreement(monkeypa
     assert cells[("wet", True, 1000, "I")]["paper_mode"] == "" and cells[("dry", False, 20, "I")]["paper_mode"] == ""
 
 
+def test_the_cost_counts_each_making_of_a_start_once_and_splits_study_replicates_comparisons(monkeypatch):
+    """Two runs on one start made once: one making; the same start made again on another machine (its
+    seconds differ): a second making, under the table of its first run. Tables fall into the study, the
+    replicates (reported on top, issue 10) and the comparisons."""
+    monkeypatch.syspath_prepend(FIG_DIR)
+    import regimes
+    monkeypatch.setattr(regimes, "index", lambda preset, replicates=False: [])     # no thresholds runs here
+    nan = float("nan")
+    rs = [dict(start_state="a", hold_seconds=60.0, seconds=3600.0, tables=["paper_dry.table"]),
+          dict(start_state="a", hold_seconds=60.0, seconds=1800.0, tables=["paper_dry.table", "paper_literal.table"]),
+          dict(start_state="a", hold_seconds=240.0, seconds=7200.0, tables=["paper_replicates.table"]),
+          dict(start_state="b", hold_seconds=nan, seconds=nan, tables=["paper_tau0.table"])]
+    assert len(regimes.start_makings(rs)) == 3
+    costs = regimes.cost_by_table("paper", rs)
+    assert costs["paper_dry.table"] == [2, 5400.0, 1, 60.0]
+    assert costs["paper_replicates.table"] == [1, 7200.0, 1, 240.0]
+    assert costs["paper_tau0.table"] == [1, 0.0, 1, 0.0]                      # no recorded cost: nothing added
+    assert [regimes.part_of(t) for t in ("paper_dry.table", "paper_thresholds.table", "paper_replicates.table",
+                                         "paper_literal.table", "paper_dtcheck.table")] == \
+        ["study", "study", "replicates", "comparison", "comparison"]
+
+
 def test_fig7_takes_a_twin_only_on_the_same_trajectory(monkeypatch):
     """A run-through twin stands in for a study row only with the same hold, onset and first-cycle rate."""
     monkeypatch.syspath_prepend(FIG_DIR)
