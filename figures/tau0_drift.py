@@ -4,13 +4,16 @@ windows of 1 to 100 forcing periods (docs/results.md, "The τ = 0 controls that 
 With no shear stress imposed, a τ = 0 layer has no reason to slip in either direction; a drift is a property
 of its packing. The failure criterion reads the net slip over W = min(T, failure.window_t0) (docs/analysis.md):
 v_th over one period is a net slip of v_th (T/t0) d, 3e-4 d at T = 3 t0 (the small preset's 10 kHz). The
-table tells a one-window event (above v_th at W = T only) from a drift that lasts (above at W ≫ T).
+table tells a one-window event (above v_th at W = T only) from a drift that lasts (above at W ≫ T). For
+each run the classifier calls failing, a second table follows its drift, porosity, contact count and
+kinetic energy per BLOCK_CYCLES periods (more where the run is long).
 
 Each row reads the run file when it is on this machine and complete (full resolution), else the results
 record (series decimated: its samples per period are printed; a window below ~2 samples is not resolved).
 
 Usage: /usr/bin/python3 figures/tau0_drift.py preset=paper
 """
+import os
 import sys
 
 import numpy as np
@@ -22,6 +25,8 @@ from catalog.status import run_status  # noqa: E402
 from catalog.study import entries  # noqa: E402
 
 WINDOWS_T = (1, 3, 10, 30, 100)   # windows [forcing periods] the table reads the net slip rate over
+BLOCK_CYCLES = 6                  # periods per row of the failing runs' block table (at least; <= MAX_BLOCKS rows)
+MAX_BLOCKS = 30
 
 
 def full_resolution(preset):
@@ -52,8 +57,24 @@ def drift_row(attrs, s, windows=WINDOWS_T):
     return drift, per_period, peaks, at
 
 
+def blocks(attrs, s, cycles=BLOCK_CYCLES):
+    """[(first cycle, drift [d], mean porosity, mean contacts, mean kinetic energy [J])] per block of
+    ``cycles`` forcing periods after the ramp: does the layer compact, and its contact network change,
+    while it slips?"""
+    t, x = np.asarray(s["t"], float), np.asarray(s["x_top"], float)
+    period, ramp, d = attrs["period"], attrs["ramp_time"], attrs["vstar"] * attrs["t0"]
+    out = []
+    for c0 in np.arange(0.0, (t[-1] - ramp) / period, cycles):
+        m = (t >= ramp + c0 * period) & (t < ramp + (c0 + cycles) * period)
+        if m.sum() > 1:
+            out.append((c0, (x[m][-1] - x[m][0]) / d, float(np.mean(s["phi"][m])), float(np.mean(s["n_contacts"][m])),
+                        float(np.mean(s["e_kin"][m]))))
+    return out
+
+
 def main(preset):
     full = full_resolution(preset)
+    failing = []
     runs = [(p, c) for p, c in index(preset) if c["load.tau_over_sigma0"] == 0
             and c["forcing.kind"].startswith("cyclic")]
     print("| protocol | f [Hz] | packing | mode | cycles | drift [d] | samples a period | "
@@ -64,12 +85,21 @@ def main(preset):
         attrs, s, prof = load(src) if src == path else read_run(src)
         summ = summarize(*load(path))
         drift, per_period, peaks, at = drift_row(attrs, s)
+        if summ["mode"] != "non-failure":
+            failing.append((src, c, attrs, s))
         print("| %s | %g | %d | %s | %.0f | %+.2e | %.1f | %s | %s |" % (
             "wet (i)" if c["forcing.kind"] == "cyclic_pressure" else "dry", c["forcing.frequency"],
             c["layer.seed"], summ["mode"], summ["cycles"], drift, per_period,
             " | ".join("-" if v is None else "%.1e (cycle %.0f)" % (v, k) for v, k in zip(peaks, at)),
             "run file" if src != path else "record"))
     print("\nrates: max |net slip over W| / (W V*) after the ramp; v_th = %g" % c["failure.velocity_over_vstar"])
+    for path, c, attrs, s in failing:
+        n = max(BLOCK_CYCLES, int(np.ceil((s["t"][-1] - attrs["ramp_time"]) / attrs["period"] / MAX_BLOCKS)))
+        print("\n%s (%s): per %d periods\n" % (os.path.basename(path), "run file" if path in full.values() else
+                                                  "record", n))
+        print("| cycles | drift [d] | porosity | contacts | kinetic energy [J] |\n|---|---|---|---|---|")
+        for c0, dx, phi, nc, ek in blocks(attrs, s, n):
+            print("| %g-%g | %+.4f | %.5f | %.1f | %.3g |" % (c0, c0 + n, dx, phi, nc, ek))
 
 
 if __name__ == "__main__":
