@@ -11,7 +11,6 @@ duration over T and the largest rate.
 Usage: /usr/bin/python3 figures/slides_table.py preset=paper [fmax=100]   (the study's dry, wet and
 literal-load and replicate tables: records first, else run files)
 """
-import os
 import sys
 
 import numpy as np
