@@ -1,6 +1,6 @@
 """Cost per DEM step against the number of grains and OpenMP threads (bare / dry / wet / helper).
 
-Runs benchmarks/step_cost.py in a fresh process per point (one YADE scene per process), layer heights
+Runs benchmarks/step_cost.py (clock=wall: the threads' gain is a wall-clock one) in a fresh process per point, layer heights
 h/d = 8, 16, 32, 48, 64 (l/h = 1: ~60 to ~4100 grains), 1 and 2 threads. Packings are prepared on first
 use (h = 64: ~6 min). Writes benchmarks/out/scaling.json and docs/img/scaling.png.
 
@@ -24,7 +24,7 @@ def point(h, threads):
     steps = max(int(60000 / h ** 1.5), 1500)
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
     subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "benchmarks", "step_cost.py"), "preset=paper",
-                    "layer.h_over_d=%g" % h, "numerics.threads=%d" % threads, "steps=%d" % steps, "tag=" + tag],
+                    "layer.h_over_d=%g" % h, "numerics.threads=%d" % threads, "steps=%d" % steps, "tag=" + tag, "clock=wall"],
                    check=True, env=env, stdout=subprocess.DEVNULL)
     with open(os.path.join(OUT, "step_cost_%s.json" % tag)) as f:
         return json.load(f)

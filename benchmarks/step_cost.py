@@ -2,8 +2,12 @@
 default coupling interval, (d) the fluid helper alone per coupling and its numpy reference, (e) one
 y-profile of the recorder (wet scene: with the stress and pore-pressure rows).
 
-Usage: /usr/bin/python3 benchmarks/step_cost.py [preset=small] [steps=20000] [numerics.threads=1] [key=value ...]
+Usage: /usr/bin/python3 benchmarks/step_cost.py [preset=small] [steps=20000] [clock=cpu] [numerics.threads=1]
+           [key=value ...]
 Prints a table and writes benchmarks/out/step_cost_<preset>.json. Measurements, not tests.
+``clock=cpu`` (default) times this process's CPU seconds (time.process_time: all its threads), which other
+jobs on the cores barely change, so it can be measured beside a running study (the CPU-hours the study
+counts); ``clock=wall`` times the wall clock (what a second thread gains; needs the machine otherwise idle).
 """
 import json
 import os
@@ -18,18 +22,31 @@ import numpy as np  # noqa: E402
 
 from configs import ConfigError, load_params, parse_overrides  # noqa: E402
 
+CLOCKS = {"cpu": time.process_time, "wall": time.time}
+
+
+def _clock(text):
+    if text not in CLOCKS:
+        raise ValueError("expected one of %s" % sorted(CLOCKS))
+    return text
+
+
 OPTIONS = (Option("steps", int, 20000, "DEM steps timed per scene"),
+           Option("clock", _clock, "cpu", "cpu: this process's CPU seconds; wall: the wall clock"),
            Option("tag", str, None, "suffix of the JSON file in benchmarks/out"))
 from engines import packing, pore_fluid_ref, runner, scene  # noqa: E402
 from engines.observables import layer_state  # noqa: E402
 from engines.yade_env import O, wrapper as w  # noqa: E402
 
 
+now = CLOCKS["cpu"]     # set by main from clock=
+
+
 def timed_steps(n):
     O.run(n // 10, True)                       # warm-up (collider, first contacts)
-    t = time.time()
+    t = now()
     O.run(n, True)
-    return (time.time() - t) / n
+    return (now() - t) / n
 
 
 def bare(p, n):
@@ -60,31 +77,32 @@ def main(argv):
         p = load_params([], over)
     except (OptionError, ConfigError) as e:
         sys.exit(str(e))
-    n, tag = o.steps, o.tag
-    res = {"preset": p.preset, "threads": p.numerics.threads, "steps": n}
+    global now
+    n, tag, now = o.steps, o.tag, CLOCKS[o.clock]
+    res = {"preset": p.preset, "threads": p.numerics.threads, "steps": n, "clock": o.clock}
     res["bare_s"], res["n_gouge"] = bare(p, n)
     res["dry_s"], _ = ours(over, n, ["dry_cyclic.toml"])
     res["wet_s"], sess = ours(over, n, ["wet_cyclic.toml"])
     fl = sess.fluid
     reps = 200
-    t = time.time()
+    t = now()
     for _ in range(reps):
         fl.step()
-    res["helper_per_coupling_s"] = (time.time() - t) / reps
+    res["helper_per_coupling_s"] = (now() - t) / reps
     dx, dy, y0 = fl.dx, fl.dy, sess.layer.y_bottom
     phi = fl.phi_prev
     k = np.full_like(phi, p.fluid.k_mean)
-    t = time.time()
+    t = now()
     for _ in range(20):
         pore_fluid_ref.spread(fl._x, fl._y, fl.area, 0.0, dx, fl.nx, y0, dy, fl.ny)
         pore_fluid_ref.theta_step(fl.P, phi, k, np.zeros_like(phi), 0, 0, p.fluid.beta, p.fluid.eta,
                                   p.dt * p.fluid.coupling_interval, 1.0, dx, dy)
-    res["reference_per_coupling_s"] = (time.time() - t) / 20
+    res["reference_per_coupling_s"] = (now() - t) / 20
     h, _ = layer_state(sess.layer)
-    t = time.time()
+    t = now()
     for _ in range(50):
         sess.recorder.profile(h)                  # one y-profile with its stress profile (Figs. 7-8)
-    res["profile_s"] = (time.time() - t) / 50
+    res["profile_s"] = (now() - t) / 50
     res["profile_over_step"] = res["profile_s"] / res["wet_s"]
     res["b_over_a"] = res["dry_s"] / res["bare_s"]
     res["c_over_b"] = res["wet_s"] / res["dry_s"]
@@ -98,7 +116,7 @@ def main(argv):
         print("%-36s %s" % (k_, "%.4g" % v if isinstance(v, float) else v))
     out = os.path.join(ROOT, "benchmarks", "out")
     os.makedirs(out, exist_ok=True)
-    tag = tag or "%s_h%g_t%d" % (p.preset, p.layer.h_over_d, p.numerics.threads)
+    tag = tag or "%s_h%g_t%d_%s" % (p.preset, p.layer.h_over_d, p.numerics.threads, o.clock)
     with open(os.path.join(out, "step_cost_%s.json" % tag), "w") as f:
         json.dump(res, f, indent=1)
 
