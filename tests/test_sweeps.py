@@ -370,3 +370,24 @@ def test_a_wet_jobs_worst_case_counts_a_wet_step(work_dir):
                 for k, e in es.items()}                                     # CPU-h per DEM step
     assert es["wet"].p.wet and not es["dry"].p.wet
     assert per_step["wet"] / per_step["dry"] == pytest.approx(WET_OVER_DRY)
+
+
+def test_run_study_sets_a_jobs_autogroup_and_says_why_when_it_cannot():
+    """autogroup=N writes N to the launched job's /proc/<pid>/autogroup (its session's CPU share); a process
+    that is gone gives a one-line reason instead; a value outside [-20, 19] is refused before any job."""
+    import importlib
+    sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
+    run_study = importlib.import_module("run_study")
+    if not os.path.exists("/proc/self/autogroup"):
+        pytest.skip("no autogroup scheduler on this kernel")
+    proc = subprocess.Popen(["sleep", "30"], start_new_session=True)
+    try:
+        assert run_study.set_autogroup(proc.pid, 7) is None
+        assert open("/proc/%d/autogroup" % proc.pid).read().split()[-1] == "7"
+    finally:
+        proc.kill()
+        proc.wait()
+    assert "not set to 7" in run_study.set_autogroup(proc.pid, 7)
+    out = subprocess.run([sys.executable, os.path.join(ROOT, "yade_scripts", "run_study.py"), "preset=tiny",
+                          "autogroup=-30", "plan=1"], capture_output=True, text=True)
+    assert out.returncode != 0 and "autogroup" in (out.stderr + out.stdout)

@@ -1,7 +1,7 @@
 """Run what is left of a study, across its tables, a few jobs at a time, within a wall-clock budget.
 
 Usage: /usr/bin/python3 yade_scripts/run_study.py preset=paper [jobs=2] [mine=1] [hours=2.5 | until=HH:MM]
-           [slowdown=1] [order=cost] [pieces=0] [only=<description>] [plan=1]
+           [slowdown=1] [order=cost] [pieces=0] [only=<description>] [autogroup=-5] [plan=1]
        /usr/bin/python3 yade_scripts/run_study.py configs/sweeps/paper_dry.table configs/sweeps/paper_tau0.table
 The jobs are the dead, failed and missing lines of the tables (catalog/study.py TODO), each run as
 yade-batch would run it (``YADE_BATCH=<table>:<line> yade -n -x yade_scripts/run.py``, one OpenMP thread,
@@ -20,7 +20,8 @@ session is done over several. Two jobs that need the same start
 from rest that is not made yet never run at once (one would wait on the other's lock). ``order=cost``
 starts the cheapest first, ``order=long`` the dearest first (fills a budget best: the short jobs fill the gaps
 the long ones leave), ``order=table`` keeps the tables' order. ``only=<description>`` (repeatable, the table's
-description column, e.g. ``only=wet_i_s1_r0_f1``) runs those lines only. ``plan=1`` prints the jobs and exits.
+description column, e.g. ``only=wet_i_s1_r0_f1``) runs those lines only. ``autogroup=-5`` raises each
+job's CPU share over other sessions' work (set_autogroup). ``plan=1`` prints the jobs and exits.
 ``jobs`` counts the live runs already running elsewhere in the tables' run folders (another run_study of
 any preset, yade-batch, a killed run_study's orphans, an ad-hoc run), so a second run_study never
 oversubscribes the cores; ``mine=N`` caps this scheduler's own jobs, so that two studies share the cores
@@ -47,6 +48,13 @@ LAUNCH_WAIT_S = 120.0   # s a launched job may take to hold its run lock (YADE's
 PACKING_OVER_START = 3.2   # a packing's steps over a start's (paper: ~290 k against ~90 k, docs/performance.md)
 
 
+def _nice(text):
+    n = int(text)
+    if not -20 <= n <= 19:
+        raise ValueError("expected a nice value in [-20, 19]")
+    return n
+
+
 def _order(text):
     if text not in ORDERS:
         raise ValueError("expected one of %s" % (ORDERS,))
@@ -65,6 +73,8 @@ OPTIONS = (Option("preset", preset, None, "every table of this preset's study (r
            Option("pieces", flag, False, "also start jobs that do not fit, to pause at the budget's end and resume "
                   "in the next session (after those that fit)"),
            Option("only", str, None, "run only the line with this description (repeatable)", repeat=True),
+           Option("autogroup", _nice, None, "nice value [-20, 19] of each job's autogroup (Linux, /proc/<pid>/"
+                  "autogroup; below 0 needs root): e.g. -5 so that work beside the study takes its CPU from neither"),
            Option("poll", float, 30.0, "seconds between looks at the jobs (reading every run's status takes ~1 s)"),
            Option("plan", flag, False, "print the jobs that would run, and exit"))
 
@@ -165,6 +175,18 @@ def launch(e, line, pause_at):
                                 env=env, stdout=f, stderr=subprocess.STDOUT, start_new_session=True)
 
 
+def set_autogroup(pid, nice):
+    """Give the autogroup (the session) of process pid the nice value ``nice``: Linux's autogroup scheduler
+    shares the CPU between sessions, so this, not ``nice``, sets a job's share against other sessions'
+    work (docs/performance.md). Returns None, or a one-line reason it could not."""
+    try:
+        with open("/proc/%d/autogroup" % pid, "w") as f:
+            f.write("%d" % nice)
+    except OSError as e:
+        return "autogroup of %d not set to %d: %s" % (pid, nice, e.strerror or e)
+    return None
+
+
 def fill(o, tables, todo, running, t_end):
     """Start jobs from ``todo`` while fewer than o.jobs run here and elsewhere, and fewer than o.mine here
     (under the scheduling lock);
@@ -198,6 +220,10 @@ def _fill(o, tables, todo, running, t_end):
                                                        e.line, e.description, now), flush=True)
             continue
         proc = launch(e, line, t_end - PAUSE_MARGIN_S)
+        if getattr(o, "autogroup", None) is not None:
+            why = set_autogroup(proc.pid, o.autogroup)
+            if why:
+                print("%s %s" % (time.strftime("%H:%M"), why), flush=True)
         running[proc] = (e, start)
         busy.add(start)
         print("%s start: %s:%d (%s), at most %.2f h%s" % (time.strftime("%H:%M"), os.path.basename(e.table),
