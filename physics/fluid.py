@@ -2,7 +2,10 @@
 docs/stability.md). SI units."""
 import math
 
-__all__ = ["PHI_REF", "CN_MAX_DIFFUSION_NUMBER", "diffusivity", "explicit_step_limit", "max_coupling_time"]
+import numpy as np
+
+__all__ = ["PHI_REF", "CN_MAX_DIFFUSION_NUMBER", "diffusivity", "explicit_step_limit", "max_coupling_time",
+           "ramp_lag", "skeleton_storage"]
 
 from physics.paper import PHI0 as PHI_REF     # Table 1's initial porosity: the bounds below are estimated at it
 CN_MAX_DIFFUSION_NUMBER = 2.0   # D dt_f / dx^2 above which CN coupled to the grains blew up (docs/stability.md)
@@ -33,3 +36,26 @@ def max_coupling_time(d, dx, beta, m, phi=PHI_REF):
     thickness = math.pi * d / 4
     k_f = thickness * area ** 2 / ((1 - phi) ** 2 * beta * phi * dx ** 4)
     return 2.0 / math.sqrt(k_f / m)
+
+
+def skeleton_storage(phi_a, phi_b, dP):
+    """Storage [1/Pa] of the grain skeleton per node: Eq. 6's compaction source div(u_s) = dphi / ((1 - phi)
+    dt) read as storage beside beta phi, from the porosities phi_a, phi_b before and after a pore-pressure
+    rise dP [Pa] (the layer dilates as its effective stress falls)."""
+    phi_a, phi_b = np.asarray(phi_a, float), np.asarray(phi_b, float)
+    return (phi_b - phi_a) / ((1.0 - 0.5 * (phi_a + phi_b)) * dP)
+
+
+def ramp_lag(storage, k, dy, rate, eta):
+    """Steady lag P_base - P_top [Pa] of a base pressure rising at ``rate`` [Pa/s] through a column of grid
+    nodes (bottom node first, at the imposed pressure; spacing dy [m]; half control lengths at both ends,
+    as engines/pore_fluid_ref.py's grid; no flux through the top). Once steady, every node rises at the
+    rate, so each face carries the storage above it, rate * sum(S l), across dy at the harmonic mean of
+    its two nodes' k. storage S [1/Pa] (beta phi, plus skeleton_storage), k [m2] per node, eta [Pa s].
+    Uniform S and k: rate S eta h^2 / (2 k), h = (n - 1) dy (Table 1's estimate, with S = beta phi)."""
+    S, k = np.asarray(storage, float), np.asarray(k, float)
+    length = np.full(S.size, float(dy))
+    length[[0, -1]] = 0.5 * dy
+    above = np.cumsum((S * length)[::-1])[::-1]          # above[j]: storage of nodes j..n-1 per unit area
+    k_face = 2.0 / (1.0 / k[:-1] + 1.0 / k[1:])
+    return float(np.sum(rate * above[1:] * eta * dy / k_face))

@@ -132,3 +132,29 @@ def test_carman_kozeny_calibration_gives_the_mean_permeability(n):
     k_c = ref.calibrated_k_c(1e-11, 0.185, n)
     assert ref.carman_kozeny(0.185, k_c, n) == pytest.approx(1e-11, rel=1e-12)
     assert ref.carman_kozeny(0.25, k_c, n) > 1e-11 > ref.carman_kozeny(0.12, k_c, n)
+
+
+def test_ramp_lag_is_table1s_estimate_when_uniform_and_the_solvers_steady_lag_when_not():
+    """physics.fluid.ramp_lag: uniform storage and permeability give r S eta h^2 / (2 k) exactly; with k
+    and S varying by row (wall rows tighter, a skeleton storage on top of beta phi) it is the lag the
+    solver reaches under a base pressure ramped at r, to 1e-4 (backward Euler, exact for a ramp once steady)."""
+    from physics.fluid import ramp_lag, skeleton_storage
+    ny, dy, r, eta, beta = 12, 0.02, 2e7, 1e-3, 1e-9
+    h = (ny - 1) * dy
+    assert abs(ramp_lag(np.full(ny, 1.8e-10), np.full(ny, 1e-11), dy, r, eta) / (r * 1.8e-10 * eta * h ** 2 / 2e-11) - 1) < 1e-12
+    phi = np.linspace(0.17, 0.19, ny)
+    phi[[0, -1]] = 0.12
+    k = ref.carman_kozeny(phi, ref.calibrated_k_c(1e-11, 0.18))
+    extra = skeleton_storage(phi, phi + 4e-4 * (1 - phi), 1.6e6)         # 2.5e-10 /Pa, over beta phi
+    assert np.allclose(extra, 2.5e-10, rtol=1e-3)
+    S = beta * phi + extra
+    D = 1e-11 / (eta * S.mean())
+    dt = 0.02 * h ** 2 / D
+    P = np.zeros((ny, 1))
+    t = 0.0
+    src = np.zeros((ny, 1))
+    for _ in range(300):                       # 6 diffusion times: the transient is gone
+        P = ref.theta_step(P, (S / beta)[:, None], k[:, None], src, r * t, r * (t + dt), beta, eta, dt, 1.0, 1.0, dy)
+        t += dt
+    lag = P[0, 0] - P[-1, 0]
+    assert abs(lag / ramp_lag(S, k, dy, r, eta) - 1) < 1e-4
