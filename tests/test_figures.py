@@ -186,6 +186,29 @@ def test_fig2_draws_the_papers_loads_pair_only_when_both_rows_are_run(monkeypatc
     assert both[0][1:] == (lit_dry[0], lit_wet[0]) and both[1][1:] == (study[0][0], study[1][0])
 
 
+def test_pressure_lag_reads_the_ramp_rate_from_the_run_and_the_skeleton_from_the_rows(monkeypatch):
+    """A synthetic wet ramp (base at 2e7 Pa/s, top 1e5 Pa behind, uniform rows): measured lag 0.01 sigma0;
+    rows with beta phi alone give Table 1's estimate; rows that dilate by dphi give the skeleton's storage
+    dphi / ((1 - phi) dP) over beta phi."""
+    import numpy as np
+    monkeypatch.syspath_prepend(FIG_DIR)
+    import pressure_lag
+    s0, r, beta, eta, k = 1e7, 2e7, 1e-9, 1e-3, 1e-11
+    attrs = dict(config={"load.sigma0": s0, "fluid.beta": beta, "fluid.eta": eta, "fluid.k_mean": k}, phi0=0.18)
+    t = np.linspace(0.0, 0.2, 2001)
+    s = dict(t=t, P_base=r * t, P_top=r * t - 1e5)
+    tp = np.linspace(0.0, 0.2, 201)
+    rows = np.full((tp.size, 24), 0.18)
+    prof = dict(t=tp, phi_grid=rows[:, :, None], grid_dy=np.full(tp.size, 0.02))
+    measured, table1, rows_lag, skel_lag, ratio = pressure_lag.lags(attrs, s, prof, 0.16)
+    assert abs(measured - 0.01) < 1e-9 and abs(table1 - r * 0.46 ** 2 * beta * 0.18 * eta / (2 * k) / s0) < 1e-12
+    assert abs(rows_lag / table1 - 1) < 1e-9 and abs(skel_lag / rows_lag - 1) < 1e-9 and ratio == 0
+    dilating = dict(prof, phi_grid=(0.18 + 2e-3 * tp[:, None] / 0.2 + 0 * rows)[:, :, None])   # dphi = 1e-2/s
+    ratio = pressure_lag.lags(attrs, s, dilating, 0.16)[4]
+    phi_mid = 0.18 + 2e-3 * 0.06 / 0.2
+    assert abs(ratio - 1e-2 / ((1 - phi_mid) * r) / (beta * phi_mid)) / ratio < 2e-3
+
+
 def test_slides_table_reads_the_load_at_slide_and_arrest(monkeypatch):
     """A wall that slides while sigma'_n = 0.75 + 0.07 sin(2 pi t/T) is below 0.72 (phases 0.571-0.929): the
     table's slide starts and arrests at those loads (within one 1e-3 T window), and lasts 0.359 T."""
