@@ -6,7 +6,9 @@ Per wet threshold record (ramp_pressure), over the window WINDOW of its time to 
 diffusive transient, before any slip): the measured lag P_base - P_top, the Table-1 estimate r h^2 / (2 D)
 with D = k_mean / (beta phi0 eta), the lag of the recorded rows' porosity (Carman-Kozeny k per row, storage
 beta phi), and with the skeleton's storage added (the rows' dilation over the window per pressure rise,
-Eq. 6's compaction source: physics/fluid.py ``skeleton_storage``), which is what Eq. 6 holds.
+Eq. 6's compaction source: physics/fluid.py ``skeleton_storage``), which is what Eq. 6 holds; then σ'n at
+the onset of continuous sliding reckoned with the base, the mean and the top pore pressure, beside the
+dry ramp's of the same packing.
 
 Usage: /usr/bin/python3 figures/pressure_lag.py preset=paper
 """
@@ -47,21 +49,39 @@ def lags(attrs, s, prof, t_first):
             ramp_lag(beta * rows + skeleton, k, dy, rate, eta) / s0, float(np.mean(skeleton) / np.mean(beta * rows)))
 
 
+def at_sliding(attrs, s, sliding):
+    """σ'n/σ0 at the wet ramp's onset of continuous sliding (``sliding``: σ0 - P_base then, its summary's),
+    reckoned with the base, the layer's mean and the top pore pressure."""
+    s0 = attrs["config"]["load.sigma0"]
+    sig = np.asarray(s["sigma_n"])
+    i = int(np.argmin(abs((sig - np.asarray(s["P_base"])) / s0 - sliding)))     # P_base rises monotonically
+    return tuple(float(sig[i] - s[k][i]) / s0 for k in ("P_base", "P_mean", "P_top"))
+
+
+def _key(c):
+    return c["prep.kind"], c["layer.seed"], c["forcing.rate_over_sigma0"], c["preset"]
+
+
 def main(preset):
-    runs = [(p, c) for p, c in index(preset) if c["forcing.kind"] == "ramp_pressure"
-            and c["forcing.rate_over_sigma0"] > 0]
+    runs = index(preset)
+    wet = [(p, c) for p, c in runs if c["forcing.kind"] == "ramp_pressure" and c["forcing.rate_over_sigma0"] > 0]
+    dry = {_key(c): p for p, c in runs if c["forcing.kind"] == "ramp_sigma"}
     print("| preparation | packing | rate [σ0/s] | window [s] | measured lag [σ0] | Table 1 | rows, β φ | "
-          "rows, β φ + skeleton | skeleton / β φ |")
-    print("|---|---|---|---|---|---|---|---|---|")
-    for path, c in sorted(runs, key=lambda r: (r[1]["prep.kind"], r[1]["forcing.rate_over_sigma0"], r[1]["layer.seed"])):
+          "rows, β φ + skeleton | skeleton / β φ | σ'n at sliding: by P_base / P_mean / P_top | dry |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for path, c in sorted(wet, key=lambda r: (r[1]["prep.kind"], r[1]["forcing.rate_over_sigma0"], r[1]["layer.seed"])):
         attrs, s, prof = load(path)
-        t_first = summarize(attrs, s, prof).get("t_fail")
-        if not t_first or "phi_grid" not in prof:
+        m = summarize(attrs, s, prof)
+        if not m.get("t_fail") or "phi_grid" not in prof:
             continue
-        row = lags(attrs, s, prof, t_first)
-        print("| %s | %d | %g | %.3f-%.3f | %.4f | %.4f | %.4f | %.4f | %.2f |" % (
-            c["prep.kind"], c["layer.seed"], c["forcing.rate_over_sigma0"], WINDOW[0] * t_first, WINDOW[1] * t_first,
-            *row))
+        row = lags(attrs, s, prof, m["t_fail"])
+        slid = at_sliding(attrs, s, m["sliding"]) if m.get("sliding") == m.get("sliding") and m.get("sliding") else None
+        d = dry.get(_key(c))
+        dry_sliding = summarize(*load(d)).get("sliding") if d else None
+        print("| %s | %d | %g | %.3f-%.3f | %.4f | %.4f | %.4f | %.4f | %.2f | %s | %s |" % (
+            c["prep.kind"], c["layer.seed"], c["forcing.rate_over_sigma0"], WINDOW[0] * m["t_fail"],
+            WINDOW[1] * m["t_fail"], *row, "%.3f / %.3f / %.3f" % slid if slid else "-",
+            "%.3f" % dry_sliding if dry_sliding else "-"))
 
 
 if __name__ == "__main__":
