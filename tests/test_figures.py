@@ -189,7 +189,7 @@ def test_fig2_draws_the_papers_loads_pair_only_when_both_rows_are_run(monkeypatc
 def test_pressure_lag_reads_the_ramp_rate_from_the_run_and_the_skeleton_from_the_rows(monkeypatch):
     """A synthetic wet ramp (base at 2e7 Pa/s, top 1e5 Pa behind, uniform rows): measured lag 0.01 sigma0;
     rows with beta phi alone give Table 1's estimate; rows that dilate by dphi give the skeleton's storage
-    dphi / ((1 - phi) dP) over beta phi."""
+    dphi / ((1 - phi) dP) over beta phi. At the onset of sliding, sigma'_n by the base, mean and top pressure."""
     import numpy as np
     monkeypatch.syspath_prepend(FIG_DIR)
     import pressure_lag
@@ -207,6 +207,8 @@ def test_pressure_lag_reads_the_ramp_rate_from_the_run_and_the_skeleton_from_the
     ratio = pressure_lag.lags(attrs, s, dilating, 0.16)[4]
     phi_mid = 0.18 + 2e-3 * 0.06 / 0.2
     assert abs(ratio - 1e-2 / ((1 - phi_mid) * r) / (beta * phi_mid)) / ratio < 2e-3
+    s.update(sigma_n=np.full_like(t, s0), P_mean=r * t - 5e4)
+    assert np.allclose(pressure_lag.at_sliding(attrs, s, 0.7), (0.7, 0.705, 0.71), atol=2e-3)
 
 
 def test_slides_table_reads_the_load_at_slide_and_arrest(monkeypatch):
