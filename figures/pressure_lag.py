@@ -10,17 +10,25 @@ Eq. 6's compaction source: physics/fluid.py ``skeleton_storage``), which is what
 the onset of continuous sliding reckoned with the base, the mean and the top pore pressure, beside the
 dry ramp's of the same packing.
 
+A second table reads the wet cyclic runs: the share of the base's swing that reaches the top, P_top/P_base
+at the forcing frequency (modulus and phase over the whole cycles after the start), against a column of
+Table 1's diffusivity (physics/fluid.py ``column_response``), and the storage S/(beta phi) that would give
+the measured modulus, and the measured phase, each alone (one diffusivity explains both only if they agree).
+
 Usage: /usr/bin/python3 figures/pressure_lag.py preset=paper
 """
+import cmath
 import sys
 
 import numpy as np
 
 from common import figure_options, index, load, summarize  # noqa: E402
 from engines.pore_fluid_ref import calibrated_k_c, carman_kozeny  # noqa: E402
-from physics.fluid import ramp_lag, skeleton_storage  # noqa: E402
+from physics.fluid import column_response, diffusivity, ramp_lag, skeleton_storage  # noqa: E402
 
 WINDOW = (0.25, 0.5)    # fractions of the time to the first slip: after ~3 diffusion times, well before it
+MIN_SAMPLES_PER_PERIOD = 10   # a cyclic record's series resolve the forcing frequency (records: <= 1200 rows)
+STORAGE_RANGE = (0.05, 50.0)  # S / (beta phi) searched for the storage that fits a cyclic run
 
 
 def lags(attrs, s, prof, t_first):
@@ -58,6 +66,60 @@ def at_sliding(attrs, s, sliding):
     return tuple(float(sig[i] - s[k][i]) / s0 for k in ("P_base", "P_mean", "P_top"))
 
 
+def penetration(attrs, s):
+    """(complex P_top / P_base at the forcing frequency over the whole cycles after the start, cycles used),
+    or None when the series hold fewer than MIN_SAMPLES_PER_PERIOD samples a period."""
+    t, period, start = np.asarray(s["t"]), attrs["period"], attrs["ramp_time"]
+    n = int((t[-1] - start) / period)
+    m = (t >= start) & (t < start + n * period)
+    if n < 1 or m.sum() < MIN_SAMPLES_PER_PERIOD * n:
+        return None
+    e = np.exp(-2j * np.pi * t[m] / period)
+    amp = [np.trapz((np.asarray(s[k])[m] - np.mean(np.asarray(s[k])[m])) * e, t[m]) for k in ("P_top", "P_base")]
+    return amp[0] / amp[1], n
+
+
+def storage_fits(ratio, attrs):
+    """(S/(beta phi0) giving the modulus of ratio, giving its phase lag; NaN where none in STORAGE_RANGE) for
+    a column of the layer's h0 and Table 1's k, eta, beta (physics/fluid.py column_response). The model's
+    modulus falls and its lag grows with S: each is read at its first crossing on a fine grid of S, the
+    lag unwrapped (a measured phase above 0 is a lag past pi)."""
+    c = attrs["config"]
+    w, h = 2 * np.pi / attrs["period"], attrs["h0"]
+    d1 = diffusivity(c["fluid.k_mean"], c["fluid.beta"], c["fluid.eta"], attrs["phi0"])
+    x = np.geomspace(*STORAGE_RANGE, 4000)
+    model = column_response(w, h, d1 / x)
+    lag = -np.unwrap(np.angle(model))
+    measured_lag = -cmath.phase(ratio) % (2 * np.pi)
+
+    def first(curve, target):
+        i = np.nonzero(np.diff(np.sign(curve - target)))[0]
+        return float(x[i[0]]) if i.size else float("nan")
+    return first(abs(model), abs(ratio)), first(lag, measured_lag)
+
+
+def cyclic_table(runs):
+    """Print the second table (module docstring) for the wet cyclic runs among runs."""
+    print("\n| pair | f [Hz] | packing | mode | cycles | |P_top/P_base| | phase [rad] | Table 1: modulus | phase "
+          "| S/βφ from the modulus | from the phase |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    wet = [(p, c) for p, c in runs if c["forcing.kind"] == "cyclic_pressure" and c["load.tau_over_sigma0"] > 0]
+    for path, c in sorted(wet, key=lambda r: (-r[1]["forcing.amplitude_over_sigma0"], r[1]["forcing.frequency"],
+                                              r[1]["layer.seed"])):
+        attrs, s, prof = load(path)
+        got = penetration(attrs, s)
+        if got is None:
+            continue
+        ratio, n = got
+        cc = attrs["config"]
+        table1 = column_response(2 * np.pi / attrs["period"], attrs["h0"], diffusivity(
+            cc["fluid.k_mean"], cc["fluid.beta"], cc["fluid.eta"], attrs["phi0"]))
+        print("| %s | %g | %d | %s | %d | %.3f | %+.2f | %.3f | %+.2f | %.2f | %.2f |" % (
+            "i" if c["forcing.amplitude_over_sigma0"] > 0.06 else "ii", c["forcing.frequency"], c["layer.seed"],
+            summarize(attrs, s, prof)["mode"], n, abs(ratio), cmath.phase(ratio), abs(table1),
+            cmath.phase(table1), *storage_fits(ratio, attrs)))
+
+
 def _key(c):
     return c["prep.kind"], c["layer.seed"], c["forcing.rate_over_sigma0"], c["preset"]
 
@@ -82,6 +144,7 @@ def main(preset):
             c["prep.kind"], c["layer.seed"], c["forcing.rate_over_sigma0"], WINDOW[0] * m["t_fail"],
             WINDOW[1] * m["t_fail"], *row, "%.3f / %.3f / %.3f" % slid if slid else "-",
             "%.3f" % dry_sliding if dry_sliding else "-"))
+    cyclic_table(runs)
 
 
 if __name__ == "__main__":

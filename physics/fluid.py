@@ -5,7 +5,7 @@ import math
 import numpy as np
 
 __all__ = ["PHI_REF", "CN_MAX_DIFFUSION_NUMBER", "diffusivity", "explicit_step_limit", "max_coupling_time",
-           "ramp_lag", "skeleton_storage"]
+           "ramp_lag", "skeleton_storage", "column_response"]
 
 from physics.paper import PHI0 as PHI_REF     # Table 1's initial porosity: the bounds below are estimated at it
 CN_MAX_DIFFUSION_NUMBER = 2.0   # D dt_f / dx^2 above which CN coupled to the grains blew up (docs/stability.md)
@@ -59,3 +59,10 @@ def ramp_lag(storage, k, dy, rate, eta):
     above = np.cumsum((S * length)[::-1])[::-1]          # above[j]: storage of nodes j..n-1 per unit area
     k_face = 2.0 / (1.0 / k[:-1] + 1.0 / k[1:])
     return float(np.sum(rate * above[1:] * eta * dy / k_face))
+
+
+def column_response(omega, h, D):
+    """Complex P_top / P_base of a column of height h [m] and diffusivity D [m2/s] whose base pressure
+    oscillates at omega [rad/s], no flux through the top: 1 / cosh(h sqrt(i omega / D)) (modulus: the
+    share of the swing that reaches the top; argument: its phase lag, negative)."""
+    return 1.0 / np.cosh(h * np.sqrt(1j * omega / D))

@@ -158,3 +158,28 @@ def test_ramp_lag_is_table1s_estimate_when_uniform_and_the_solvers_steady_lag_wh
         t += dt
     lag = P[0, 0] - P[-1, 0]
     assert abs(lag / ramp_lag(S, k, dy, r, eta) - 1) < 1e-4
+
+
+def test_column_response_is_what_the_solver_gives_under_an_oscillating_base():
+    """physics.fluid.column_response: the solver (Crank-Nicolson, 1-column grid of 41 rows) driven by a
+    sinusoidal base pressure at omega h^2 / D = 10 carries the swing to the top with the analytic modulus
+    and phase, to 1 % and 0.02 rad, after the transient."""
+    from physics.fluid import column_response
+    ny, h, beta, eta, k, phi = 41, 0.46, 1e-9, 1e-3, 1e-11, 0.18
+    dy = h / (ny - 1)
+    D = k / (beta * phi * eta)
+    w = 10 * D / h ** 2
+    T = 2 * np.pi / w
+    dt = T / 400
+    P, t, src = np.zeros((ny, 1)), 0.0, np.zeros((ny, 1))
+    tops, times = [], []
+    for _ in range(400 * 6):
+        P = native.theta_step(P, np.full((ny, 1), phi), np.full((ny, 1), k), src, np.sin(w * t),
+                              np.sin(w * (t + dt)), beta, eta, dt, 0.5, 1.0, dy)
+        t += dt
+        tops.append(P[-1, 0])
+        times.append(t)
+    tt, top = np.array(times[-800:]), np.array(tops[-800:])      # the last two periods
+    z = np.mean(top * np.exp(-1j * w * tt)) / np.mean(np.sin(w * tt) * np.exp(-1j * w * tt))   # top over base
+    want = column_response(w, h, D)
+    assert abs(abs(z) / abs(want) - 1) < 1e-2 and abs(np.angle(z) - np.angle(want)) < 0.02
