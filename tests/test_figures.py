@@ -209,6 +209,18 @@ def test_pressure_lag_reads_the_ramp_rate_from_the_run_and_the_skeleton_from_the
     assert abs(ratio - 1e-2 / ((1 - phi_mid) * r) / (beta * phi_mid)) / ratio < 2e-3
     s.update(sigma_n=np.full_like(t, s0), P_mean=r * t - 5e4)
     assert np.allclose(pressure_lag.at_sliding(attrs, s, 0.7), (0.7, 0.705, 0.71), atol=2e-3)
+    # a cycle: the top carries 0.4 of the base's swing, 1.1 rad behind; the storage that a column would need
+    from physics.fluid import column_response, diffusivity
+    T = 0.01
+    tc = np.arange(0.0, 0.1, T / 50)
+    cyc = dict(t=tc, P_base=3e6 + 7e5 * np.sin(2 * np.pi * tc / T), P_top=3e6 + 2.8e5 * np.sin(2 * np.pi * tc / T - 1.1))
+    ratio, n = pressure_lag.penetration(dict(period=T, ramp_time=0.0), cyc)
+    assert n == 9 and abs(abs(ratio) - 0.4) < 5e-3 and abs(np.angle(ratio) + 1.1) < 5e-3
+    sparse = {key: v[::10] for key, v in cyc.items()}                        # 5 samples a period: too few
+    assert pressure_lag.penetration(dict(period=T, ramp_time=0.0), sparse) is None
+    cyc_attrs = dict(attrs, period=T, h0=0.46)
+    want = column_response(2 * np.pi / T, 0.46, diffusivity(k, beta, eta, 0.18) / 2.0)     # storage 2 beta phi
+    assert np.allclose(pressure_lag.storage_fits(want, cyc_attrs), 2.0, rtol=3e-3)
 
 
 def test_slides_table_reads_the_load_at_slide_and_arrest(monkeypatch):
