@@ -125,18 +125,25 @@ def start_makings(rs):
 
 
 def print_cost(costs):
-    """Markdown table of cost_by_table, then the study's, the replicates' and the comparisons' totals."""
+    """Markdown table of cost_by_table, closed by the study's, the replicates', the comparisons' and all
+    rows' totals (packings are not counted: they record no cost of their own in results/)."""
     print("cost by table (each run once, under the first table naming it; each making of a shared start under its "
-          "first run's):\n")
-    print("| table | part | runs | CPU-h | starts | CPU-h |")
-    print("|---|---|---|---|---|---|")
+          "first run's; packings, 5-8 min each, not counted):\n")
+    print("| table | part | runs | CPU-h | starts made | CPU-h | total CPU-h |")
+    print("|---|---|---|---|---|---|---|")
     parts = {}
     for table in sorted(costs, key=lambda t: (part_of(t) != "study", part_of(t), t)):
         n, sec, k, hold = costs[table]
-        parts[part_of(table)] = parts.get(part_of(table), 0.0) + (sec + hold) / 3600
-        print("| %s | %s | %d | %.2f | %d | %.2f |" % (table, part_of(table), n, sec / 3600, k, hold / 3600))
-    print("\ntotal: the study %.2f CPU-h, the replicates on top %.2f, the comparisons %.2f (packings, 5-8 min "
-          "each, not recorded)\n" % tuple(parts.get(k, 0.0) for k in ("study", "replicates", "comparison")))
+        tot = parts.setdefault(part_of(table), [0, 0.0, 0, 0.0])
+        for i, v in enumerate((n, sec, k, hold)):
+            tot[i] += v
+        print("| %s | %s | %d | %.2f | %d | %.2f | %.2f |" % (table, part_of(table), n, sec / 3600, k, hold / 3600,
+                                                             (sec + hold) / 3600))
+    everything = [sum(v[i] for v in parts.values()) for i in range(4)]
+    for label, (n, sec, k, hold) in [(p, parts[p]) for p in ("study", "replicates", "comparison") if p in parts] + \
+            [("all", everything)]:
+        print("| **%s** | | %d | %.2f | %d | %.2f | %.2f |" % (label, n, sec / 3600, k, hold / 3600, (sec + hold) / 3600))
+    print()
 
 
 def _loads(c):

@@ -1,7 +1,7 @@
 """Replace the regime tables of docs/results.md with what figures/regimes.py prints now.
 
 The tables it replaces are found by their header lines (HEADERS: the P(mode) table, the map beside
-the paper's, the threshold sensitivity table, the shakedown table): in the document the first table with
+the paper's, the threshold sensitivity table, the shakedown table, the cost by table): in the document the first table with
 a header (later ones belong to other presets or older sweeps), in regimes.py's output the only one; the
 cost line is the last line starting "cost:" above the P(mode) table. Prose around them is left alone:
 read it again after the tables change.
@@ -18,7 +18,8 @@ from bootstrap import Option  # noqa: E402 (common put the repository on sys.pat
 HEADERS = ("| protocol | pair | tau = 0 | start |",                 # P(mode | protocol, frequency)
            "| f [Hz] | paper (Sec. 3.1) |",                         # the map beside the paper's
            "| protocol | pair | tau = 0 | f [Hz] | dt/t_crit |",     # failure against the velocity threshold
-           "| protocol | pair | f [Hz] | packing | cycles run |")     # run through without the stop rule
+           "| protocol | pair | f [Hz] | packing | cycles run |",     # run through without the stop rule
+           "| table | part | runs |")                                # the cost by table
 
 
 class DocError(ValueError):
