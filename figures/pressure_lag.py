@@ -13,7 +13,8 @@ dry ramp's of the same packing.
 A second table reads the wet cyclic runs: the share of the base's swing that reaches the top, P_top/P_base
 at the forcing frequency (modulus and phase over the whole cycles after the start), against a column of
 Table 1's diffusivity (physics/fluid.py ``column_response``), and the storage S/(beta phi) that would give
-the measured modulus, and the measured phase, each alone (one diffusivity explains both only if they agree).
+the measured modulus, and the measured phase, each alone (one diffusivity explains both only if they agree),
+and the complex storage that gives both (its imaginary part: a skeleton whose dilation lags the pressure).
 
 Usage: /usr/bin/python3 figures/pressure_lag.py preset=paper
 """
@@ -21,6 +22,7 @@ import cmath
 import sys
 
 import numpy as np
+from scipy.optimize import fsolve
 
 from common import figure_options, index, load, summarize  # noqa: E402
 from engines.pore_fluid_ref import calibrated_k_c, carman_kozeny  # noqa: E402
@@ -98,11 +100,26 @@ def storage_fits(ratio, attrs):
     return first(abs(model), abs(ratio)), first(lag, measured_lag)
 
 
+def complex_storage(ratio, attrs, guess=(2.0, -0.5)):
+    """Complex S/(beta phi0) for which the column (physics/fluid.py column_response, the layer's h0, Table 1's
+    k, eta, beta) gives ratio exactly, modulus and phase both: S' stores, -S'' (> 0) is a skeleton whose
+    dilation lags the pressure (a loss). NaN if no root is found near ``guess``."""
+    c = attrs["config"]
+    w, h = 2 * np.pi / attrs["period"], attrs["h0"]
+    d1 = diffusivity(c["fluid.k_mean"], c["fluid.beta"], c["fluid.eta"], attrs["phi0"])
+
+    def g(v):
+        z = column_response(w, h, d1 / complex(v[0], v[1])) - ratio
+        return [z.real, z.imag]
+    v, info, ok, _ = fsolve(g, guess, full_output=True)
+    return complex(v[0], v[1]) if ok == 1 and abs(complex(*g(v))) < 1e-6 * abs(ratio) else complex(np.nan, np.nan)
+
+
 def cyclic_table(runs):
     """Print the second table (module docstring) for the wet cyclic runs among runs."""
     print("\n| pair | f [Hz] | packing | mode | cycles | |P_top/P_base| | phase [rad] | Table 1: modulus | phase "
-          "| S/βφ from the modulus | from the phase |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+          "| S/βφ from the modulus | from the phase | complex S/βφ from both |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     wet = [(p, c) for p, c in runs if c["forcing.kind"] == "cyclic_pressure" and c["load.tau_over_sigma0"] > 0]
     for path, c in sorted(wet, key=lambda r: (-r[1]["forcing.amplitude_over_sigma0"], r[1]["forcing.frequency"],
                                               r[1]["layer.seed"])):
@@ -114,10 +131,11 @@ def cyclic_table(runs):
         cc = attrs["config"]
         table1 = column_response(2 * np.pi / attrs["period"], attrs["h0"], diffusivity(
             cc["fluid.k_mean"], cc["fluid.beta"], cc["fluid.eta"], attrs["phi0"]))
-        print("| %s | %g | %d | %s | %d | %.3f | %+.2f | %.3f | %+.2f | %.2f | %.2f |" % (
+        both = complex_storage(ratio, attrs)
+        print("| %s | %g | %d | %s | %d | %.3f | %+.2f | %.3f | %+.2f | %.2f | %.2f | %.2f %+.2fi |" % (
             "i" if c["forcing.amplitude_over_sigma0"] > 0.06 else "ii", c["forcing.frequency"], c["layer.seed"],
             summarize(attrs, s, prof)["mode"], n, abs(ratio), cmath.phase(ratio), abs(table1),
-            cmath.phase(table1), *storage_fits(ratio, attrs)))
+            cmath.phase(table1), *storage_fits(ratio, attrs), both.real, both.imag))
 
 
 def _key(c):

@@ -221,6 +221,8 @@ def test_pressure_lag_reads_the_ramp_rate_from_the_run_and_the_skeleton_from_the
     cyc_attrs = dict(attrs, period=T, h0=0.46)
     want = column_response(2 * np.pi / T, 0.46, diffusivity(k, beta, eta, 0.18) / 2.0)     # storage 2 beta phi
     assert np.allclose(pressure_lag.storage_fits(want, cyc_attrs), 2.0, rtol=3e-3)
+    lossy = column_response(2 * np.pi / T, 0.46, diffusivity(k, beta, eta, 0.18) / (2.0 - 0.6j))
+    assert abs(pressure_lag.complex_storage(lossy, cyc_attrs) - (2.0 - 0.6j)) < 1e-6
 
 
 def test_slides_table_reads_the_load_at_slide_and_arrest(monkeypatch):
