@@ -19,7 +19,7 @@ def zeta_v(rho_s, phi, h, sigma_eff, lam):
 
 def zeta_p(beta, phi, eta, h, k):
     """Pore-pressure diffusion time h^2 / D [s] (D: physics.fluid.diffusivity): Table 1's, the fluid's storage
-    beta phi alone; the coupled layer's skeleton stores 2.1-2.4 x beta phi more under a ramp, 1.2-1.4 x (with a
+    beta phi alone; the coupled layer's skeleton stores 2.1-2.4 x beta phi more under a ramp, 1.0-1.4 x (with a
     loss) under a cycle at 1-10 Hz and 0.3-0.7 x at 50-200 Hz (physics.fluid.skeleton_storage; docs/results.md,
     "The pressure lag is the skeleton's storage")."""
     return h ** 2 / diffusivity(k, beta, eta, phi)
