@@ -47,14 +47,15 @@ def lags(attrs, s, prof, t_first):
     measured = float(np.mean(pb[m] - np.asarray(s["P_top"])[m]))
     tp = np.asarray(prof["t"])
     ia, ib = int(np.argmin(abs(tp - ta))), int(np.argmin(abs(tp - tb)))
-    phi = np.asarray(prof["phi_grid"])[..., 0] if np.ndim(prof["phi_grid"]) == 3 else np.asarray(prof["phi_grid"])
+    phi = np.asarray(prof["phi_grid"])
+    phi = phi.mean(axis=-1) if phi.ndim == 3 else phi            # row means (a record keeps them; a run file: x)
     rows = 0.5 * (phi[ia] + phi[ib])
     dy = float(np.mean(np.asarray(prof["grid_dy"])[ia:ib + 1]))
     h = dy * (rows.size - 1)
     k = carman_kozeny(rows, calibrated_k_c(k_mean, attrs["phi0"], exponent), exponent)
     dP = rate * (tp[ib] - tp[ia])
     skeleton = skeleton_storage(phi[ia], phi[ib], dP)
-    table1 = rate * h ** 2 * beta * attrs["phi0"] * eta / (2 * k_mean)
+    table1 = rate * h ** 2 / (2 * diffusivity(k_mean, beta, eta, attrs["phi0"]))     # Table 1's r h^2 / (2 D)
     return (measured / s0, table1 / s0, ramp_lag(beta * rows, k, dy, rate, eta) / s0,
             ramp_lag(beta * rows + skeleton, k, dy, rate, eta) / s0, float(np.mean(skeleton) / np.mean(beta * rows)))
 
@@ -81,14 +82,19 @@ def penetration(attrs, s):
     return amp[0] / amp[1], n
 
 
+def _column(attrs):
+    """(omega [rad/s], h0 [m], Table 1's diffusivity D [m2/s]) of a cyclic run's column."""
+    c = attrs["config"]
+    return (2 * np.pi / attrs["period"], attrs["h0"],
+            diffusivity(c["fluid.k_mean"], c["fluid.beta"], c["fluid.eta"], attrs["phi0"]))
+
+
 def storage_fits(ratio, attrs):
     """(S/(beta phi0) giving the modulus of ratio, giving its phase lag; NaN where none in STORAGE_RANGE) for
     a column of the layer's h0 and Table 1's k, eta, beta (physics/fluid.py column_response). The model's
     modulus falls and its lag grows with S: each is read at its first crossing on a fine grid of S, the
     lag unwrapped (a measured phase above 0 is a lag past pi)."""
-    c = attrs["config"]
-    w, h = 2 * np.pi / attrs["period"], attrs["h0"]
-    d1 = diffusivity(c["fluid.k_mean"], c["fluid.beta"], c["fluid.eta"], attrs["phi0"])
+    w, h, d1 = _column(attrs)
     x = np.geomspace(*STORAGE_RANGE, 4000)
     model = column_response(w, h, d1 / x)
     lag = -np.unwrap(np.angle(model))
@@ -104,9 +110,7 @@ def complex_storage(ratio, attrs, guess=(2.0, -0.5)):
     """Complex S/(beta phi0) for which the column (physics/fluid.py column_response, the layer's h0, Table 1's
     k, eta, beta) gives ratio exactly, modulus and phase both: S' stores, -S'' (> 0) is a skeleton whose
     dilation lags the pressure (a loss). NaN if no root is found near ``guess``."""
-    c = attrs["config"]
-    w, h = 2 * np.pi / attrs["period"], attrs["h0"]
-    d1 = diffusivity(c["fluid.k_mean"], c["fluid.beta"], c["fluid.eta"], attrs["phi0"])
+    w, h, d1 = _column(attrs)
 
     def g(v):
         z = column_response(w, h, d1 / complex(v[0], v[1])) - ratio
@@ -128,9 +132,7 @@ def cyclic_table(runs):
         if got is None:
             continue
         ratio, n = got
-        cc = attrs["config"]
-        table1 = column_response(2 * np.pi / attrs["period"], attrs["h0"], diffusivity(
-            cc["fluid.k_mean"], cc["fluid.beta"], cc["fluid.eta"], attrs["phi0"]))
+        table1 = column_response(*_column(attrs))
         both = complex_storage(ratio, attrs)
         print("| %s | %g | %d | %s | %d | %.3f | %+.2f | %.3f | %+.2f | %.2f | %.2f | %.2f %+.2fi |" % (
             "i" if c["forcing.amplitude_over_sigma0"] > 0.06 else "ii", c["forcing.frequency"], c["layer.seed"],
