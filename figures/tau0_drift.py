@@ -82,8 +82,9 @@ def main(preset):
     print("|" + "---|" * (8 + len(WINDOWS_T)))
     for path, c in sorted(runs, key=lambda r: (r[1]["forcing.kind"], r[1]["forcing.frequency"])):
         src = full.get(path, path)
-        attrs, s, prof = load(src) if src == path else read_run(src)
-        summ = summarize(*load(path))
+        recorded = load(path)                               # the study's summary (the record's, if there is one)
+        summ = summarize(*recorded)
+        attrs, s, prof = recorded if src == path else read_run(src)
         drift, per_period, peaks, at = drift_row(attrs, s)
         if summ["mode"] != "non-failure":
             failing.append((src, c, attrs, s))
