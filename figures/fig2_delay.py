@@ -1,8 +1,8 @@
 """Fig. 2: periodicity and wet-dry delay at 1 Hz: V/V* wet (solid) and dry (dotted) over P/E (red) and
 sigma_n/E (green); the delay (analysis.failure.wet_dry_delay) is printed on each panel.
 
-One panel per 1 Hz pair of packing 1: the study's (loads 0.02 sigma0 below the packing's threshold,
-docs/choices.md) and, once both of its rows are run, the pair at the paper's literal loads
+One panel per 1 Hz pair of packing 1: the study's (its trough 0.02 sigma0 short of the packing's
+continuous-sliding threshold, docs/choices.md) and, once both of its rows are run, the pair at the paper's literal loads
 (configs/sweeps/<preset>_literal.table: dry mean 0.75 sigma0, wet P0 0.25 sigma0), where the dry layer
 fails, as the paper's Fig. 2 does. The panels are two pairs of runs, never one pair mixed from both.
 

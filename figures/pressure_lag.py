@@ -25,6 +25,7 @@ import numpy as np
 from scipy.optimize import fsolve
 
 from common import figure_options, index, load, summarize  # noqa: E402
+from catalog.naming import LATE_DEFAULTS  # noqa: E402
 from engines.pore_fluid_ref import calibrated_k_c, carman_kozeny  # noqa: E402
 from physics.fluid import column_response, diffusivity, ramp_lag, skeleton_storage  # noqa: E402
 
@@ -38,7 +39,8 @@ def lags(attrs, s, prof, t_first):
     lags over sigma0, for one wet ramp: attrs, series, profiles of its record or run file."""
     c = attrs["config"]
     s0, beta, eta, k_mean = c["load.sigma0"], c["fluid.beta"], c["fluid.eta"], c["fluid.k_mean"]
-    exponent = c.get("fluid.carman_kozeny_exponent", 2.0)
+    key = "fluid.carman_kozeny_exponent"
+    exponent = c.get(key, LATE_DEFAULTS[key])                  # records made before the key existed
     ta, tb = (f * t_first for f in WINDOW)
     t = np.asarray(s["t"])
     m = (t >= ta) & (t <= tb)
