@@ -1,5 +1,6 @@
 """Fig. 2: periodicity and wet-dry delay at 1 Hz: V/V* wet (solid) and dry (dotted) over P/E (red) and
-sigma_n/E (green); the delay (analysis.failure.wet_dry_delay) is printed on each panel.
+sigma_n/E (green); the delay (analysis.failure.wet_dry_delay) and both runs' modes are printed on each panel
+(a slip delay when both fail; else the lag between the cycles' velocity peaks: title()).
 
 One panel per 1 Hz pair of packing 1: the study's (its trough 0.02 sigma0 short of the packing's
 continuous-sliding threshold, docs/choices.md) and, once both of its rows are run, the pair at the paper's literal loads
@@ -9,7 +10,7 @@ fails, as the paper's Fig. 2 does. The panels are two pairs of runs, never one p
 Usage: /usr/bin/python3 figures/fig2_delay.py [preset=small]
 """
 
-from common import WET_PAIRS, find, index, load, plt, require, save, script
+from common import WET_PAIRS, find, index, load, plt, require, save, script, summarize
 from analysis.failure import wet_dry_delay
 
 LITERAL = "_literal.table"
@@ -31,10 +32,21 @@ def pairs(preset, runs=None, study=None):
     return out + [("the study's loads", main_["dry"], main_["wet"])]
 
 
+def title(label, means, modes, delay_t0, delay_T):
+    """A panel's title: its loads, both runs' modes, and the delay, called a slip delay only when both runs fail
+    (else it is the lag between the two runs' velocity peaks in each cycle: creep bursts, not slips).
+    means: (dry sigma_n, wet P0) over sigma0; modes: (dry, wet) as analysis.failure classifies them."""
+    both_fail = "non-failure" not in modes
+    named = tuple(m if m == "non-failure" else "Mode " + m for m in modes)
+    what = "wet slip delayed by" if both_fail else "wet - dry lag of the cycles' peak V:"
+    return ("1 Hz, %s (dry mean %.3g $\\sigma_0$, wet $P_0$ %.3g $\\sigma_0$)\ndry %s, wet %s; %s %.0f t0 (%.2f T)"
+            % ((label,) + tuple(means) + named + (what, delay_t0, delay_T)))
+
+
 def panel(ax, label, dry, wet):
     """One pair's V/V* (left axis) and loads over E (right axis), titled with its delay."""
-    ad, sd, _ = load(dry)
-    aw, sw, _ = load(wet)
+    ad, sd, pd = load(dry)
+    aw, sw, pw = load(wet)
     E = ad["config"]["grains.E"]
     ax.plot(sw["t"] / aw["t0"], sw["vx_top"] / aw["vstar"], "k-", label="wet")
     ax.plot(sd["t"] / ad["t0"], sd["vx_top"] / ad["vstar"], "k:", label="dry")
@@ -45,9 +57,9 @@ def panel(ax, label, dry, wet):
     ax2.set_ylabel(r"$P/E$ (red), $\sigma_n/E$ (green)")
     delay = wet_dry_delay((sd["t"], sd["vx_top"], sd["reaction_n"], ad["ramp_time"]),
                           (sw["t"], sw["vx_top"], sw["reaction_n"], aw["ramp_time"]), ad["period"])
-    ax.set_title("1 Hz, %s (dry mean %.3g $\\sigma_0$, wet $P_0$ %.3g $\\sigma_0$): wet slip delayed by %.0f t0 "
-                 "(%.2f T)" % (label, ad["config"]["forcing.mean_over_sigma0"], aw["config"]["forcing.mean_over_sigma0"],
-                               delay / ad["t0"], delay / ad["period"]), fontsize=9)
+    modes = (summarize(ad, sd, pd)["mode"], summarize(aw, sw, pw)["mode"])
+    ax.set_title(title(label, (ad["config"]["forcing.mean_over_sigma0"], aw["config"]["forcing.mean_over_sigma0"]),
+                       modes, delay / ad["t0"], delay / ad["period"]), fontsize=9)
     ax.legend(loc="upper left")
 
 

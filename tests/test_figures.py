@@ -326,3 +326,14 @@ def test_the_steady_window_reads_a_resonant_column_the_first_cycles_do_not(monke
     amp, ph, _ = stress_wave(t, sig, s, period, 0.0, 1.3 * period)
     assert fig_stress_swing.damped_column(attrs, prof | dict(y_centre=[s]), amp, ph)[1] < 6.0
     assert fig_stress_swing.steady_window(attrs, dict(t=t[t < 1.5 * period])) is None
+
+
+def test_fig2_calls_the_delay_a_slip_delay_only_when_both_runs_fail(monkeypatch):
+    """Both Mode I: a slip delay; one non-failure: the lag of the cycles' velocity peaks, with each mode named."""
+    monkeypatch.syspath_prepend(FIG_DIR)
+    from fig2_delay import title
+    both = title("the paper's loads", (0.75, 0.25), ("I", "I"), 120.0, 0.05)
+    assert "wet slip delayed by 120 t0 (0.05 T)" in both and "dry Mode I, wet Mode I" in both
+    one = title("the paper's loads", (0.75, 0.25), ("I", "non-failure"), -40.0, -0.02)
+    assert "slip delayed" not in one and "lag of the cycles' peak V: -40 t0 (-0.02 T)" in one
+    assert "wet non-failure" in one
