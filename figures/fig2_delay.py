@@ -1,4 +1,5 @@
-"""Fig. 2: periodicity and wet-dry delay at 1 Hz: V/V* wet (solid) and dry (dotted) over P/E (red) and
+"""Fig. 2: periodicity and wet-dry delay at 1 Hz: |V|/V* wet (solid) and dry (dotted), on a log axis so that a
+creeping run shows beside a sliding one, with the failure threshold, over P/E (red) and
 sigma_n/E (green); the delay (analysis.failure.wet_dry_delay) and both runs' modes are printed on each panel
 (a slip delay when both fail; else the lag between the cycles' velocity peaks: title()).
 
@@ -10,10 +11,13 @@ fails, as the paper's Fig. 2 does. The panels are two pairs of runs, never one p
 Usage: /usr/bin/python3 figures/fig2_delay.py [preset=small]
 """
 
+import numpy as np
+
 from common import WET_PAIRS, find, index, load, plt, require, save, script, summarize
 from analysis.failure import wet_dry_delay
 
 LITERAL = "_literal.table"
+V_FLOOR = 1e-3   # |V| drawn down to 1e-3 v_th: the sampled creep of a non-failing run (~1e-6 V*) stays in view
 
 
 def pairs(preset, runs=None, study=None):
@@ -48,9 +52,11 @@ def panel(ax, label, dry, wet):
     ad, sd, pd = load(dry)
     aw, sw, pw = load(wet)
     E = ad["config"]["grains.E"]
-    ax.plot(sw["t"] / aw["t0"], sw["vx_top"] / aw["vstar"], "k-", label="wet")
-    ax.plot(sd["t"] / ad["t0"], sd["vx_top"] / ad["vstar"], "k:", label="dry")
-    ax.set(xlabel=r"$t/t_0$", ylabel=r"$V/V^*$")
+    floor = ad["config"]["failure.velocity_over_vstar"] * V_FLOOR
+    ax.semilogy(sw["t"] / aw["t0"], np.maximum(np.abs(sw["vx_top"]) / aw["vstar"], floor), "k-", lw=0.8, label="wet")
+    ax.semilogy(sd["t"] / ad["t0"], np.maximum(np.abs(sd["vx_top"]) / ad["vstar"], floor), "k:", label="dry")
+    ax.axhline(ad["config"]["failure.velocity_over_vstar"], color="0.5", lw=0.6, ls="--")
+    ax.set(xlabel=r"$t/t_0$", ylabel=r"$|V|/V^*$ (dashed: failure threshold $v_{th}$)")
     ax2 = ax.twinx()
     ax2.plot(sw["t"] / aw["t0"], sw["P_base"] / E, "r", lw=0.8)
     ax2.plot(sd["t"] / ad["t0"], sd["sigma_n"] / E, "g", lw=0.8)
