@@ -215,3 +215,19 @@ def test_column_from_ratio_reads_c_and_q_from_the_fixed_wall_alone(f, c, q):
     got_c, got_q = momentum.column_from_ratio(ratio, h, w, c_near=1.15 * c)
     assert got_c == pytest.approx(c, rel=1e-9) and got_q == pytest.approx(q, rel=1e-9)
     assert all(np.isnan(momentum.column_from_ratio(1.0 + 0j, h, w, c)))       # no damped wave gives exactly 1
+
+
+def test_contact_network_tells_load_free_contacts_and_rattlers_from_the_bearing_network():
+    """A triangle of gouge grains 1-3 pressed between wall grains 10, 11 (forces ~1 N), a rattler 4 touching
+    grain 1 with 1e-4 N (load-free), and a free grain 5: the rattler's contact is the only load-free one,
+    grains 4 and 5 are the rattlers, 5 the free one, and the bearing coordination counts 1-3 only."""
+    from analysis.contacts import network
+    id1 = [1, 2, 3, 1, 2, 4]
+    id2 = [2, 3, 1, 10, 11, 1]
+    fn = [1.0, 1.2, 0.8, 1.1, 0.9, 1e-4]
+    n = network(id1, id2, fn, gouge=[1, 2, 3, 4, 5])
+    assert (n["contacts"], n["weak"], n["bearing"], n["rattlers"], n["free"]) == (6, 1, 5, 2, 1)
+    assert n["z_bearing"] == (3 + 3 + 2) / 3
+    # a body force that presses the rattler harder makes its contact bear load
+    m = network(id1, id2, fn[:-1] + [0.5], gouge=[1, 2, 3, 4, 5])
+    assert (m["weak"], m["bearing"], m["rattlers"]) == (0, 6, 2)
