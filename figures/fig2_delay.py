@@ -48,7 +48,7 @@ def title(label, means, modes, delay_t0, delay_T):
 
 
 def panel(ax, label, dry, wet):
-    """One pair's V/V* (left axis) and loads over E (right axis), titled with its delay."""
+    """One pair's |V|/V* (left axis, log) and loads over E (right axis), titled with its modes and delay."""
     ad, sd, pd = load(dry)
     aw, sw, pw = load(wet)
     E = ad["config"]["grains.E"]
