@@ -155,6 +155,13 @@ def script(main, name):
         sys.exit("%s: %s" % (name, e))
 
 
+def write_png(fig, path, dpi):
+    """Write one figure to ``path`` (its folder made) at ``dpi``; print the path."""
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    fig.savefig(path, dpi=dpi)
+    print("figure:", path)
+
+
 def save(fig, name):
     """Write PNG + PDF and the list of files drawn; print both."""
     out = out_dir()

@@ -16,13 +16,17 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import Option, driver_options  # noqa: E402
+from common import write_png  # noqa: E402
 
 OPTIONS = (Option("summary", str, "runs/accuracy/summary.json", "accuracy study summary (JSON)"),
            Option("out", str, "docs/img/accuracy.png", "PNG to write"))
 
 
 def main(summary, out):
-    rows = json.load(open(summary))
+    if not os.path.isfile(summary):
+        sys.exit("fig_accuracy: summary=%s: no such file (yade_scripts/accuracy_study.py writes it)" % summary)
+    with open(summary) as f:
+        rows = json.load(f)
     fig, ax = plt.subplots(1, 2, figsize=(11, 4))
     for tag, c in (("dry10", "C0"), ("dry1k", "C1")):
         r = [v for k, v in rows.items() if k.startswith(tag + "_dt") and "v_rel_l2" in v]
@@ -45,9 +49,7 @@ def main(summary, out):
     ax[1].set_ylabel(r"max $|P_{top}-P_{ref}|/\sigma_0$")
     ax[1].legend(fontsize=8)
     fig.tight_layout()
-    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
-    fig.savefig(out, dpi=100)
-    print("figure:", out)
+    write_png(fig, out, 100)
 
 
 if __name__ == "__main__":

@@ -13,12 +13,15 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import Option, driver_options  # noqa: E402
+from common import write_png  # noqa: E402
 from catalog.runfile import read_run  # noqa: E402
 
 OPTIONS = (Option("run", str, None, "run file to draw"), Option("out", str, None, "PNG to write"))
 
 
 def main(run_path, out_path):
+    if not os.path.isfile(run_path):
+        sys.exit("fig_demo: run=%s: no such file (make demo writes runs/demo_dry.h5)" % run_path)
     try:
         attrs, s, _ = read_run(run_path)
     except OSError as e:                 # RunFileError: truncated or failing its checksums
@@ -36,9 +39,7 @@ def main(run_path, out_path):
     ax2.set_ylabel(r"$\sigma_n/E$ (green), $P/E$ (red)")
     ax.set_title(os.path.basename(run_path))
     fig.tight_layout()
-    os.makedirs(os.path.dirname(os.path.abspath(out_path)), exist_ok=True)
-    fig.savefig(out_path, dpi=120)
-    print("figure:", out_path)
+    write_png(fig, out_path, 120)
 
 
 if __name__ == "__main__":

@@ -74,6 +74,16 @@ def test_make_all_fails_when_a_figure_cannot_be_drawn(figure_study, monkeypatch,
     assert not (tmp_path / "fig9_shear_tiny.png").exists()
 
 
+@pytest.mark.parametrize("script, option", [("fig_demo.py", "run"), ("fig_accuracy.py", "summary")])
+def test_single_file_figures_name_a_missing_input_in_one_line(script, option, tmp_path):
+    import subprocess
+    missing, out = str(tmp_path / "absent"), str(tmp_path / "out.png")
+    res = subprocess.run([sys.executable, os.path.join(FIG_DIR, script), "%s=%s" % (option, missing), "out=" + out],
+                         capture_output=True, text=True)
+    assert res.returncode == 1 and res.stderr.strip() == res.stderr.strip().splitlines()[0]
+    assert "%s=%s" % (option, missing) in res.stderr and not os.path.exists(out)
+
+
 def test_dt_check_matches_equal_statistics_and_refuses_a_shifted_onset(monkeypatch):
     monkeypatch.syspath_prepend(FIG_DIR)
     import dt_check
