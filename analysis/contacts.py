@@ -8,7 +8,8 @@ import numpy as np
 
 __all__ = ["network", "WEAK_FRACTION"]
 
-WEAK_FRACTION = 1e-2   # a contact carrying less than this fraction of the mean normal force is load-free
+WEAK_FRACTION = 1e-2   # a contact carrying less than this fraction of the mean normal force is load-free;
+#                        0.1-5 % give the same conclusion (docs/results.md, "The wet layer's extra contacts")
 
 
 def network(id1, id2, fn, gouge, weak_fraction=WEAK_FRACTION):
