@@ -237,8 +237,9 @@ def map_cells(rs):
 
 def paper_map(rs):
     """Markdown lines of map_cells: per frequency, the paper's mode and each forcing's draws as mode counts,
-    with P(the paper's mode) [95 % Wilson] where the paper states one; the last row: the draws agreeing
-    with the paper, per forcing."""
+    with P(the paper's mode) [95 % Wilson] where the paper states one; then the draws agreeing with the
+    paper, per forcing, and the draws that fail (any mode) in the paper's Mode I band (0.5-1 Hz) and above
+    it (the frequencies each row spans: "f [Hz]")."""
     cells = {}
     for c in map_cells(rs):
         cells.setdefault(c["frequency"], {}).setdefault((c["protocol"], c["pair"], c["tau0"]), {})[c["mode"]] = c
@@ -246,6 +247,7 @@ def paper_map(rs):
     out = ["| f [Hz] | paper (Sec. 3.1) | " + " | ".join(_column(k) for k in keys) + " |",
            "|---|---|" + "---|" * len(keys)]
     agree = {k: [0, 0] for k in keys}
+    fail = {band: {k: [0, 0] for k in keys} for band in ("low", "high")}
     for f in sorted(cells):
         want = paper_mode(f)
         row = []
@@ -254,6 +256,9 @@ def paper_map(rs):
             if not by_mode:
                 row.append("-")
                 continue
+            counts = fail["low" if want == "I" else "high"][k]
+            counts[0] += sum(c["count"] for m, c in by_mode.items() if m != "non-failure")
+            counts[1] += next(iter(by_mode.values()))["draws"]
             text = ", ".join("%d %s" % (c["count"], SHORT[m]) for m, c in by_mode.items() if c["count"])
             stated = next(iter(by_mode.values()))["paper_mode"]      # "" for tau = 0 and between the bands
             hit = by_mode[stated] if stated else None
@@ -265,6 +270,12 @@ def paper_map(rs):
         out.append("| %g | %s | %s |" % (f, want or "-", " | ".join(row)))
     out.append("| all | agree with the paper | " + " | ".join("%d of %d" % tuple(agree[k]) if not k[2] else "-"
                                                               for k in keys) + " |")
+    for band, label in (("low", "fail, in the paper's Mode I band"), ("high", "fail, above it")):
+        fs = [f for f in cells if (paper_mode(f) == "I") == (band == "low")]
+        if fs:
+            out.append("| %s | %s | %s |" % ("-".join("%g" % x for x in sorted({min(fs), max(fs)})), label,
+                                             " | ".join("%d of %d" % tuple(fail[band][k]) if fail[band][k][1] else "-"
+                                                        for k in keys)))
     return out
 
 

@@ -118,7 +118,8 @@ def test_results_doc_tables_are_replaced_and_a_missing_one_named(monkeypatch):
 def test_the_map_beside_the_papers_counts_its_draws_and_their_agreement(monkeypatch):
     """figures/regimes.py paper_map: a frequency's draws pooled over steps and packings, the replicates
     perturbed on the shared start and the comparison rows left out, P(the paper's mode) only where the paper
-    states one for a sheared layer (physics/paper.py MODE_BANDS_HZ: I at 1 Hz, III at 1 kHz, none at 20 Hz)."""
+    states one for a sheared layer (physics/paper.py MODE_BANDS_HZ: I at 1 Hz, III at 1 kHz, none at 20 Hz);
+    the failing draws counted in and above the paper's Mode I band."""
     monkeypatch.syspath_prepend(FIG_DIR)
     from regimes import MODES, map_cells, paper_map
 
@@ -129,12 +130,14 @@ def test_the_map_beside_the_papers_counts_its_draws_and_their_agreement(monkeypa
           draw("dry", "", 1, "I", perturb="cycle"), draw("dry", "", 1, "I", start="ramp"),
           draw("dry", "", 1, "I", loads="first slip"), draw("dry", "", 1, "I", stop_rule=False),
           draw("dry", "", 20, "I"), draw("wet", "i", 1000, "III"), draw("wet", "i", 1000, "I", tau0=True)]
-    head, _, one, twenty, kilo, agree = paper_map(rs)
+    head, _, one, twenty, kilo, agree, low, high = paper_map(rs)
     assert head == "| f [Hz] | paper (Sec. 3.1) | dry | wet (i) | wet (i), tau = 0 |"
     assert one == "| 1 | I | 1 nf, 1 I; P = 0.50 [0.09, 0.91] | - | - |"
     assert twenty == "| 20 | - | 1 I | - | - |"                       # the paper states no mode at 20 Hz
     assert kilo == "| 1000 | III | - | 1 III; P = 1.00 [0.21, 1.00] | 1 I |"
     assert agree == "| all | agree with the paper | 1 of 2 | 1 of 1 | - |"
+    assert low == "| 1 | fail, in the paper's Mode I band | 1 of 2 | - | - |"         # any mode but non-failure
+    assert high == "| 20-1000 | fail, above it | 1 of 1 | 1 of 1 | 1 of 1 |"
     cells = {(c["protocol"], c["tau0"], c["frequency"], c["mode"]): c for c in map_cells(rs)}   # regime_map.csv
     assert len(cells) == 4 * len(MODES)                       # every mode of each (forcing, frequency), zeros too
     one = cells[("dry", False, 1, "I")]
