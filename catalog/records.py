@@ -21,6 +21,8 @@ __all__ = ["RecordError", "MAX_SERIES", "MAX_PROFILES", "record_path", "write_re
 MAX_SERIES = 1200        # rows: 1200 x ~20 series x 4-8 bytes: ~0.1 MB a record (results/ <= 40 MB)
 MAX_PROFILES = 150       # rows of (slab) profiles over the whole run, plus every row of the window below
 PRE_FAILURE_CYCLES = 3   # periods before a cyclic run's failure onset kept at full profile density (Figs. 7-8)
+PRE_FAILURE_PER_PERIOD = 25   # at most this many profiles a period kept there (issue 10 asks >= 20; a run
+#                               sampled denser, e.g. by hand, would otherwise keep hundreds: ~1 kB each)
 DROPPED = ("t_forcing", "P_base_applied")   # t - ramp_time; the base pressure the fluid last applied (= P_base)
 GRIDS = ("P_grid", "phi_grid")              # kept as row means over x (what analysis.momentum reads)
 DOUBLE = ("t", "t_forcing", "x_top", "y_top", "h")
@@ -56,13 +58,15 @@ def _digest(groups, summary):
 
 def _pre_failure_rows(profiles, attrs, summary, m):
     """Profile rows within PRE_FAILURE_CYCLES periods before the failure onset (or the run's end if none)
-    of a cyclic run: the momentum-balance figures' pre-failure window keeps every recorded profile."""
+    of a cyclic run: the momentum-balance figures' pre-failure window keeps every recorded profile, up to
+    PRE_FAILURE_PER_PERIOD a period (every k-th of a denser series)."""
     if not m or "t" not in profiles or not attrs.get("period") or summary.get("mode") in (None, "ramp", "none"):
         return ()
     t = np.asarray(profiles["t"][:m])
     end = summary.get("t_fail")
     end = t[-1] if end is None else end
-    return np.flatnonzero((t >= end - PRE_FAILURE_CYCLES * attrs["period"]) & (t <= end))
+    rows = np.flatnonzero((t >= end - PRE_FAILURE_CYCLES * attrs["period"]) & (t <= end))
+    return rows[_keep(len(rows), PRE_FAILURE_CYCLES * PRE_FAILURE_PER_PERIOD)]
 
 
 def write_record(path, attrs, series, profiles, summary):

@@ -21,7 +21,7 @@ import numpy as np
 
 from bootstrap import ROOT as REPO
 
-__all__ = ["RunFile", "RunFileError", "git_commit", "read_run", "read_status"]
+__all__ = ["RunFile", "RunFileError", "git_commit", "read_attr", "read_run", "read_status"]
 
 JSON_ATTRS = ("config", "engines", "sources")   # attributes stored as JSON text
 MIN_FREE = 10e6                                  # bytes a flush needs free (a flush writes far less)
@@ -132,6 +132,16 @@ def read_status(path):
             return str(f.attrs.get("status", "running"))
     except OSError as e:
         raise RunFileError("run file %s is unreadable (%s)" % (path, e)) from None
+
+
+def read_attr(path, key, default=None):
+    """One attribute of a run file (JSON ones decoded), default if absent; RunFileError if unreadable."""
+    try:
+        with h5py.File(path, "r") as f:
+            v = f.attrs.get(key, default)
+    except OSError as e:
+        raise RunFileError("run file %s is unreadable (%s)" % (path, e)) from None
+    return json.loads(v) if key == "config" and isinstance(v, str) else v
 
 
 def read_run(path):

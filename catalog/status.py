@@ -12,9 +12,15 @@ import json
 import os
 import socket
 
-from catalog.runfile import RunFileError, read_status
+from catalog.runfile import RunFileError, read_attr, read_status
 
-__all__ = ["RunLocked", "RunLock", "lock_holder", "live_runs", "run_status", "STATUSES"]
+__all__ = ["RunLocked", "RunLock", "lock_holder", "live_runs", "run_status", "STATUSES", "undersampled",
+           "file_undersampled", "SAMPLING_KEYS"]
+
+# the output keys that set when a run samples and profiles (configs/params.py sample_dt, profile_samples),
+# with the value a run file made before the key existed behaved as
+SAMPLING_KEYS = {"output.samples_per_period": None, "output.min_sample_t0": None, "output.max_samples": None,
+                 "output.profile_every": None, "output.profiles_per_period": 0, "output.max_sample_over_window": 0.0}
 
 STATUSES = ("complete", "running", "paused", "dead", "failed", "unreadable", "missing")
 
@@ -117,3 +123,20 @@ def run_status(path):
     if st in ("running", "paused"):
         return "running" if lock_holder(path) else ("dead" if st == "running" else "paused")
     return st
+
+
+def undersampled(sample_dt, p):
+    """True if a run sampled every ``sample_dt`` [s] (its run file's or record's attribute) samples sparser
+    than Params p ask (p.sample_steps p.dt) by more than one DEM step (the runs before session 12 rounded
+    the interval to the nearest step, not down): e.g. a 0.5-5 Hz paper run made before
+    output.max_sample_over_window, whose failure criterion missed slips shorter than its sample interval
+    (docs/analysis.md, "Slip rate"). Such a run is run again."""
+    return sample_dt is not None and float(sample_dt) > (p.sample_steps + 1) * p.dt * (1.0 + 1e-6)
+
+
+def file_undersampled(path, p):
+    """:func:`undersampled` for an existing, readable run file (False if it is missing or unreadable)."""
+    try:
+        return os.path.exists(path) and undersampled(read_attr(path, "sample_dt"), p)
+    except RunFileError:
+        return False

@@ -9,6 +9,9 @@ and ``preset``). Each table line resolves, without YADE, to its Params and so to
 - ``running``: a live process holds its lock; ``dead``: unfinished and nobody holds it (the next
   sweep resumes it from its checkpoint or starts it again); ``failed``, ``unreadable``, ``missing``;
 - ``damaged record``: a record that fails its checksum (restore it from git, or rerun);
+- ``undersampled``: its record or run file samples sparser than its config asks now (catalog.status
+  .undersampled: a low-frequency run made before the sampling resolved the failure window), so it is run
+  again; the figures still draw the old record until then, the regime map does not count it;
 - ``mean-load slide``: no run of its own, because its start from rest slid at the cycle's mean load
   (catalog.mean_load_slide): an outcome of the draw, recorded with the hold's record, never run again.
 
@@ -23,12 +26,12 @@ from analysis.failure import MEAN_LOAD_SLIDE   # also the status of a row whose 
 from catalog import records
 from catalog.mean_load_slide import hold_files, slid_source
 from catalog.naming import run_name, run_path
-from catalog.status import checkpoint_progress, run_status
+from catalog.status import checkpoint_progress, file_undersampled, run_status, undersampled
 
 __all__ = ["Entry", "MEAN_LOAD_SLIDE", "table_lines", "read_row", "entries", "TODO", "study_tables", "tables_of",
            "STEP_MS", "WET_OVER_DRY", "step_ms", "PROFILE_MS", "profile_ms"]
 
-TODO = ("paused", "dead", "failed", "missing", "unreadable", "damaged record")   # what a sweep should (re)run
+TODO = ("paused", "dead", "failed", "missing", "unreadable", "damaged record", "undersampled")   # (re)run these
 # ms per DEM step of one job with another on the second core (docs/performance.md, "Measured on the study's
 # own runs": 1.5-2.3 ms at paper, ~0.1 at small); the status tools' cost estimates only
 STEP_MS = {"paper": 1.5, "small": 0.1, "tiny": 0.1}
@@ -109,14 +112,21 @@ class Entry:
         self.status = self._status()
 
     def _status(self):
+        sparse_record = False
         if os.path.exists(self.record):
             try:
-                records.verify_record(self.record, self.name)
-                return "recorded"
+                attrs, _, _ = records.verify_record(self.record, self.name)
             except records.RecordError as e:
                 self.error = str(e)
                 return "damaged record"
+            if not undersampled(attrs.get("sample_dt"), self.p):
+                return "recorded"
+            sparse_record = True
         status = run_status(self.run_file)
+        if status in ("complete", "paused", "dead") and file_undersampled(self.run_file, self.p):
+            return "undersampled"
+        if sparse_record and status not in ("complete", "running", "paused", "dead"):
+            return "undersampled"
         if status in ("missing", "failed", "dead") and self.hold_run:
             try:
                 self.slid_source = slid_source(self.hold_run, self.hold_record)
@@ -129,9 +139,9 @@ class Entry:
 
     def source(self):
         """Path the figures read: the record if there is one, else the complete run file, else None."""
-        if self.status == "recorded":
+        if self.status == "recorded" or (self.status == "undersampled" and os.path.exists(self.record)):
             return self.record
-        if self.status == "complete":
+        if self.status == "complete" or (self.status == "undersampled" and run_status(self.run_file) == "complete"):
             return self.run_file
         return None
 

@@ -145,6 +145,7 @@ RANGES = {
     "numerics.force_table_per_period": at_least(8),
     "output.samples_per_period": at_least(4),
     "output.min_sample_t0": positive(),
+    "output.max_sample_over_window": nonneg("(0 = no cap)"),
     "output.max_samples": positive(),
     "output.profile_every": nonneg("(0 = no profiles)"),
     "output.profiles_per_period": nonneg("(0 = output.profile_every alone)"),
@@ -408,17 +409,29 @@ class Params:
             dt = max(self.period / o.samples_per_period, dt)
             if o.profile_every and o.profiles_per_period:     # dense enough for the profiles (Figs. 7-8)
                 dt = min(dt, self.period / o.profiles_per_period)
+            if o.max_sample_over_window:                      # dense enough for the failure criterion
+                dt = min(dt, o.max_sample_over_window * self.slip_window)
         return max(dt, (self.ramp_time + self.duration) / o.max_samples)
 
     @property
+    def slip_window(self):
+        """The failure criterion's window W [s] (docs/analysis.md, "Slip rate"): failure.window_t0 t0, at most
+        one period in a cyclic run."""
+        w = self.failure.window_t0 * self.t0
+        return min(w, self.period) if self.periodic else w
+
+    @property
     def profile_samples(self):
-        """Time-series samples between two y-profiles (0 = no profiles): output.profile_every, and in a
-        cyclic run at most as many as leave output.profiles_per_period profiles a period."""
+        """Time-series samples between two y-profiles (0 = no profiles): in a cyclic run, as many as leave
+        max(output.samples_per_period / output.profile_every, output.profiles_per_period) profiles a period
+        (samples made denser than samples_per_period, for the profiles or the failure window, do not add
+        profiles); else output.profile_every."""
         o = self.output
         if not o.profile_every or not self.periodic or not o.profiles_per_period:
             return o.profile_every
         per_period = self.period / (self.sample_steps * self.dt)
-        return max(1, min(o.profile_every, int(per_period / o.profiles_per_period + 1e-9)))
+        target = max(o.samples_per_period / o.profile_every, o.profiles_per_period)
+        return max(1, int(per_period / target + 1e-9))
 
     @property
     def sample_steps(self):

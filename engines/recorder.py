@@ -71,8 +71,7 @@ class Recorder:
         self.normal = eng.get("normal_load")
         h0, _ = layer_state(layer)            # slab count fixed at the start; slabs stretch with the layer
         self.n_slabs = max(int(round(h0 / (p.output.profile_bins_over_d * p.d))), 1)
-        w = p.failure.window_t0 * p.t0
-        self.window = min(w, p.period) if p.periodic else w
+        self.window = p.slip_window
         self.onsets = OnsetTracker(p.vstar, p.failure.velocity_over_vstar, self.window,
                                    p.failure.sustain_t0 * p.t0, t_after=p.ramp_time)
         self.hold = forcing.is_hold(p.forcing.kind)      # a start from rest: stop once at rest

@@ -4,7 +4,10 @@ A run holds its run file's lock (catalog/status.py) from start to end: a second 
 is refused at once, naming the holder. An existing run file is never overwritten without
 ``output.overwrite=true``: a complete one raises :class:`RunComplete` (drivers skip it, so a rerun
 sweep only runs what is missing); an unfinished one nobody holds is a dead run, resumed from its
-checkpoint (engines/checkpoint.py) or started again when it has none.
+checkpoint (engines/checkpoint.py) or started again when it has none. A resumed run keeps the sampling
+it started with (catalog.status.SAMPLING_KEYS from its run file). A run file that samples sparser than
+its config asks now (catalog.status.undersampled) is moved to ``superseded/`` beside it and the run starts
+again, so nothing written is lost.
 
 ``build_run`` leaves a ready scene in ``O`` (used as is by an interactive ``yade`` session) and returns
 the session objects; ``run`` also steps it to the end. The engines are, in order: YADE's stock loop, the
@@ -21,7 +24,8 @@ from bootstrap import ROOT as REPO
 
 from catalog import naming
 from catalog.naming import run_name
-from catalog.status import RunLock, RunLocked, run_status
+from catalog.runfile import read_attr
+from catalog.status import SAMPLING_KEYS, RunLock, RunLocked, file_undersampled, run_status
 from engines import checkpoint, forcing, packing, scene, start
 from engines.recorder import Recorder
 from catalog.runfile import RunFile, git_commit
@@ -46,6 +50,10 @@ def _check_existing(p, path, log):
     if p.output.overwrite:
         checkpoint.remove_all(path)
         return None
+    if file_undersampled(path, p):
+        log("run file %s samples sparser than its config asks now: moved to %s, starting it again"
+            % (path, supersede(path)))
+        return None
     status = run_status(path)
     if status == "complete":
         raise RunComplete("run file %s is complete; pass output.overwrite=true to run it again" % path)
@@ -55,6 +63,33 @@ def _check_existing(p, path, log):
         checkpoint.remove_all(path)
         os.remove(path)
     return resume
+
+
+def supersede(path):
+    """Move a run file to ``superseded/<name>.<k>.h5`` beside it (k: the first free number) and drop its
+    checkpoints; returns the new path."""
+    folder = os.path.join(os.path.dirname(os.path.abspath(path)), "superseded")
+    os.makedirs(folder, exist_ok=True)
+    stem, k = os.path.basename(path)[:-3], 1
+    while os.path.exists(os.path.join(folder, "%s.%d.h5" % (stem, k))):
+        k += 1
+    dest = os.path.join(folder, "%s.%d.h5" % (stem, k))
+    checkpoint.remove_all(path)
+    os.replace(path, dest)
+    return dest
+
+
+def _with_own_sampling(p, path):
+    """Params p with the sampling keys of the existing run file at path (a resumed run keeps the sample and
+    profile times it started with, whatever the defaults are now); p itself if there is no such file."""
+    if p.output.overwrite or not os.path.exists(path) or file_undersampled(path, p):
+        return p
+    own = read_attr(path, "config", {}) or {}
+    flat = dict(p.flat, **{k: own.get(k, legacy if legacy is not None else p.flat[k]) for k, legacy in SAMPLING_KEYS.items()})
+    if flat == p.flat:
+        return p
+    from configs.params import Params
+    return Params(flat, p.preset, p.sources)
 
 
 def _set_threads(n):
@@ -75,7 +110,7 @@ def build_run(p, root=REPO, log=print, path=None, pause_at=None):
     path = path or run_path(p, root)
     lock = RunLock(path).acquire()
     try:
-        return _build(p, root, log, path, lock, pause_at)
+        return _build(_with_own_sampling(p, path), root, log, path, lock, pause_at)
     except BaseException:
         lock.release()
         raise

@@ -54,7 +54,8 @@ def tables(preset, replicates=False):
 
 def index(preset, replicates=False, slid=False):
     """[(path, config)] of every job of the study with a record or a complete run file (config: the
-    resolved keys, ``preset``, and ``study_tables``: the tables that name the run); unreadable records
+    resolved keys, ``preset``, ``study_tables``: the tables that name the run, and ``undersampled``: its
+    record samples sparser than its row asks now, catalog/study.py, to be run again); unreadable records
     raise Missing naming the path. With ``slid``: instead, the jobs whose start slid at the mean load, each
     with its hold's record or run file (catalog/mean_load_slide.py; no cycle of theirs to draw)."""
     out, by_src = [], {}
@@ -66,7 +67,7 @@ def index(preset, replicates=False, slid=False):
             continue
         key = e.name if slid else src                    # the rows on one slid start are draws of their own
         if key not in by_src:                            # a run named by two tables counts once
-            by_src[key] = dict(e.p.flat, preset=e.p.preset, study_tables=[])
+            by_src[key] = dict(e.p.flat, preset=e.p.preset, study_tables=[], undersampled=e.status == "undersampled")
             out.append((src, by_src[key]))
         by_src[key]["study_tables"].append(os.path.basename(e.table))
     return out

@@ -28,7 +28,7 @@ CYCLIC = ("cyclic_sigma", "cyclic_pressure", "square_sigma")
 FIELDS = ("protocol", "pair", "loads", "mean", "frequency", "dt", "packing", "replicate", "perturb", "start", "tau0",
           "mode", "onset_t0",
           "onset_cycles", "vmax", "vmax_rate", "first_cycle_vmax", "slip_cycles", "last_slip_cycle", "quiet_cycles",
-          "phi0", "phi_f", "cycles", "record")
+          "phi0", "phi_f", "cycles", "undersampled", "record")
 THRESHOLD_FACTORS = (0.5, 1.0, 2.0, 5.0)   # failure.velocity_over_vstar x these: does a mode hinge on it?
 STUDY_TABLES = tuple("_%s.table" % k for k in ("dry", "wet_i", "wet_ii", "tau0", "thresholds", "injection"))  # issue 10 §2
 SHORT = {"non-failure": "nf", "I": "I", "II": "II", "III": "III", MEAN_LOAD_SLIDE: "slide"}   # the map's cells
@@ -58,7 +58,7 @@ def _row(c, m, path, a):
                 v_th=c["failure.velocity_over_vstar"], first_cycle_vmax=m.get("first_cycle_vmax"),
                 slip_cycles=m.get("slip_cycles"), last_slip_cycle=m.get("last_slip_cycle"),
                 quiet_cycles=m.get("quiet_cycles"), stop_rule=c["failure.stop_cycles"] > 0,
-                phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"),
+                phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"), undersampled=bool(c.get("undersampled")),
                 record=os.path.relpath(path, ROOT), seconds=m.get("seconds"), tables=c.get("study_tables", []),
                 start_state=a.get("start_state", ""), hold_seconds=a.get("hold_seconds", float("nan")))
 
@@ -204,7 +204,11 @@ def map_rows(rs):
     """The study's draws that the map beside the paper's counts: start from rest, loads from continuous
     sliding, under the stop rule, replicates perturbed before their hold (not on the shared start, which
     barely decorrelates); every step pooled (docs/results.md, "The time step": 0.075-0.3 t_crit give the
-    same outcome statistics)."""
+    same outcome statistics); not the under-sampled ones (their criterion missed short slips: run again)."""
+    return [r for r in _map_draws(rs) if not r["undersampled"]]
+
+
+def _map_draws(rs):
     return [r for r in rs if r["start"] == "rest" and r["loads"] == "sliding" and r["stop_rule"]
             and r["perturb"] != "cycle"]
 
@@ -270,6 +274,19 @@ def paper_map(rs):
         out.append("| %g | %s | %s |" % (f, want or "-", " | ".join(row)))
     out.append("| all | agree with the paper | " + " | ".join("%d of %d" % tuple(agree[k]) if not k[2] else "-"
                                                               for k in keys) + " |")
+    sparse = {}
+    for r in _map_draws(rs):
+        if r["undersampled"]:
+            sparse.setdefault((r["protocol"], r["pair"], r["tau0"]), []).append(r)
+    if sparse:
+        cell = {}
+        for k, rs_k in sparse.items():
+            by_f = {}
+            for r in rs_k:
+                by_f.setdefault(r["frequency"], []).append(r["mode"])
+            cell[k] = "; ".join("%g Hz: %s" % (f, ", ".join("%d %s" % (ms.count(m), SHORT[m]) for m in MODES if m in ms))
+                                for f, ms in sorted(by_f.items()))
+        out.append("| - | under-sampled, not counted (run again) | %s |" % " | ".join(cell.get(k, "-") for k in keys))
     for band, label in (("low", "fail, in the paper's Mode I band"), ("high", "fail, above it")):
         fs = [f for f in cells if (paper_mode(f) == "I") == (band == "low")]
         if fs:

@@ -79,12 +79,19 @@ def test_records_round_trip_decimate_and_refuse_damage(tmp_path):
     assert a["summary"]["mode"] == "I" and a["config"]["a.b"] == 1
     assert len(s["t"]) <= records.MAX_SERIES + 2 and np.max(s["vx_top"]) == pytest.approx(5.0)
     assert len(p["t"]) <= records.MAX_PROFILES + 1 and s["t"].dtype == np.float64
-    # a cyclic run keeps every profile of the PRE_FAILURE_CYCLES periods before its onset (Figs. 7-8)
-    cyc = records.write_record(str(tmp_path / "paper" / "c.npz"), dict(attrs, period=0.05), series, profiles,
-                               {"mode": "I", "vmax": 5.0, "t_fail": 0.6})
-    _, _, pc = records.read_record(str(tmp_path / "paper" / "c.npz"))
-    window = (profiles["t"] >= 0.6 - records.PRE_FAILURE_CYCLES * 0.05) & (profiles["t"] <= 0.6)
-    assert np.isin(profiles["t"][window], pc["t"]).all() and window.sum() > 20 and cyc < 300e3
+    # a cyclic run keeps every profile of the PRE_FAILURE_CYCLES periods before its onset (Figs. 7-8), at 20
+    # a period; at 100 a period, PRE_FAILURE_PER_PERIOD of them
+    for every, kept in ((50, "all"), (10, records.PRE_FAILURE_CYCLES * records.PRE_FAILURE_PER_PERIOD)):
+        prof = dict(t=t[::every], vx=np.ones((len(t[::every]), 7)))
+        cyc = records.write_record(str(tmp_path / "paper" / "c.npz"), dict(attrs, period=0.05), series, prof,
+                                   {"mode": "I", "vmax": 5.0, "t_fail": 0.6})
+        _, _, pc = records.read_record(str(tmp_path / "paper" / "c.npz"))
+        window = (prof["t"] >= 0.6 - records.PRE_FAILURE_CYCLES * 0.05) & (prof["t"] <= 0.6)
+        inside = np.isin(prof["t"][window], pc["t"])
+        if kept == "all":
+            assert inside.all() and window.sum() >= 3 * 20 and cyc < 300e3
+        else:
+            assert kept <= inside.sum() < 0.5 * window.sum() and cyc < 300e3   # the cap, and the decimation's rows
     z = dict(np.load(path))                                     # a changed value: the checksum refuses it
     z["series/phi"] = z["series/phi"] + np.float32(0.01)
     np.savez_compressed(path[:-4] + "_x.npz", **z)

@@ -153,3 +153,22 @@ def test_driver_options_are_declared_validated_and_named_in_one_line():
     assert o.rest == ["configs/x.toml", "grains.d=0.02"] and o.tables[0].endswith("t.table")
     rep = parse_options(["preset=paper", "preset=small"], (Option("preset", str, None, "", repeat=True),), "s.py")
     assert rep.preset == ["paper", "small"]
+
+
+def test_cyclic_samples_resolve_the_failure_window_without_adding_profiles():
+    """configs/params.py sample_dt: at the paper's 0.5-5 Hz the period's 100 samples are 540-5400 t0
+    apart, longer than the criterion's W = 1000 t0, so the cap samples at 0.3 W (docs/analysis.md: the
+    windowed max within 7 %); above ~10 Hz nothing changes; the profiles stay ~20 a period either way."""
+    def params(f, cap):
+        return load_params([ROOT + "/configs/" + n for n in ("dry_cyclic.toml", "prep/granfrix.toml")],
+                           {"preset": "paper", "forcing.frequency": f, "output.max_sample_over_window": cap})
+    for f in (0.5, 1.0, 5.0):
+        p, legacy = params(f, 0.3), params(f, 0.0)
+        assert p.sample_steps * p.dt <= 0.3 * p.slip_window < legacy.sample_steps * legacy.dt
+        assert p.slip_window == pytest.approx(1000 * p.t0)
+    for f in (30.0, 1000.0):
+        assert params(f, 0.3).sample_steps == params(f, 0.0).sample_steps
+    for f in (0.5, 1.0, 5.0, 30.0, 1000.0):
+        p = params(f, 0.3)
+        per_period = p.period / (p.sample_steps * p.dt) / p.profile_samples
+        assert 20 <= per_period <= 25

@@ -119,23 +119,25 @@ def test_the_map_beside_the_papers_counts_its_draws_and_their_agreement(monkeypa
     """figures/regimes.py paper_map: a frequency's draws pooled over steps and packings, the replicates
     perturbed on the shared start and the comparison rows left out, P(the paper's mode) only where the paper
     states one for a sheared layer (physics/paper.py MODE_BANDS_HZ: I at 1 Hz, III at 1 kHz, none at 20 Hz);
-    the failing draws counted in and above the paper's Mode I band."""
+    the failing draws counted in and above the paper's Mode I band; an under-sampled draw listed, not counted."""
     monkeypatch.syspath_prepend(FIG_DIR)
     from regimes import MODES, map_cells, paper_map
 
     def draw(protocol, pair, f, mode, tau0=False, **kw):
         return dict(dict(protocol=protocol, pair=pair, frequency=f, mode=mode, tau0=tau0, start="rest",
-                         loads="sliding", stop_rule=True, perturb="", dt=0.15), **kw)
+                         loads="sliding", stop_rule=True, perturb="", dt=0.15, undersampled=False), **kw)
     rs = [draw("dry", "", 1, "I"), draw("dry", "", 1, "non-failure", dt=0.3, perturb="hold"),
           draw("dry", "", 1, "I", perturb="cycle"), draw("dry", "", 1, "I", start="ramp"),
           draw("dry", "", 1, "I", loads="first slip"), draw("dry", "", 1, "I", stop_rule=False),
-          draw("dry", "", 20, "I"), draw("wet", "i", 1000, "III"), draw("wet", "i", 1000, "I", tau0=True)]
-    head, _, one, twenty, kilo, agree, low, high = paper_map(rs)
+          draw("dry", "", 20, "I"), draw("wet", "i", 1000, "III"), draw("wet", "i", 1000, "I", tau0=True),
+          draw("dry", "", 1, "non-failure", undersampled=True)]
+    head, _, one, twenty, kilo, agree, sparse, low, high = paper_map(rs)
     assert head == "| f [Hz] | paper (Sec. 3.1) | dry | wet (i) | wet (i), tau = 0 |"
     assert one == "| 1 | I | 1 nf, 1 I; P = 0.50 [0.09, 0.91] | - | - |"
     assert twenty == "| 20 | - | 1 I | - | - |"                       # the paper states no mode at 20 Hz
     assert kilo == "| 1000 | III | - | 1 III; P = 1.00 [0.21, 1.00] | 1 I |"
     assert agree == "| all | agree with the paper | 1 of 2 | 1 of 1 | - |"
+    assert sparse == "| - | under-sampled, not counted (run again) | 1 Hz: 1 nf | - | - |"   # catalog/study.py
     assert low == "| 1 | fail, in the paper's Mode I band | 1 of 2 | - | - |"         # any mode but non-failure
     assert high == "| 20-1000 | fail, above it | 1 of 1 | 1 of 1 | 1 of 1 |"
     cells = {(c["protocol"], c["tau0"], c["frequency"], c["mode"]): c for c in map_cells(rs)}   # regime_map.csv

@@ -121,3 +121,29 @@ def test_loss_probe_takes_the_dashpot_and_sliding_off_every_contact_new_ones_too
     assert 0.0 < attrs["probe_max_ft_over_fn"] < attrs["probe_min_friction"]     # no contact reached its cap
     assert attrs["config"]["grains.mu_g"] == 0.5 and attrs["config"]["grains.restitution"] > 0
     assert not [n for n in os.listdir(out_dir) if n.endswith(".h5")]
+
+
+def test_a_run_sampled_sparser_than_its_config_asks_is_superseded_and_a_resume_keeps_its_own_sampling(
+        work_dir, tiny_packing):
+    """catalog.status.undersampled / engines.runner: a complete run file made before the failure window's
+    sampling cap (output.max_sample_over_window = 0, 4 samples a period: T/4 = 1870 t0 > 0.3 W) is moved to
+    superseded/ when its row is run with the cap, which samples at 0.3 W; a config asking sparser samples
+    than an existing run file resumes it with the file's own sampling keys."""
+    import os
+    from catalog.status import file_undersampled
+    from engines import runner
+    from tests.conftest import tiny_params
+    over = dict(forcing__frequency=1.0, forcing__cycles=0.2, output__samples_per_period=4, output__profiles_per_period=0)
+    p0, path = run_tiny(work_dir, ["dry_cyclic.toml"], "sparse", output__max_sample_over_window=0.0,
+                        output__overwrite=False, **over)
+    a0, _, _ = read_run(path)
+    p1 = tiny_params(["dry_cyclic.toml"], output__packing_dir=p0.output.packing_dir, output__dir=p0.output.dir,
+                     output__name="sparse", **over)
+    assert a0["sample_dt"] > 0.3 * p1.slip_window * 1.5 and file_undersampled(path, p1)
+    runner.run(p1, log=lambda *a: None)
+    a1, _, _ = read_run(path)
+    moved = os.path.join(os.path.dirname(path), "superseded", "sparse.1.h5")
+    assert read_run(moved)[0]["sample_dt"] == a0["sample_dt"]              # nothing written is lost
+    assert a1["sample_dt"] <= 0.3 * p1.slip_window and not file_undersampled(path, p1)
+    kept = runner._with_own_sampling(p0, path)                              # p0 asks sparser: the file's keys
+    assert kept.sample_steps * kept.dt == pytest.approx(a1["sample_dt"]) and p0.sample_steps != kept.sample_steps

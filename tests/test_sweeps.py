@@ -391,3 +391,33 @@ def test_run_study_sets_a_jobs_autogroup_and_says_why_when_it_cannot():
     out = subprocess.run([sys.executable, os.path.join(ROOT, "yade_scripts", "run_study.py"), "preset=tiny",
                           "autogroup=-30", "plan=1"], capture_output=True, text=True)
     assert out.returncode != 0 and "autogroup" in (out.stderr + out.stdout)
+
+
+def test_a_record_sampled_sparser_than_its_row_asks_is_undersampled_and_left_to_run(work_dir, tiny_packing):
+    """catalog/study.py: a row whose record (or complete run file) samples sparser than the row's config
+    asks now is "undersampled", a job left (TODO), its old record still what the figures draw; with the
+    sampling unchanged it is "recorded"."""
+    import importlib
+    from catalog.study import TODO
+    runs, packs = os.path.join(work_dir, "sparse_runs"), os.path.join(work_dir, "packings")
+    table, results = os.path.join(work_dir, "sparse.table"), os.path.join(work_dir, "sparse_results")
+
+    def write(cap):
+        with open(table, "w") as f:
+            f.write("description config preset output.dir output.packing_dir forcing.frequency forcing.cycles "
+                    "output.samples_per_period output.profiles_per_period output.max_sample_over_window\n")
+            f.write("sparse configs/dry_cyclic.toml tiny %s %s 1 0.2 4 0 %g\n" % (runs, packs, cap))
+    write(0.0)
+    out = _run(table, 2)
+    assert out.returncode == 0, out.stdout + out.stderr
+    sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
+    collect = importlib.import_module("collect_results").collect
+    e = entries([table], ROOT, results)[0]
+    assert e.status == "complete" and collect(e) > 0
+    assert entries([table], ROOT, results)[0].status == "recorded"
+    write(0.3)                                     # the same run name (output.* is not physics), denser samples
+    e = entries([table], ROOT, results)[0]
+    assert e.status == "undersampled" and e.status in TODO and e.source() == e.record
+    os.remove(e.run_file)                          # a fresh machine: the record alone
+    e = entries([table], ROOT, results)[0]
+    assert e.status == "undersampled" and e.time_left() == pytest.approx(e.p.ramp_time + e.p.duration)

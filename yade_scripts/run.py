@@ -12,7 +12,8 @@ The packing is prepared on first use and cached in packings/, and so is a cyclic
 rest (engines/start.py). One HDF5 file per run goes to runs/ (name: catalog/naming.py); the run holds
 its lock, so a second process on it is refused. Runs checkpoint every output.checkpoint_s of wall
 clock; the same command after a kill resumes from the last checkpoint (or starts again without one); a
-run that is complete, or whose record is in results/, is skipped (output.overwrite=true runs it again).
+run that is complete, or whose record is in results/, is skipped (output.overwrite=true runs it again),
+unless it samples sparser than its config asks now (catalog.status.undersampled): then it runs again.
 ``pause_at=HH:MM`` / ``pause_after=<s>`` (or $GOUGE_PAUSE_AT, set by run_study.py and slurm_array.py):
 checkpoint and stop there with status "paused"; the same command resumes it, losing nothing.
 Cost: ~0.1 ms per DEM step at preset small (~250 grains), ~1.1 ms at paper (~2300 grains).
@@ -25,6 +26,7 @@ from bootstrap import ROOT  # noqa: E402
 
 from catalog import records                # noqa: E402
 from catalog.naming import run_name         # noqa: E402
+from catalog.status import undersampled     # noqa: E402
 from configs.cli import resolve            # noqa: E402
 from configs.params import ConfigError     # noqa: E402
 
@@ -38,8 +40,15 @@ def main():
     from engines.start import StartSlides
     rec = records.record_path(os.path.join(ROOT, "results"), p.preset, run_name(p))
     if os.path.exists(rec) and not p.output.overwrite:
-        print("run %s is recorded in %s: skipped" % (run_name(p), os.path.relpath(rec, ROOT)))
-        return 0
+        try:
+            sparse = undersampled(records.verify_record(rec, run_name(p))[0].get("sample_dt"), p)
+        except records.RecordError as e:
+            return str(e)
+        if not sparse:
+            print("run %s is recorded in %s: skipped" % (run_name(p), os.path.relpath(rec, ROOT)))
+            return 0
+        print("run %s is recorded in %s, sampled sparser than its config asks now: running it again"
+              % (run_name(p), os.path.relpath(rec, ROOT)))
     try:
         if flags.get("interactive"):
             runner.build_run(p, ROOT)
