@@ -24,11 +24,10 @@ from bootstrap import ROOT as REPO
 
 from catalog import naming
 from catalog.naming import run_name
-from catalog.runfile import read_attr
 from catalog.status import SAMPLING_KEYS, RunLock, RunLocked, file_undersampled, run_status
 from engines import checkpoint, forcing, packing, scene, start
 from engines.recorder import Recorder
-from catalog.runfile import RunFile, git_commit
+from catalog.runfile import RunFile, git_commit, read_attr
 from engines.yade_env import O, VERSION, wrapper as w
 
 __all__ = ["REPO", "RunComplete", "RunLocked", "run_name", "run_path", "run_status", "build_run", "run", "run_session"]
