@@ -59,8 +59,14 @@ def _row(c, m, path, a):
                 slip_cycles=m.get("slip_cycles"), last_slip_cycle=m.get("last_slip_cycle"),
                 quiet_cycles=m.get("quiet_cycles"), stop_rule=c["failure.stop_cycles"] > 0,
                 phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"), undersampled=bool(c.get("undersampled")),
-                record=os.path.relpath(path, ROOT), seconds=m.get("seconds"), tables=c.get("study_tables", []),
+                record=os.path.relpath(path, ROOT), seconds=_cost(m.get("seconds"), a), tables=c.get("study_tables", []),
                 start_state=a.get("start_state", ""), hold_seconds=a.get("hold_seconds", float("nan")))
+
+
+def _cost(seconds, a):
+    """A run's recorded wall time [s] plus that of the runs of its row it superseded (collect_results.py
+    carries it over when an under-sampled record is replaced): the CPU its row has cost."""
+    return None if seconds is None else seconds + a.get("superseded_seconds", 0.0)
 
 
 def rows(preset):

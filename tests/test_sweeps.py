@@ -395,9 +395,12 @@ def test_run_study_sets_a_jobs_autogroup_and_says_why_when_it_cannot():
 
 def test_a_record_sampled_sparser_than_its_row_asks_is_undersampled_and_left_to_run(work_dir, tiny_packing):
     """catalog/study.py: a row whose record (or complete run file) samples sparser than the row's config
-    asks now is "undersampled", a job left (TODO), its old record still what the figures draw; with the
-    sampling unchanged it is "recorded"."""
+    asks now is "undersampled", a job left (TODO), its old record still what the figures draw; run again,
+    the old run file goes to superseded/ and the collected record carries its cost; with the sampling
+    unchanged a row is "recorded"."""
     import importlib
+    import shutil
+    from catalog import records
     from catalog.study import TODO
     runs, packs = os.path.join(work_dir, "sparse_runs"), os.path.join(work_dir, "packings")
     table, results = os.path.join(work_dir, "sparse.table"), os.path.join(work_dir, "sparse_results")
@@ -418,6 +421,17 @@ def test_a_record_sampled_sparser_than_its_row_asks_is_undersampled_and_left_to_
     write(0.3)                                     # the same run name (output.* is not physics), denser samples
     e = entries([table], ROOT, results)[0]
     assert e.status == "undersampled" and e.status in TODO and e.source() == e.record
-    os.remove(e.run_file)                          # a fresh machine: the record alone
+    old = records.read_record(e.record)[0]
+    shutil.copy(e.record, e.record + ".old")
+    out = _run(table, 2)                           # run again: the old run file superseded, the new one dense
+    assert out.returncode == 0 and "samples sparser than its config asks now: moved to" in out.stdout, out.stdout
+    e = entries([table], ROOT, results)[0]
+    assert e.status == "complete" and os.path.exists(os.path.join(runs, "superseded", e.name + ".1.h5"))
+    collect(e)                                     # the record replaced; the old run's cost carried over
+    new = records.read_record(e.record)[0]
+    assert new["sample_dt"] < old["sample_dt"] and new["superseded_seconds"] == pytest.approx(old["wall_seconds"])
+    assert entries([table], ROOT, results)[0].status == "recorded"
+    os.replace(e.record + ".old", e.record)        # a fresh machine with only the old record: left to run
+    os.remove(e.run_file)
     e = entries([table], ROOT, results)[0]
     assert e.status == "undersampled" and e.time_left() == pytest.approx(e.p.ramp_time + e.p.duration)
