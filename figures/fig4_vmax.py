@@ -45,11 +45,14 @@ def main(preset):
     del USED[read:]                                  # rows() read every record of the study: list those drawn
     USED.extend(os.path.join(ROOT, r["record"]) for r in draws)
     fig, ax = plt.subplots(figsize=(7.5, 4.6))
+    sparse = {path for path, c in runs if c.get("undersampled")}     # catalog/study.py: to be run again
     for label, (col, pts) in curves.items():
-        f, v, failed, _ = zip(*pts) if pts else ((), (), (), ())
+        f, v, failed, paths = zip(*pts) if pts else ((), (), (), ())
         ax.plot(f, v, "-", color=col, label=label)          # (a forcing without a main-packing draw: its label)
-        for fk, vk, ok in zip(f, v, failed):
+        for fk, vk, ok, pk in zip(f, v, failed, paths):
             ax.plot(fk, vk, "o", color=col, mfc=col if ok else "none")
+            if pk in sparse:
+                ax.plot(fk, vk, "o", ms=11, mfc="none", mec="0.5")
         _, _, protocol, pair = FORCINGS[label]
         for r in (r for r in draws if r["protocol"] == protocol and r["pair"] == pair):
             slid = r["mode"] == MEAN_LOAD_SLIDE                  # its max |V| is the hold's, before any cycle
@@ -59,6 +62,9 @@ def main(preset):
     ax.set(xscale="log", yscale="log")
     ax.plot([], [], "ko", ms=3.5, alpha=0.7, label="other draws (packings, replicates)")
     ax.plot([], [], "ko", mfc="none", label="open: non-failure")
+    if sparse & {p for _, pts in curves.values() for *_, p in pts}:
+        ax.plot([], [], "o", ms=11, mfc="none", mec="0.5", label="ring: under-sampled, mode in question\n"
+                "(docs/results.md; run again)")
     if any(r["mode"] == MEAN_LOAD_SLIDE for r in draws):
         ax.plot([], [], "kx", ms=3.5, label="x: slid at the mean load, before any cycle")
     ax.axvspan(*NON_FAILURE_WINDOW_HZ, fill=False, ls="--", ec="k", label="paper non-failure window")
