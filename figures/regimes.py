@@ -245,6 +245,20 @@ def map_cells(rs):
     return out
 
 
+def _undersampled_row(rs, keys):
+    """[The map's row of the draws it leaves out as under-sampled: per forcing of keys, their modes by
+    frequency], or [] if there are none."""
+    by = {}
+    for r in _map_draws(rs):
+        if r["undersampled"]:
+            by.setdefault((r["protocol"], r["pair"], r["tau0"]), {}).setdefault(r["frequency"], []).append(r["mode"])
+    if not by:
+        return []
+    cell = {k: "; ".join("%g Hz: %s" % (f, ", ".join("%d %s" % (ms.count(m), SHORT[m]) for m in MODES if m in ms))
+                         for f, ms in sorted(by_f.items())) for k, by_f in by.items()}
+    return ["| - | under-sampled, not counted (run again) | %s |" % " | ".join(cell.get(k, "-") for k in keys)]
+
+
 def paper_map(rs):
     """Markdown lines of map_cells: per frequency, the paper's mode and each forcing's draws as mode counts,
     with P(the paper's mode) [95 % Wilson] where the paper states one; then the draws agreeing with the
@@ -280,19 +294,7 @@ def paper_map(rs):
         out.append("| %g | %s | %s |" % (f, want or "-", " | ".join(row)))
     out.append("| all | agree with the paper | " + " | ".join("%d of %d" % tuple(agree[k]) if not k[2] else "-"
                                                               for k in keys) + " |")
-    sparse = {}
-    for r in _map_draws(rs):
-        if r["undersampled"]:
-            sparse.setdefault((r["protocol"], r["pair"], r["tau0"]), []).append(r)
-    if sparse:
-        cell = {}
-        for k, rs_k in sparse.items():
-            by_f = {}
-            for r in rs_k:
-                by_f.setdefault(r["frequency"], []).append(r["mode"])
-            cell[k] = "; ".join("%g Hz: %s" % (f, ", ".join("%d %s" % (ms.count(m), SHORT[m]) for m in MODES if m in ms))
-                                for f, ms in sorted(by_f.items()))
-        out.append("| - | under-sampled, not counted (run again) | %s |" % " | ".join(cell.get(k, "-") for k in keys))
+    out.extend(_undersampled_row(rs, keys))
     for band, label in (("low", "fail, in the paper's Mode I band"), ("high", "fail, above it")):
         fs = [f for f in cells if (paper_mode(f) == "I") == (band == "low")]
         if fs:
