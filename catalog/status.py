@@ -127,8 +127,8 @@ def run_status(path):
 
 def undersampled(sample_dt, p):
     """True if a run sampled every ``sample_dt`` [s] (its run file's or record's attribute) samples sparser
-    than Params p ask (p.sample_steps p.dt) by more than one DEM step (the runs before session 12 rounded
-    the interval to the nearest step, not down): e.g. a 0.5-5 Hz paper run made before
+    than Params p ask (p.sample_steps p.dt) by more than one DEM step (earlier recorded runs sit one step
+    above today's interval: an older rounding of sample_dt to steps, measured on the paper records): e.g. a 0.5-5 Hz paper run made before
     output.max_sample_over_window, whose failure criterion missed slips shorter than its sample interval
     (docs/analysis.md, "Slip rate"). Such a run is run again."""
     return sample_dt is not None and float(sample_dt) > (p.sample_steps + 1) * p.dt * (1.0 + 1e-6)
