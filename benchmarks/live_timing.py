@@ -77,18 +77,21 @@ class Prompt:
 
 def measure(prompt, seconds):
     """Timing window of ``seconds`` in the live run: dict of steps, wall seconds, bodies, real contacts,
-    and per engine (name, execTime in ns, calls)."""
+    per engine (name, execTime in ns, calls), and ``read_steps``: the steps the run took while the counters
+    were being read (the run does not stop for the prompt, so calls and steps may differ by that many)."""
     start = ("L = %s = {'o': __import__('yade.wrapper').wrapper.Omega()}; L['o'].timingEnabled = True; "
-             "L.update(e0=%s, c0=list(map(__import__('operator').attrgetter('execCount'), L['o'].engines)), "
+             "L.update(a0=L['o'].iter, e0=%s, "
+             "c0=list(map(__import__('operator').attrgetter('execCount'), L['o'].engines)), "
              "i0=L['o'].iter, t0=__import__('time').time())" % (STATE, EXEC_TIMES))
     stop = ("L = %s; L.update(n=L['o'].iter - L['i0'], w=__import__('time').time() - L['t0'], e1=%s, "
-            "c1=list(map(__import__('operator').attrgetter('execCount'), L['o'].engines))); "
+            "c1=list(map(__import__('operator').attrgetter('execCount'), L['o'].engines)), i1=L['o'].iter); "
             "L['o'].timingEnabled = False" % (STATE, EXEC_TIMES))
     report = ("L = %s; _ = print(__import__('json').dumps(dict(steps=L['n'], wall_s=L['w'], "
               "bodies=len(L['o'].bodies), contacts=L['o'].interactions.countReal(), "
               "names=list(map(lambda e: e.label or type(e).__name__, L['o'].engines)), "
               "ns=list(map(lambda a, b: b - a, L['e0'], L['e1'])), "
-              "calls=list(map(lambda a, b: b - a, L['c0'], L['c1'])))))" % STATE)
+              "calls=list(map(lambda a, b: b - a, L['c0'], L['c1'])), "
+              "read_steps=L['i0'] - L['a0'] + L['i1'] - L['i0'] - L['n'])))" % STATE)
     prompt.run(start)
     try:
         time.sleep(seconds)

@@ -54,7 +54,9 @@ def test_live_timing_measures_a_running_yade_and_turns_its_timing_off_again(spin
     assert m["steps"] > 100
     assert m["names"] == ["ForceResetter", "InsertionSortCollider", "contacts", "newton"]
     assert all(ns >= 0 for ns in m["ns"]) and 0 < 1e-9 * sum(m["ns"]) <= m["wall_s"]
-    assert m["calls"][m["names"].index("newton")] in (m["steps"] - 1, m["steps"], m["steps"] + 1)
+    skew = m["read_steps"] + 1                               # steps taken while the counters were read
+    assert 0 <= m["read_steps"] < m["steps"] / 10
+    assert abs(m["calls"][m["names"].index("newton")] - m["steps"]) <= skew
     enabled, it = after.split()
     assert enabled == "False" and int(it) > m["steps"]       # the run went on, untimed
     rows = live_timing.table(m)
