@@ -35,6 +35,7 @@ EXCLUDED = ("_replicates.table", "_startcompare.table", "_loadcriterion.table", 
             "_shakedown.table", "_literal.table")  # draws, comparisons:
 #                                              the regime table (figures/regimes.py) reads them, the figures do not
 USED = []                                    # files drawn since the last save()
+UNDERSAMPLED = set()                         # records index() found sampled sparser than their rows ask now
 
 
 class Missing(Exception):
@@ -69,6 +70,8 @@ def index(preset, replicates=False, slid=False):
         if key not in by_src:                            # a run named by two tables counts once
             by_src[key] = dict(e.p.flat, preset=e.p.preset, study_tables=[], undersampled=e.status == "undersampled")
             out.append((src, by_src[key]))
+            if e.status == "undersampled":
+                UNDERSAMPLED.add(src)
         by_src[key]["study_tables"].append(os.path.basename(e.table))
     return out
 
@@ -163,19 +166,33 @@ def write_png(fig, path, dpi):
     print("figure:", path)
 
 
+SPARSE_NOTE = "under-sampled (mode and onset in question; to be run again: docs/results.md, session 16)"
+
+
 def save(fig, name):
-    """Write PNG + PDF and the list of files drawn; print both."""
+    """Write PNG + PDF and the list of files drawn; print both. The under-sampled records among them
+    (index()) are named on the figure, below its axes, and marked in the list."""
     out = out_dir()
     os.makedirs(out, exist_ok=True)
-    for ext in ("png", "pdf"):
-        fig.savefig(os.path.join(out, "%s.%s" % (name, ext)), dpi=120)
     used = sorted(set(USED))
+    sparse = [u for u in used if u in UNDERSAMPLED]
+    if sparse:
+        fig.text(0.005, -0.01, "%s: %s" % (SPARSE_NOTE, ", ".join(_short(u) for u in sparse)),
+                 fontsize=6, va="top", wrap=True)
+    for ext in ("png", "pdf"):
+        fig.savefig(os.path.join(out, "%s.%s" % (name, ext)), dpi=120, bbox_inches="tight" if sparse else None)
     with open(os.path.join(out, name + ".runs.txt"), "w") as f:
-        f.write("\n".join(os.path.relpath(u, ROOT) for u in used) + "\n")
+        f.write("\n".join(os.path.relpath(u, ROOT) + ("  # " + SPARSE_NOTE if u in UNDERSAMPLED else "")
+                          for u in used) + "\n")
     del USED[:]
     plt.close(fig)
     print("figure: %s (from %d runs: %s)" % (os.path.join(out, name + ".png"), len(used),
                                              ", ".join(os.path.basename(u) for u in used)))
+
+
+def _short(path):
+    """A record's name without its hash and extension: cyclic_sigma_paper_granfrix_s1_f1_m0.8084_a0.07."""
+    return os.path.basename(path).rsplit("_", 1)[0]
 
 
 def figure_options(argv, name, extra=()):

@@ -371,3 +371,25 @@ def test_sampling_resolution_finds_a_short_slip_only_where_the_samples_resolve_t
     assert max(thinned_max_rates(t, x, 1000 * t0, 269)) / (d / t0) < 0.5 * full
     rows = table(attrs, dict(t=t, x_top=x))
     assert rows[0].endswith("= 0.0002") and len(rows) == 4 + 10
+
+
+def test_a_figure_names_the_under_sampled_records_it_draws(monkeypatch, tmp_path):
+    """figures/common.save: a record index() found under-sampled is named below the figure's axes and
+    marked in its runs list; a figure drawing none of them carries no note."""
+    monkeypatch.syspath_prepend(FIG_DIR)
+    import common
+    monkeypatch.setenv("GOUGE_FIG_OUT", str(tmp_path))
+    sparse = os.path.join(ROOT, "results", "x", "cyclic_sigma_x_s1_f1_m0.8_a0.07_0123abcd.npz")
+    dense = os.path.join(ROOT, "results", "x", "cyclic_sigma_x_s1_f10_m0.8_a0.07_4567ef01.npz")
+    monkeypatch.setattr(common, "UNDERSAMPLED", {sparse})
+    notes = []
+    for name, used in (("with", [sparse, dense]), ("without", [dense])):
+        fig, ax = common.plt.subplots()
+        ax.plot([0, 1], [0, 1])
+        common.USED[:] = used
+        common.save(fig, name)
+        notes.append([t.get_text() for t in fig.texts])
+        lines = open(str(tmp_path / (name + ".runs.txt"))).read().splitlines()
+        assert [ln.split()[0] for ln in lines] == sorted(os.path.relpath(u, ROOT) for u in used)
+        assert [common.SPARSE_NOTE in ln for ln in lines] == [u == sparse for u in sorted(used)]
+    assert notes[0] == ["%s: cyclic_sigma_x_s1_f1_m0.8_a0.07" % common.SPARSE_NOTE] and notes[1] == []
