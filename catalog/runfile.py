@@ -2,7 +2,7 @@
 
 Layout::
 
-    /attrs            config (JSON of every resolved key), preset, yade_version, git_commit, seed,
+    /attrs            config (JSON of every resolved key), preset, yade_version, git_commit, machine, seed,
                       t0, vstar, dt, f_sim, length, wall_area, packing, phi0, h0, status
     /series/<name>    1D time series, one row per sample (see engines.recorder for names and units)
     /profiles/<name>  2D (sample, slab) arrays; /profiles/y_centre the slab centres at each sample
@@ -21,9 +21,9 @@ import numpy as np
 
 from bootstrap import ROOT as REPO
 
-__all__ = ["RunFile", "RunFileError", "git_commit", "read_attr", "read_run", "read_status"]
+__all__ = ["RunFile", "RunFileError", "git_commit", "machine", "read_attr", "read_run", "read_status"]
 
-JSON_ATTRS = ("config", "engines", "sources")   # attributes stored as JSON text
+JSON_ATTRS = ("config", "engines", "sources", "machine")   # attributes stored as JSON text
 MIN_FREE = 10e6                                  # bytes a flush needs free (a flush writes far less)
 
 
@@ -41,6 +41,23 @@ def git_commit():
         return head + ("+dirty" if dirty else "")
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
+
+
+def machine():
+    """The CPU a run stepped on: its model name and the SIMD features numpy dispatches to on it. A wet
+    start made again on another CPU is another draw (docs/choices.md, "Where a run is reproducible")."""
+    model = "unknown"
+    try:
+        with open("/proc/cpuinfo") as f:
+            model = next((ln.split(":", 1)[1].strip() for ln in f if ln.startswith("model name")), model)
+    except OSError:
+        pass
+    try:
+        from numpy.core._multiarray_umath import __cpu_dispatch__, __cpu_features__
+        simd = [k for k in __cpu_dispatch__ if __cpu_features__.get(k)]
+    except ImportError:
+        simd = []
+    return dict(cpu=model, numpy_simd=simd)
 
 
 class RunFile:

@@ -21,6 +21,7 @@ import time
 
 
 from catalog import naming
+from catalog.runfile import machine
 from engines import geometry, scene
 from engines.observables import gouge_unbalanced, layer_state, top_reaction
 from engines.yade_env import O, VERSION, wrapper as w
@@ -146,7 +147,7 @@ def prepare(p, log=print):
     meta = dict(ids=layer.to_dict(), h0=h0, phi0=phi0, n_gouge=len(layer.gouge), n_bodies=len(O.bodies),
                 unbalanced=gouge_unbalanced(layer), reaction_sigma_over_sigma0=fy / area / s0,
                 reaction_tau_over_sigma0=-fx / area / s0, steps=O.iter, sim_time=O.time,
-                wall_seconds=time.time() - t_wall, key=packing_key(p), preset=p.preset, yade=VERSION,
+                wall_seconds=time.time() - t_wall, key=packing_key(p), preset=p.preset, yade=VERSION, machine=machine(),
                 n_contacts=O.interactions.countReal(), config=p.flat, prep_kind=p.prep.kind,
                 walls=p.layer.walls)
     log("  phi0 = %.4f, h0/d = %.2f, unbalanced %.2e, wall reaction sigma/sigma0 = %.4f, tau/sigma0 = %.4f"

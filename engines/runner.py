@@ -27,7 +27,7 @@ from catalog.naming import run_name
 from catalog.status import SAMPLING_KEYS, RunLock, RunLocked, file_undersampled, run_status
 from engines import checkpoint, forcing, packing, scene, start
 from engines.recorder import Recorder
-from catalog.runfile import RunFile, git_commit, read_attr
+from catalog.runfile import RunFile, git_commit, machine, read_attr
 from engines.yade_env import O, VERSION, wrapper as w
 
 __all__ = ["REPO", "RunComplete", "RunLocked", "run_name", "run_path", "run_status", "build_run", "run", "run_session"]
@@ -149,7 +149,7 @@ def _provenance(p, root, layer, meta, pack_path, path, n_sample, start_meta, flu
     """Step 5: the run file's attributes: config, provenance, scales, geometry, start, engines."""
     sm = start_meta or {}
     attrs = dict(config=p.flat, preset=p.preset, sources=p.sources, yade_version=VERSION,
-                 git_commit=git_commit(), seed=p.layer.seed, t0=p.t0, vstar=p.vstar, dt=p.dt,
+                 git_commit=git_commit(), machine=machine(), seed=p.layer.seed, t0=p.t0, vstar=p.vstar, dt=p.dt,
                  f_sim=p.f_sim, period=p.period, ramp_time=p.ramp_time, duration=p.duration,
                  length=layer.length, wall_area=layer.wall_area, thickness_D=layer.wall_area / layer.length,
                  y_bottom=layer.y_bottom, packing=os.path.relpath(pack_path, root), phi0=meta["phi0"],

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from catalog.runfile import read_run
+from catalog.runfile import machine, read_run
 from tests.conftest import run_tiny
 
 
@@ -16,6 +16,8 @@ def test_dry_cyclic_run_file_is_complete_and_follows_the_sinusoid(work_dir, tiny
     assert attrs["status"] == "complete"
     for key in ("config", "yade_version", "git_commit", "seed", "t0", "vstar", "phi0"):
         assert key in attrs
+    # the CPU it stepped on (catalog.runfile.machine: a wet start is CPU-specific, docs/choices.md)
+    assert attrs["machine"] == machine() and attrs["machine"]["cpu"] != "unknown"
     assert attrs["config"]["forcing.kind"] == "cyclic_sigma"
     need = {"t", "x_top", "y_top", "vx_top", "vy_top", "h", "phi", "sigma_n", "tau", "reaction_n",
             "reaction_t", "n_contacts", "e_kin"}
