@@ -109,6 +109,7 @@ class Entry:
         self.hold_run, self.hold_record = hold_files(p, root, results_dir)
         self.error = None
         self.slid_source = None          # the hold's record or run file, when the start slid at the mean load
+        self.sparse_record = False       # its record samples sparser than the row asks now (run again)
         self.status = self._status()
 
     def _status(self):
@@ -121,7 +122,7 @@ class Entry:
                 return "damaged record"
             if not undersampled(attrs.get("sample_dt"), self.p):
                 return "recorded"
-            sparse_record = True
+            sparse_record = self.sparse_record = True
         status = run_status(self.run_file)
         if status in ("complete", "paused", "dead") and file_undersampled(self.run_file, self.p):
             return "undersampled"
@@ -138,12 +139,18 @@ class Entry:
         return status
 
     def source(self):
-        """Path the figures read: the record if there is one, else the complete run file, else None."""
-        if self.status == "recorded" or (self.status == "undersampled" and os.path.exists(self.record)):
+        """Path the figures read: the record if there is one, else the complete run file, else None. An
+        under-sampled record stays what they read while its row runs again, until the new run is complete."""
+        if self.status == "recorded" or (self.sparse_record and self.status != "complete"):
             return self.record
         if self.status == "complete" or (self.status == "undersampled" and run_status(self.run_file) == "complete"):
             return self.run_file
         return None
+
+    def sparse_source(self):
+        """Whether source() samples sparser than the row asks now (a draw left out of the map)."""
+        src = self.source()
+        return src is not None and (self.status == "undersampled" or (self.sparse_record and src == self.record))
 
     @property
     def start_folder(self):

@@ -68,9 +68,10 @@ def index(preset, replicates=False, slid=False):
             continue
         key = e.name if slid else src                    # the rows on one slid start are draws of their own
         if key not in by_src:                            # a run named by two tables counts once
-            by_src[key] = dict(e.p.flat, preset=e.p.preset, study_tables=[], undersampled=e.status == "undersampled")
+            sparse = not slid and e.sparse_source()
+            by_src[key] = dict(e.p.flat, preset=e.p.preset, study_tables=[], undersampled=sparse)
             out.append((src, by_src[key]))
-            if e.status == "undersampled":
+            if sparse:
                 UNDERSAMPLED.add(src)
         by_src[key]["study_tables"].append(os.path.basename(e.table))
     return out

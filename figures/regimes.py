@@ -60,7 +60,15 @@ def _row(c, m, path, a):
                 quiet_cycles=m.get("quiet_cycles"), stop_rule=c["failure.stop_cycles"] > 0,
                 phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"), undersampled=bool(c.get("undersampled")),
                 record=os.path.relpath(path, ROOT), seconds=_cost(m.get("seconds"), a), tables=c.get("study_tables", []),
-                start_state=a.get("start_state", ""), hold_seconds=a.get("hold_seconds", float("nan")))
+                start_state=a.get("start_state", ""), hold_seconds=a.get("hold_seconds", float("nan")),
+                makings=_makings(a))
+
+
+def _makings(a):
+    """[(start state, hold seconds)] of the starts a record's row has made: its own, and those of the runs it
+    superseded (collect_results.py carries them: a start made again elsewhere cost its own making)."""
+    own = [(a["start_state"], a.get("hold_seconds", float("nan")))] if a.get("start_state") else []
+    return own + [tuple(m) for m in a.get("superseded_makings", [])]
 
 
 def _cost(seconds, a):
@@ -111,9 +119,10 @@ def cost_by_table(preset, rs):
         table = r["tables"][0] if r["tables"] else "?"
         if r["seconds"] is not None:
             add(table, 0, r["seconds"])
-        if (r["start_state"], r["hold_seconds"]) in made:
-            made.discard((r["start_state"], r["hold_seconds"]))
-            add(table, 2, r["hold_seconds"])
+        for m in r["makings"]:
+            if m in made:
+                made.discard(m)
+                add(table, 2, m[1])
     for path, c in index(preset, replicates=True):
         if c["forcing.kind"] not in CYCLIC:
             add(c["study_tables"][0], 0, load(path)[0].get("wall_seconds", float("nan")))
@@ -124,9 +133,9 @@ def start_makings(rs):
     """[(start state, seconds)] once per making of a shared start: a start lost with its machine is made
     again (other seconds), and each making cost its own; rows that loaded a made start carry its seconds."""
     out = []
-    for r in rs:
-        if r["start_state"] and (r["start_state"], r["hold_seconds"]) not in out:
-            out.append((r["start_state"], r["hold_seconds"]))
+    for m in (m for r in rs for m in r["makings"]):
+        if m not in out:
+            out.append(m)
     return out
 
 

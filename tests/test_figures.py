@@ -150,21 +150,28 @@ def test_the_map_beside_the_papers_counts_its_draws_and_their_agreement(monkeypa
 
 def test_the_cost_counts_each_making_of_a_start_once_and_splits_study_replicates_comparisons(monkeypatch):
     """Two runs on one start made once: one making; the same start made again on another machine (its
-    seconds differ): a second making, under the table of its first run. Tables fall into the study, the
-    replicates (reported on top, issue 10) and the comparisons."""
+    seconds differ): a second making, under the table of its first run; a making only a superseded record
+    had (collect_results.py carries it) still counts. Tables fall into the study, the replicates
+    (reported on top, issue 10) and the comparisons."""
     monkeypatch.syspath_prepend(FIG_DIR)
     import regimes
     monkeypatch.setattr(regimes, "index", lambda preset, replicates=False: [])     # no thresholds runs here
     nan = float("nan")
-    rs = [dict(start_state="a", hold_seconds=60.0, seconds=3600.0, tables=["paper_dry.table"]),
-          dict(start_state="a", hold_seconds=60.0, seconds=1800.0, tables=["paper_dry.table", "paper_literal.table"]),
-          dict(start_state="a", hold_seconds=240.0, seconds=7200.0, tables=["paper_replicates.table"]),
-          dict(start_state="b", hold_seconds=nan, seconds=nan, tables=["paper_tau0.table"])]
-    assert len(regimes.start_makings(rs)) == 3
+
+    def row(start, hold, seconds, tables, superseded=()):
+        a = dict(start_state=start, hold_seconds=hold, superseded_makings=[list(m) for m in superseded])
+        return dict(start_state=start, hold_seconds=hold, seconds=seconds, tables=tables, makings=regimes._makings(a))
+    rs = [row("a", 60.0, 3600.0, ["paper_dry.table"]),
+          row("a", 60.0, 1800.0, ["paper_dry.table", "paper_literal.table"]),
+          row("a", 240.0, 7200.0, ["paper_replicates.table"]),
+          row("b", nan, nan, ["paper_tau0.table"]),
+          row("c", 30.0, 900.0, ["paper_wet_i.table"], superseded=[("c", 45.0)])]   # its old start: elsewhere
+    assert len(regimes.start_makings(rs)) == 5
     costs = regimes.cost_by_table("paper", rs)
     assert costs["paper_dry.table"] == [2, 5400.0, 1, 60.0]
     assert costs["paper_replicates.table"] == [1, 7200.0, 1, 240.0]
     assert costs["paper_tau0.table"] == [1, 0.0, 1, 0.0]                      # no recorded cost: nothing added
+    assert costs["paper_wet_i.table"] == [1, 900.0, 2, 75.0]
     assert [regimes.part_of(t) for t in ("paper_dry.table", "paper_thresholds.table", "paper_replicates.table",
                                          "paper_literal.table", "paper_dtcheck.table")] == \
         ["study", "study", "replicates", "comparison", "comparison"]

@@ -393,7 +393,8 @@ def test_run_study_sets_a_jobs_autogroup_and_says_why_when_it_cannot():
     assert out.returncode != 0 and "autogroup" in (out.stderr + out.stdout)
 
 
-def test_a_record_sampled_sparser_than_its_row_asks_is_undersampled_and_left_to_run(work_dir, tiny_packing):
+def test_a_record_sampled_sparser_than_its_row_asks_is_undersampled_and_left_to_run(work_dir, tiny_packing,
+                                                                                  monkeypatch):
     """catalog/study.py: a row whose record (or complete run file) samples sparser than the row's config
     asks now is "undersampled", a job left (TODO), its old record still what the figures draw; run again,
     the old run file goes to superseded/ and the collected record carries its cost; with the sampling
@@ -430,8 +431,17 @@ def test_a_record_sampled_sparser_than_its_row_asks_is_undersampled_and_left_to_
     collect(e)                                     # the record replaced; the old run's cost carried over
     new = records.read_record(e.record)[0]
     assert new["sample_dt"] < old["sample_dt"] and new["superseded_seconds"] == pytest.approx(old["wall_seconds"])
+    assert old["start_state"] and new["superseded_makings"] == [[old["start_state"], old["hold_seconds"]]]
+    collect(e)                                     # collected again (again=1): what it superseded stays
+    again = records.read_record(e.record)[0]
+    assert [again[k] for k in ("superseded_seconds", "superseded_makings")] == \
+        [new[k] for k in ("superseded_seconds", "superseded_makings")]
     assert entries([table], ROOT, results)[0].status == "recorded"
     os.replace(e.record + ".old", e.record)        # a fresh machine with only the old record: left to run
     os.remove(e.run_file)
     e = entries([table], ROOT, results)[0]
     assert e.status == "undersampled" and e.time_left() == pytest.approx(e.p.ramp_time + e.p.duration)
+    import catalog.study
+    monkeypatch.setattr(catalog.study, "run_status", lambda path: "paused")    # its row running again, in pieces:
+    e = entries([table], ROOT, results)[0]                                   # the old record is still drawn, as
+    assert e.status == "paused" and e.source() == e.record and e.sparse_source()   # under-sampled

@@ -4,7 +4,8 @@ Usage: /usr/bin/python3 yade_scripts/collect_results.py configs/sweeps/paper_dry
        /usr/bin/python3 yade_scripts/collect_results.py preset=paper [again=1]
 again=1 rewrites the records whose run file is still here (after a change of analysis/study.py). A record
 that was under-sampled (catalog/study.py) is replaced by its row's new run, keeping the old run's wall
-time as ``superseded_seconds`` (figures/regimes.py counts it in the row's cost).
+time as ``superseded_seconds`` and its start's making as ``superseded_makings`` (figures/regimes.py counts
+both in the row's cost); collected again, a record keeps them.
 Each record (catalog/records.py) holds the run's attributes and provenance, its summary
 (analysis.study.summarize on the full-resolution run) and its decimated series and profiles, with a
 checksum. A row whose start from rest slid at the mean load (status "mean-load slide") has no run of its
@@ -27,6 +28,9 @@ OPTIONS = (Option("preset", preset, None, "every table of this preset's study (r
            Option("again", flag, False, "rewrite the records whose run file is still here"))
 
 
+SUPERSEDED = ("superseded_seconds", "superseded_makings")   # what a record keeps of the runs it replaced
+
+
 def collect(entry, run_file=None, record=None, description=None):
     """Write the record of one complete run (or of the hold its start slid in); returns its size [bytes]."""
     attrs, s, prof = read_run(run_file or entry.run_file)
@@ -36,6 +40,10 @@ def collect(entry, run_file=None, record=None, description=None):
         old = records.read_record(path)[0]                          # its cost stays counted (regimes.py)
         if undersampled(old.get("sample_dt"), entry.p) and old.get("wall_seconds") == old.get("wall_seconds"):
             attrs["superseded_seconds"] = old.get("superseded_seconds", 0.0) + float(old["wall_seconds"])
+            attrs["superseded_makings"] = old.get("superseded_makings", []) + (        # its start's making too
+                [[old["start_state"], old.get("hold_seconds", float("nan"))]] if old.get("start_state") else [])
+        else:                                                       # the same run collected again (again=1)
+            attrs.update({k: old[k] for k in SUPERSEDED if k in old})
     attrs["study_table"] = os.path.relpath(entry.table, ROOT)
     attrs["study_line"] = entry.line
     attrs["description"] = description or entry.description
