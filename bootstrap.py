@@ -67,16 +67,19 @@ def slurm_time(text):
 
 
 def clock(text):
-    """A wall-clock moment ahead: HH:MM (today), or seconds since the epoch -> seconds since the epoch."""
+    """A wall-clock moment ahead: HH:MM (its next occurrence: today, or tomorrow once today's has passed, so
+    a session that crosses midnight can name its end), or seconds since the epoch -> seconds since the epoch."""
     text = str(text)
     if re.fullmatch(r"\d+(\.\d*)?", text):
         t = float(text)
     else:
         m = re.fullmatch(r"(\d\d?):(\d\d)", text)
-        if not m:
+        if not m or int(m.group(1)) > 23 or int(m.group(2)) > 59:
             raise ValueError("expected HH:MM or seconds since the epoch")
         now = time.localtime()
         t = time.mktime((now.tm_year, now.tm_mon, now.tm_mday, int(m.group(1)), int(m.group(2)), 0, 0, 0, -1))
+        if t <= time.time():
+            t = time.mktime((now.tm_year, now.tm_mon, now.tm_mday + 1, int(m.group(1)), int(m.group(2)), 0, 0, 0, -1))
     if t <= time.time():
         raise ValueError("lies in the past")
     return t

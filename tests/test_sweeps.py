@@ -90,8 +90,14 @@ def test_run_study_runs_what_is_left_within_its_budget(work_dir, tiny_packing):
     assert plan.returncode == 0 and plan.stdout.count("over the budget") == 2 and "2 jobs" in plan.stdout
     slow = subprocess.run(cmd + ["plan=1", "hours=1", "slowdown=1e9"], cwd=ROOT, env=ENV, capture_output=True, text=True)
     assert slow.returncode == 0 and slow.stdout.count("over the budget") == 2     # a slower machine: nothing fits
-    past = subprocess.run(cmd + ["plan=1", "until=00:00"], cwd=ROOT, env=ENV, capture_output=True, text=True)
-    assert past.returncode != 0 and "until = '00:00': lies in the past" in past.stderr
+    past = subprocess.run(cmd + ["plan=1", "until=1000"], cwd=ROOT, env=ENV, capture_output=True, text=True)
+    assert past.returncode != 0 and "until = '1000': lies in the past" in past.stderr
+    import time
+    from bootstrap import clock                    # HH:MM already passed today: the same time tomorrow
+    earlier = time.localtime(time.time() - 120)
+    ahead = clock("%02d:%02d" % (earlier.tm_hour, earlier.tm_min)) - time.time()
+    soon = clock("%02d:%02d" % time.localtime(time.time() + 180)[3:5]) - time.time()      # still today
+    assert 23 * 3600 < ahead < 24 * 3600 and 0 < soon < 240
     held = subprocess.run(cmd + ["hours=1e-6", "poll=1"], cwd=ROOT, env=ENV, capture_output=True, text=True)
     assert held.stdout.count("over the budget") == 3 and "pieces=1 runs it" in held.stdout   # said at the start
     out = subprocess.run(cmd + ["jobs=2", "hours=1", "poll=1"], cwd=ROOT, env=ENV, capture_output=True, text=True)

@@ -66,7 +66,7 @@ OPTIONS = (Option("preset", preset, None, "every table of this preset's study (r
            Option("mine", int, 0, "at most this many of those jobs this scheduler's own (0: all jobs): two studies "
                   "sharing the cores, e.g. mine=1 for one, mine=0 for the other"),
            Option("hours", float, 2.5, "wall-clock budget: a job starts only if its worst case ends within it"),
-           Option("until", clock, None, "HH:MM today by which every job must end (instead of hours)"),
+           Option("until", clock, None, "HH:MM (its next occurrence) by which every job must end (instead of hours)"),
            Option("slowdown", positive, 1.0, "this machine's ms/step over catalog/study.py STEP_MS (benchmarks/"
                   "step_cost.py against docs/performance.md): the worst cases are scaled by it"),
            Option("order", _order, "cost", "cost: cheapest first; long: dearest first; table: the tables' order"),
