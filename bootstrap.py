@@ -77,9 +77,9 @@ def clock(text):
         if not m or int(m.group(1)) > 23 or int(m.group(2)) > 59:
             raise ValueError("expected HH:MM or seconds since the epoch")
         now = time.localtime()
-        t = time.mktime((now.tm_year, now.tm_mon, now.tm_mday, int(m.group(1)), int(m.group(2)), 0, 0, 0, -1))
-        if t <= time.time():
-            t = time.mktime((now.tm_year, now.tm_mon, now.tm_mday + 1, int(m.group(1)), int(m.group(2)), 0, 0, 0, -1))
+        at = [time.mktime((now.tm_year, now.tm_mon, now.tm_mday + day, int(m.group(1)), int(m.group(2)), 0, 0, 0, -1))
+              for day in (0, 1)]                                      # mktime rolls day 32 over to the next month
+        t = at[0] if at[0] > time.time() else at[1]
     if t <= time.time():
         raise ValueError("lies in the past")
     return t

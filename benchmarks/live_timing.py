@@ -91,7 +91,7 @@ def measure(prompt, seconds):
               "names=list(map(lambda e: e.label or type(e).__name__, L['o'].engines)), "
               "ns=list(map(lambda a, b: b - a, L['e0'], L['e1'])), "
               "calls=list(map(lambda a, b: b - a, L['c0'], L['c1'])), "
-              "read_steps=L['i0'] - L['a0'] + L['i1'] - L['i0'] - L['n'])))" % STATE)
+              "read_steps=L['i1'] - L['a0'] - L['n'])))" % STATE)
     prompt.run(start)
     try:
         time.sleep(seconds)

@@ -44,8 +44,9 @@ def git_commit():
 
 
 def machine():
-    """The CPU a run stepped on: its model name and the SIMD features numpy dispatches to on it. A wet
-    start made again on another CPU is another draw (docs/choices.md, "Where a run is reproducible")."""
+    """The CPU a run stepped on: its model name and the SIMD features numpy finds on it (FMA3 and AVX2 among
+    them also choose glibc's libm path). A wet start made again on another CPU is another draw
+    (docs/choices.md, "Where a run is reproducible")."""
     model = "unknown"
     try:
         with open("/proc/cpuinfo") as f:

@@ -113,7 +113,6 @@ class Entry:
         self.status = self._status()
 
     def _status(self):
-        sparse_record = False
         if os.path.exists(self.record):
             try:
                 attrs, _, _ = records.verify_record(self.record, self.name)
@@ -122,11 +121,11 @@ class Entry:
                 return "damaged record"
             if not undersampled(attrs.get("sample_dt"), self.p):
                 return "recorded"
-            sparse_record = self.sparse_record = True
+            self.sparse_record = True
         status = run_status(self.run_file)
         if status in ("complete", "paused", "dead") and file_undersampled(self.run_file, self.p):
             return "undersampled"
-        if sparse_record and status not in ("complete", "running", "paused", "dead"):
+        if self.sparse_record and status not in ("complete", "running", "paused", "dead"):
             return "undersampled"
         if status in ("missing", "failed", "dead") and self.hold_run:
             try:

@@ -60,7 +60,6 @@ def _row(c, m, path, a):
                 quiet_cycles=m.get("quiet_cycles"), stop_rule=c["failure.stop_cycles"] > 0,
                 phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"), undersampled=bool(c.get("undersampled")),
                 record=os.path.relpath(path, ROOT), seconds=_cost(m.get("seconds"), a), tables=c.get("study_tables", []),
-                start_state=a.get("start_state", ""), hold_seconds=a.get("hold_seconds", float("nan")),
                 makings=_makings(a))
 
 

@@ -92,12 +92,6 @@ def test_run_study_runs_what_is_left_within_its_budget(work_dir, tiny_packing):
     assert slow.returncode == 0 and slow.stdout.count("over the budget") == 2     # a slower machine: nothing fits
     past = subprocess.run(cmd + ["plan=1", "until=1000"], cwd=ROOT, env=ENV, capture_output=True, text=True)
     assert past.returncode != 0 and "until = '1000': lies in the past" in past.stderr
-    import time
-    from bootstrap import clock                    # HH:MM already passed today: the same time tomorrow
-    earlier = time.localtime(time.time() - 120)
-    ahead = clock("%02d:%02d" % (earlier.tm_hour, earlier.tm_min)) - time.time()
-    soon = clock("%02d:%02d" % time.localtime(time.time() + 180)[3:5]) - time.time()      # still today
-    assert 23 * 3600 < ahead < 24 * 3600 and 0 < soon < 240
     held = subprocess.run(cmd + ["hours=1e-6", "poll=1"], cwd=ROOT, env=ENV, capture_output=True, text=True)
     assert held.stdout.count("over the budget") == 3 and "pieces=1 runs it" in held.stdout   # said at the start
     out = subprocess.run(cmd + ["jobs=2", "hours=1", "poll=1"], cwd=ROOT, env=ENV, capture_output=True, text=True)
@@ -397,6 +391,19 @@ def test_run_study_sets_a_jobs_autogroup_and_says_why_when_it_cannot():
     out = subprocess.run([sys.executable, os.path.join(ROOT, "yade_scripts", "run_study.py"), "preset=tiny",
                           "autogroup=-30", "plan=1"], capture_output=True, text=True)
     assert out.returncode != 0 and "autogroup" in (out.stderr + out.stdout)
+
+
+def test_a_clock_time_means_its_next_occurrence():
+    """bootstrap.clock: an HH:MM already passed today is the same time tomorrow (a session crossing
+    midnight names its end), one still ahead is today's; an epoch time in the past is refused."""
+    import time
+    from bootstrap import clock
+    earlier = time.localtime(time.time() - 120)
+    ahead = clock("%02d:%02d" % (earlier.tm_hour, earlier.tm_min)) - time.time()
+    soon = clock("%02d:%02d" % time.localtime(time.time() + 180)[3:5]) - time.time()
+    assert 23 * 3600 < ahead < 24 * 3600 and 0 < soon < 240
+    with pytest.raises(ValueError, match="lies in the past"):
+        clock("1000")
 
 
 def test_a_record_sampled_sparser_than_its_row_asks_is_undersampled_and_left_to_run(work_dir, tiny_packing,
