@@ -46,14 +46,11 @@ def thresholds_of(attrs, s):
 
 
 def arrested_slips(t, x, vstar, v_th, window, t_after, until):
-    """Number of slip episodes (windowed rate above v_th, then back below) that end before ``until`` [s]
-    (the onset of continuous sliding; None = the whole series): slips that arrested."""
-    t = np.asarray(t, float)
-    above = (np.abs(failure.windowed_slip_rate(t, x, window)) / vstar > v_th) & (t > t_after)
-    ends = np.nonzero(above[:-1] & ~above[1:])[0]
-    if until is not None:
-        ends = ends[t[ends] < until]
-    return int(ends.size)
+    """Number of slides (analysis.failure.slides of the windowed net slip rate over window [s]) that
+    arrest before ``until`` [s] (the onset of continuous sliding; None = the whole series)."""
+    rate = failure.windowed_slip_rate(t, x, window)
+    return sum(1 for _, end in failure.slides(t, rate, vstar, v_th, t_after)
+               if end is not None and (until is None or end < until))
 
 
 def spread(values):

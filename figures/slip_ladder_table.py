@@ -1,0 +1,94 @@
+"""Which packings fail in a slow cycle: each packing's quasi-static slip ladder against the cycle's window
+(docs/results.md, "Which packings fail at 1-10 Hz: the slip ladder"; analysis/slip_ladder.py).
+
+Prints, from the records: the slip episodes of each packing's threshold ramp (the <preset>_thresholds
+table), then every map draw of the study (start from rest, loads from continuous sliding, under the stop
+rule, sheared; figures/regimes.py) with its window [trough, mean) of sigma'_n/sigma0, the rungs inside it,
+what the ladder predicts (a rung inside: it fails; none: it does not), the net slip and the slides of the
+draw's own start where its run file is on this machine (packings/starts/, not in git), and the mode the
+run found; then the agreement by frequency. Under-sampled records (run again, docs/results.md) are marked
+and not counted.
+
+Usage: /usr/bin/python3 figures/slip_ladder_table.py [preset=paper]
+"""
+import os
+import sys
+
+from common import ROOT, figure_options, index, load  # noqa: E402
+import regimes  # noqa: E402
+from analysis.slip_ladder import MEASURES, ladder, net_slip, rungs_in_window, window  # noqa: E402
+from catalog.runfile import read_run  # noqa: E402
+
+
+def ladders(preset):
+    """{(protocol "dry"/"wet", prep.kind, layer.walls, seed): {measure: rungs}} of the threshold table's ramps."""
+    out = {}
+    for path, c in index(preset):
+        if not c["forcing.kind"].startswith("ramp_") or not any("_thresholds" in t for t in c["study_tables"]):
+            continue
+        a, s, _ = load(path)
+        key = ("wet" if c["forcing.kind"] == "ramp_pressure" else "dry", c["prep.kind"], c["layer.walls"], c["layer.seed"])
+        out[key] = {m: ladder(a, s, m) for m in MEASURES}
+    return out
+
+
+def _rung(r):
+    return "%.3f-%.3f (%.2f d, %.1e V*)" % (r["sigma_start"], r["sigma_end"], r["slip"], r["max_rate"])
+
+
+def _cell(rungs, trough, mean):
+    """window, rungs inside, prediction: three table cells; and whether the ladder predicts failure."""
+    inside = rungs_in_window(rungs, trough, mean)
+    return ("[%.3f, %.3f)" % (trough, mean), ", ".join("%.3f" % x["sigma_start"] for x in inside) or "-",
+            "fails" if inside else "no slip"), bool(inside)
+
+
+def start_slips(a):
+    """"net d: sigma' of each slide's start" of the start a cyclic record names (its ramp to the mean
+    and its hold), or "-" where its run file is not on this machine."""
+    path = os.path.join(ROOT, a.get("start_state") or "-")
+    if not os.path.isfile(path):
+        return "-"
+    sa, ss, _ = read_run(path)
+    return "%.2f d: %s" % (net_slip(sa, ss), ", ".join("%.3f" % r["sigma_start"] for r in ladder(sa, ss, t_after=0.0)) or "none")
+
+
+def main(preset):
+    lad = ladders(preset)
+    for m in MEASURES:
+        print("slip ladders of the threshold ramps, sigma'_n by the %s (sigma'_n/sigma0 where the criterion first-last "
+              "held; net slip; max windowed rate; the last rung slides on):\n" % m)
+        for key in sorted(lad):
+            print("- %s %s %s s%d: %s" % (key + ("; ".join(_rung(r) for r in lad[key][m]) or "none",)))
+        print()
+    print("| protocol | pair | f [Hz] | packing | replicate | " + " | ".join(
+        "%s window | rungs inside | predicted" % m for m in MEASURES) + " | start's slip | mode | max V/V* |")
+    print("|---|---|---|---|---|" + "---|---|---|" * len(MEASURES) + "---|---|---|")
+    tally = {}
+    for r in regimes._map_draws(regimes.rows(preset)):
+        if r["tau0"] or r["mode"] == regimes.MEAN_LOAD_SLIDE:
+            continue
+        a, s, _ = load(r["record"])
+        c = a["config"]
+        key = (r["protocol"], c["prep.kind"], c["layer.walls"], r["packing"])
+        if key not in lad:
+            continue
+        cells, fails = [], r["mode"] != "non-failure"
+        band = "1-10 Hz" if r["frequency"] <= 10 else "above 10 Hz"
+        for m in MEASURES:
+            cell, predicted = _cell(lad[key][m], *window(a, s, m))
+            cells += cell
+            if not r["undersampled"]:
+                hit = tally.setdefault((r["protocol"], band, m), [0, 0])
+                hit[0] += predicted == fails
+                hit[1] += 1
+        print("| %s | %s | %g | %d | %d | %s | %s | %s%s | %.1e |" % (
+            r["protocol"], r["pair"] or "-", r["frequency"], r["packing"], r["replicate"], " | ".join(cells), start_slips(a),
+            r["mode"], " (under-sampled)" if r["undersampled"] else "", r["vmax"]))
+    print("\nthe ladder's prediction (fails or not) against the runs, densely sampled draws:\n")
+    for (protocol, band, m), (k, n) in sorted(tally.items()):
+        print("- %s, %s, sigma'_n by the %s: %d of %d" % (protocol, band, m, k, n))
+
+
+if __name__ == "__main__":
+    main(figure_options(sys.argv[1:], "slip_ladder_table.py").preset)
