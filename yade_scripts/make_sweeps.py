@@ -50,11 +50,13 @@ LITERAL_FREQS = (1, 10, 20, 30, 100, 1000)   # Hz: the paper's four regimes (its
 DT_CHECK = (0.075, 0.15, 0.3)            # dt/t_crit of the time-step check (issue: 0.3, 0.15, 0.075 t_crit)
 DT_CHECK_DRAWS = {1000: 3, 10: 1}        # Hz: draws per step (replicates 0..n-1): a >= 500 Hz and a low-f failing case
 LOW_F_HZ, LOW_F_DT = 10, 0.3             # rows up to 10 Hz run at 0.3 t_crit (docs/choices.md, "time step")
+LADDER_FREQS = (10,)                     # Hz: the slip ladder's test on packings without cyclic runs (dry; the
+                                         # ladder predicts the dry draws at 1-10 Hz, docs/results.md "slip ladder")
 HIGH_F_T0 = 1.0e5                                                        # t0 of the runs from 500 Hz
 STEPS_PER_PERIOD = 60                                                    # > the refused 50 (configs/params.py)
 PREP = "configs/prep/granfrix.toml"                                      # the default preparation
 TABLES = ("dry", "wet_i", "wet_ii", "tau0", "injection", "replicates", "startcompare", "loadcriterion",
-          "shakedown", "literal", "dtcheck")
+          "shakedown", "literal", "dtcheck", "ladder")
 
 
 def _table_names(text):
@@ -70,6 +72,7 @@ OPTIONS = (PRESET,
            Option("replicates", int, 2, "perturbed draws of the main packing (start.replicate 1..n)"),
            Option("margin", float, 0.02, "sigma0 between the peak load and the packing's threshold"),
            Option("replicate_all", flag, False, "the replicates 1..n of every packing, not only of the main one"),
+           Option("ladder_packings", integers, [4, 5], "packings of the slip ladder's test (the ladder table)"),
            Option("write", _table_names, None, "comma-separated tables to write (default: all); "
                   "the others are left as they are"))
 
@@ -262,12 +265,22 @@ def dt_rows(preset, thr, seed, margin):
     return rows
 
 
+def ladder_rows(preset, thr, packs, margin):
+    """The slip ladder's test (docs/results.md, "Which packings fail at 1-10 Hz: the slip ladder"): dry
+    rows at LADDER_FREQS on packings whose ladders predict them before they are run."""
+    amp, rows = PAIRS["i"], []
+    for seed in packs:
+        dry_mean, _ = loads(thr[seed], margin, amp)
+        rows += rows_for(preset, thr, "dry_cyclic.toml", seed, dry_mean, amp, LADDER_FREQS, "ladder_dry")
+    return rows
+
+
 def main(argv):
     o = driver_options(argv, OPTIONS, "make_sweeps.py")
     preset, margin, packs, n_rep = o.preset, o.margin, o.packings, o.replicates
     thr, missing = thresholds(preset)
     thr = {seed: v for (seed, prep), v in thr.items() if prep == PREP and "dry" in v and "wet" in v}
-    lacking = [s for s in packs if s not in thr]
+    lacking = [s for s in packs + (o.ladder_packings if "ladder" in (o.write or TABLES) else []) if s not in thr]
     if lacking:
         sys.exit("no dry and wet continuous-sliding thresholds for packings %s of preset %s (%s): run "
                  "configs/sweeps/%s_thresholds.table first" % (lacking, preset, "; ".join(missing) or "not in the table", preset))
@@ -293,6 +306,8 @@ def main(argv):
                               % (SHAKEDOWN_FREQS, SHAKEDOWN_CYCLES, packs, SHAKEDOWN_HIGH_FREQS, main_seed)),
         "literal": lambda: (literal_rows(preset, main_seed),
                             "the paper's literal loads (dry 0.75, wet P0 0.25, +-0.07 sigma0), packing %d" % main_seed),
+        "ladder": lambda: (ladder_rows(preset, thr, o.ladder_packings, margin),
+                           "the slip ladder's test: dry at %s Hz on packings %s" % (LADDER_FREQS, o.ladder_packings)),
         "dtcheck": lambda: (dt_rows(preset, thr, main_seed, margin),
                             "the dry study rows at the dt/t_crit of %s they do not use, packing %d" % (DT_CHECK, main_seed)),
     }
