@@ -68,7 +68,7 @@ def main(preset):
     for r in regimes._map_draws(regimes.rows(preset)):
         if r["tau0"] or r["mode"] == regimes.MEAN_LOAD_SLIDE:
             continue
-        a, s, _ = load(r["record"])
+        a, s, _ = load(os.path.join(ROOT, r["record"]))
         c = a["config"]
         key = (r["protocol"], c["prep.kind"], c["layer.walls"], r["packing"])
         if key not in lad:
