@@ -2,12 +2,13 @@
 (docs/results.md, "Which packings fail at 1-10 Hz: the slip ladder"; analysis/slip_ladder.py).
 
 Prints, from the records: the slip episodes of each packing's threshold ramp (the <preset>_thresholds
-table), then every map draw of the study (start from rest, loads from continuous sliding, under the stop
-rule, sheared; figures/regimes.py) with its window [trough, mean) of sigma'_n/sigma0, the rungs inside it,
-what the ladder predicts (a rung inside: it fails; none: it does not), the net slip and the slides of the
-draw's own start where its run file is on this machine (packings/starts/, not in git), and the mode the
-run found; then the agreement by frequency. Under-sampled records (run again, docs/results.md) are marked
-and not counted.
+table) and of perturbed replicates' own (<preset>_ladder_ramps), then every map draw of the study (start
+from rest, loads from continuous sliding, under the stop rule, sheared; figures/regimes.py) with the
+ladder it is scored by (its own where measured, else its packing's), its window [trough, mean) of
+sigma'_n/sigma0, the rungs inside it, what the ladder predicts (a rung inside: it fails; none: it does
+not), the net slip and the slides of the draw's own start where its run file is on this machine
+(packings/starts/, not in git), and the mode the run found; then the agreement by frequency.
+Under-sampled records (run again, docs/results.md) are marked and not counted.
 
 Usage: /usr/bin/python3 figures/slip_ladder_table.py [preset=paper]
 """
@@ -20,16 +21,29 @@ from analysis.slip_ladder import MEASURES, ladder, net_slip, rungs_in_window, wi
 from catalog.runfile import read_run  # noqa: E402
 
 
+RAMP_TABLES = ("_thresholds", "_ladder_ramps")    # the packings' ladders, and the replicates' own
+
+
 def ladders(preset):
-    """{(protocol "dry"/"wet", prep.kind, layer.walls, seed): {measure: rungs}} of the threshold table's ramps."""
+    """{(protocol "dry"/"wet", prep.kind, layer.walls, seed, replicate): {measure: rungs}} of the threshold
+    ramps: the packings' (<preset>_thresholds table) and the perturbed replicates' (<preset>_ladder_ramps)."""
     out = {}
-    for path, c in index(preset):
-        if not c["forcing.kind"].startswith("ramp_") or not any("_thresholds" in t for t in c["study_tables"]):
+    for path, c in index(preset, replicates=True):
+        if not c["forcing.kind"].startswith("ramp_") or not any(n in t for t in c["study_tables"] for n in RAMP_TABLES):
             continue
         a, s, _ = load(path)
-        key = ("wet" if c["forcing.kind"] == "ramp_pressure" else "dry", c["prep.kind"], c["layer.walls"], c["layer.seed"])
+        key = ("wet" if c["forcing.kind"] == "ramp_pressure" else "dry", c["prep.kind"], c["layer.walls"],
+               c["layer.seed"], c.get("start.replicate", 0))
         out[key] = {m: ladder(a, s, m) for m in MEASURES}
     return out
+
+
+def ladder_of(lad, key, replicate):
+    """(rungs by measure, whose): a draw's own ladder if measured ("own"), else its packing's ("packing's");
+    (None, None) if neither was."""
+    if key + (replicate,) in lad:
+        return lad[key + (replicate,)], "own"
+    return (lad[key + (0,)], "packing's") if key + (0,) in lad else (None, None)
 
 
 def _rung(r):
@@ -59,35 +73,36 @@ def main(preset):
         print("slip ladders of the threshold ramps, sigma'_n by the %s (sigma'_n/sigma0 where the criterion first-last "
               "held; net slip; max windowed rate; the last rung slides on):\n" % m)
         for key in sorted(lad):
-            print("- %s %s %s s%d: %s" % (key + ("; ".join(_rung(r) for r in lad[key][m]) or "none",)))
+            print("- %s %s %s s%d r%d: %s" % (key + ("; ".join(_rung(r) for r in lad[key][m]) or "none",)))
         print()
-    print("| protocol | pair | f [Hz] | packing | replicate | " + " | ".join(
+    print("| protocol | pair | f [Hz] | packing | replicate | ladder | " + " | ".join(
         "%s window | rungs inside | predicted" % m for m in MEASURES) + " | start's slip | mode | max V/V* |")
-    print("|---|---|---|---|---|" + "---|---|---|" * len(MEASURES) + "---|---|---|")
+    print("|---|---|---|---|---|---|" + "---|---|---|" * len(MEASURES) + "---|---|---|")
     tally = {}
     for r in regimes._map_draws(regimes.rows(preset)):
         if r["tau0"] or r["mode"] == regimes.MEAN_LOAD_SLIDE:
             continue
         a, s, _ = load(os.path.join(ROOT, r["record"]))
         c = a["config"]
-        key = (r["protocol"], c["prep.kind"], c["layer.walls"], r["packing"])
-        if key not in lad:
+        rungs, whose = ladder_of(lad, (r["protocol"], c["prep.kind"], c["layer.walls"], r["packing"]), r["replicate"])
+        if rungs is None:
             continue
         cells, fails = [], r["mode"] != "non-failure"
         band = "1-10 Hz" if r["frequency"] <= 10 else "above 10 Hz"
         for m in MEASURES:
-            cell, predicted = _cell(lad[key][m], *window(a, s, m))
+            cell, predicted = _cell(rungs[m], *window(a, s, m))
             cells += cell
             if not r["undersampled"]:
-                hit = tally.setdefault((r["protocol"], band, m), [0, 0])
+                hit = tally.setdefault((r["protocol"], band, m, whose), [0, 0])
                 hit[0] += predicted == fails
                 hit[1] += 1
-        print("| %s | %s | %g | %d | %d | %s | %s | %s%s | %.1e |" % (
-            r["protocol"], r["pair"] or "-", r["frequency"], r["packing"], r["replicate"], " | ".join(cells), start_slips(a),
+        print("| %s | %s | %g | %d | %d | %s | %s | %s | %s%s | %.1e |" % (
+            r["protocol"], r["pair"] or "-", r["frequency"], r["packing"], r["replicate"], whose, " | ".join(cells),
+            start_slips(a),
             r["mode"], " (under-sampled)" if r["undersampled"] else "", r["vmax"]))
     print("\nthe ladder's prediction (fails or not) against the runs, densely sampled draws:\n")
-    for (protocol, band, m), (k, n) in sorted(tally.items()):
-        print("- %s, %s, sigma'_n by the %s: %d of %d" % (protocol, band, m, k, n))
+    for (protocol, band, m, whose), (k, n) in sorted(tally.items()):
+        print("- %s, %s, sigma'_n by the %s, scored by its %s ladder: %d of %d" % (protocol, band, m, whose, k, n))
 
 
 if __name__ == "__main__":

@@ -52,11 +52,13 @@ DT_CHECK_DRAWS = {1000: 3, 10: 1}        # Hz: draws per step (replicates 0..n-1
 LOW_F_HZ, LOW_F_DT = 10, 0.3             # rows up to 10 Hz run at 0.3 t_crit (docs/choices.md, "time step")
 LADDER_FREQS = (10,)                     # Hz: the slip ladder's test on packings without cyclic runs (dry; the
                                          # ladder predicts the dry draws at 1-10 Hz, docs/results.md "slip ladder")
+LADDER_RAMPS = {1: (1, 2), 2: (1,)}      # packing: replicates whose own dry ladder is measured (a threshold ramp
+                                         # from the replicate's perturbed packing: is a ladder the packing's?)
 HIGH_F_T0 = 1.0e5                                                        # t0 of the runs from 500 Hz
 STEPS_PER_PERIOD = 60                                                    # > the refused 50 (configs/params.py)
 PREP = "configs/prep/granfrix.toml"                                      # the default preparation
 TABLES = ("dry", "wet_i", "wet_ii", "tau0", "injection", "replicates", "startcompare", "loadcriterion",
-          "shakedown", "literal", "dtcheck", "ladder")
+          "shakedown", "literal", "dtcheck", "ladder", "ladder_ramps")
 
 
 def _table_names(text):
@@ -275,6 +277,19 @@ def ladder_rows(preset, thr, packs, margin):
     return rows
 
 
+def ladder_ramp_rows(preset):
+    """Dry threshold ramps of perturbed replicates (LADDER_RAMPS): the same perturbation a cyclic replicate's
+    start gets (engines/start.py, seeded by packing and replicate), so each is that replicate's own ladder."""
+    rows = []
+    for seed, reps in LADDER_RAMPS.items():
+        for k in reps:
+            keys = {"layer.seed": seed, "start.replicate": k}
+            load_params([os.path.join(ROOT, "configs", "dry_threshold.toml"), os.path.join(ROOT, PREP)], dict(keys, preset=preset))
+            rows.append(dict(keys, description="ladder_ramp_dry_s%d_r%d" % (seed, k),
+                             config="configs/dry_threshold.toml,%s" % PREP, preset=preset))
+    return rows
+
+
 def main(argv):
     o = driver_options(argv, OPTIONS, "make_sweeps.py")
     preset, margin, packs, n_rep = o.preset, o.margin, o.packings, o.replicates
@@ -308,6 +323,8 @@ def main(argv):
                             "the paper's literal loads (dry 0.75, wet P0 0.25, +-0.07 sigma0), packing %d" % main_seed),
         "ladder": lambda: (ladder_rows(preset, thr, o.ladder_packings, margin),
                            "the slip ladder's test: dry at %s Hz on packings %s" % (LADDER_FREQS, o.ladder_packings)),
+        "ladder_ramps": lambda: (ladder_ramp_rows(preset), "dry threshold ramps of the replicates %s (packing: "
+                                 "replicates): each replicate's own slip ladder" % LADDER_RAMPS),
         "dtcheck": lambda: (dt_rows(preset, thr, main_seed, margin),
                             "the dry study rows at the dt/t_crit of %s they do not use, packing %d" % (DT_CHECK, main_seed)),
     }
