@@ -458,3 +458,21 @@ def test_a_record_sampled_sparser_than_its_row_asks_is_undersampled_and_left_to_
     monkeypatch.setattr(catalog.study, "run_status", lambda path: "paused")    # its row running again, in pieces:
     e = entries([table], ROOT, results)[0]                                   # the old record is still drawn, as
     assert e.status == "paused" and e.source() == e.record and e.sparse_source()   # under-sampled
+
+
+def test_ladder_rows_load_each_packing_from_its_own_threshold_and_ramps_name_their_replicate():
+    """make_sweeps ladder: dry rows at LADDER_FREQS, trough margin above each packing's own continuous-sliding
+    threshold; ladder_ramps: one dry threshold ramp per (packing, replicate) of LADDER_RAMPS, replicate kept."""
+    import importlib
+    sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
+    ms = importlib.import_module("make_sweeps")
+    thr = {4: {"dry": 0.71, "wet": 0.66}, 5: {"dry": 0.7628, "wet": 0.70}}
+    rows = ms.ladder_rows("small", thr, [4, 5], 0.02)
+    assert [(r["layer.seed"], r["forcing.frequency"]) for r in rows] == [(s, f) for s in (4, 5) for f in ms.LADDER_FREQS]
+    for r in rows:
+        trough = r["forcing.mean_over_sigma0"] - r["forcing.amplitude_over_sigma0"]
+        assert abs(trough - (thr[r["layer.seed"]]["dry"] + 0.02)) < 1e-9 and r["config"].startswith("configs/dry_cyclic")
+    ramps = ms.ladder_ramp_rows("small")
+    assert {(r["layer.seed"], r["start.replicate"]) for r in ramps} == {
+        (s, k) for s, reps in ms.LADDER_RAMPS.items() for k in reps}
+    assert all(r["config"].startswith("configs/dry_threshold.toml") and r["start.replicate"] > 0 for r in ramps)
