@@ -467,8 +467,11 @@ def test_ladder_rows_load_each_packing_from_its_own_threshold_and_ramps_name_the
     sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
     ms = importlib.import_module("make_sweeps")
     thr = {4: {"dry": 0.71, "wet": 0.66}, 5: {"dry": 0.7628, "wet": 0.70}}
-    rows = ms.ladder_rows("small", thr, [4, 5], 0.02)
-    assert [(r["layer.seed"], r["forcing.frequency"]) for r in rows] == [(s, f) for s in (4, 5) for f in ms.LADDER_FREQS]
+    rows = ms.ladder_rows("small", thr, [4, 5], 0.02, {5: (1, 2)})
+    assert [(r["layer.seed"], r["start.replicate"], r["forcing.frequency"]) for r in rows] == [
+        (s, k, f) for s, k in ((4, 0), (5, 0), (5, 1), (5, 2)) for f in ms.LADDER_FREQS]   # packings, then draws
+    assert rows[2]["forcing.mean_over_sigma0"] == rows[1]["forcing.mean_over_sigma0"]      # a draw: its packing's loads
+    assert rows[2]["description"] != rows[1]["description"]
     for r in rows:
         trough = r["forcing.mean_over_sigma0"] - r["forcing.amplitude_over_sigma0"]
         assert abs(trough - (thr[r["layer.seed"]]["dry"] + 0.02)) < 1e-9 and r["config"].startswith("configs/dry_cyclic")
