@@ -7,8 +7,10 @@ mass-weighted velocity, sigma'_yy the slab effective stress (compression > 0), P
 (grid row means, linearly interpolated to the slab centres; 0 in a dry run). Gradients by central
 differences in y (one-sided at the end slabs), the time derivative by central differences between
 profile samples. Each term is returned normalised by E/d (the paper's "normalised by d/E" multiplies a
-force density by d/E), shape (samples, slabs). With our sign convention (compression positive) the
-stress term enters as -d sigma'_yy/dy; we report each term as it appears in Eq. 18 with that sign.
+force density by d/E), shape (samples, slabs), with the sign it has in Eq. 18. The paper's sigma' is
+compression-positive, as ours is: its Eq. 17 reads rho Dv/Dt = -grad P - div sigma', so a layer at rest
+has dP/dy = -d sigma'_yy/dy (the total stress uniform) and the two terms cancel; the 'residual', the sum
+of the four, is what the profiles leave unbalanced (docs/analysis.md, "The momentum balance").
 """
 import numpy as np
 
@@ -31,12 +33,13 @@ def pressure_profile(P_grid, y0, dy_grid, y_slabs):
 
 
 def momentum_terms(prof, E, d, y0=None):
-    """Dict of Eq. 18 terms / (E/d): kinetic, seepage (0 if dry), stress, inertia; plus 'residual'."""
+    """Dict of Eq. 18 terms / (E/d), each (samples, slabs): kinetic, seepage (0 if dry), stress, inertia,
+    and 'residual', their sum (0 where the profiles balance)."""
     t, y = prof["t"], prof["y_centre"]
     rho, vx, vy = prof["density"], prof["vx"], prof["vy"]
     scale = E / d
     kin = np.array([_ddy(0.5 * rho[k] * (vx[k] ** 2 + vy[k] ** 2), y[k]) for k in range(t.size)])
-    stress = -np.array([_ddy(prof["sigma_yy"][k], y[k]) for k in range(t.size)])
+    stress = np.array([_ddy(prof["sigma_yy"][k], y[k]) for k in range(t.size)])
     inertia = rho * np.gradient(vy, t, axis=0) if t.size > 1 else np.zeros_like(vy)
     if "P_grid" in prof:
         P = pressure_profile(prof["P_grid"], y0, prof["grid_dy"], y)

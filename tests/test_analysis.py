@@ -80,11 +80,38 @@ def test_momentum_terms_of_known_profiles():
     prof = dict(t=t, y_centre=y, density=np.full_like(y, 2.0), vx=np.zeros_like(y), vy=np.sqrt(y) * t[:, None],
                 sigma_yy=5.0 * y)
     terms = momentum.momentum_terms(prof, E=1.0, d=1.0)
-    assert np.allclose(terms["stress"], -5.0)                          # -d(5y)/dy
+    assert np.allclose(terms["stress"], 5.0)                           # d(5y)/dy, compression positive
     assert np.allclose(terms["kinetic"][1], 1.0, atol=1e-12)          # d/dy(1/2 2 y t^2) at t = 1
     assert np.allclose(terms["inertia"][1], 2.0 * np.sqrt(y[1]))      # rho dv/dt
     assert np.all(terms["seepage"] == 0)
     assert momentum.mean_magnitudes(terms)["stress"] == pytest.approx(5.0)
+
+
+def test_momentum_balance_closes_on_a_layer_at_rest_and_on_a_standing_wave():
+    """Eq. 18 with sigma' compression-positive (the paper's Eq. 17): a drained layer at rest carries the
+    seepage force in its skeleton (sigma' + P uniform), and a dry standing wave's stress gradient drives
+    its acceleration; either way the four terms sum to zero, which a wrong sign doubles instead."""
+    t = np.array([0.0, 1.0, 2.0])
+    y = np.linspace(0.0, 1.0, 11)[None, :].repeat(t.size, axis=0)
+    grid_y = np.linspace(0.0, 1.0, 21)
+    P = np.tile((10.0 - 3.0 * grid_y)[None, :, None], (t.size, 1, 4))      # (samples, ny, nx), linear in y
+    rest = dict(t=t, y_centre=y, density=np.full_like(y, 2.0), vx=np.zeros_like(y), vy=np.zeros_like(y),
+                sigma_yy=2.0 + 3.0 * y, P_grid=P, grid_dy=np.full(t.size, 0.05))
+    terms = momentum.momentum_terms(rest, E=1.0, d=1.0, y0=0.0)
+    assert np.allclose(terms["seepage"], -3.0) and np.allclose(terms["stress"], 3.0)
+    assert np.allclose(terms["residual"], 0.0, atol=1e-12)
+
+    rho, amp, k, w = 3.0, 1e-6, np.pi, 2 * np.pi                            # v_y = amp sin(ky) cos(wt)
+    t = np.linspace(0.0, 1.0, 401)
+    y = np.linspace(0.0, 1.0, 201)[None, :].repeat(t.size, axis=0)
+    vy = amp * np.sin(k * y) * np.cos(w * t)[:, None]
+    sig = -rho * amp * w / k * np.cos(k * y) * np.sin(w * t)[:, None]      # rho dv/dt = -d sigma'/dy
+    wave = dict(t=t, y_centre=y, density=np.full_like(y, rho), vx=np.zeros_like(y), vy=vy, sigma_yy=sig)
+    terms = momentum.momentum_terms(wave, E=1.0, d=1.0)
+    inner = (slice(1, -1), slice(1, -1))                                   # central differences only
+    scale = np.max(np.abs(terms["inertia"][inner]))
+    assert scale == pytest.approx(rho * amp * w, rel=1e-3)
+    assert np.max(np.abs(terms["residual"][inner])) < 1e-3 * scale
 
 
 def test_error_norms_and_stability_checks():
