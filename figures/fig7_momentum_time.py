@@ -85,6 +85,7 @@ def main(preset):
             ax.set_title("(%s) %s %g Hz, %s (%d profiles)" % ("ABCDEF"[3 * row + col], kind, f, note, on.sum()),
                          fontsize=9)
             ax.set_xlabel(r"$t/t_0$")
+            ax.ticklabel_format(axis="x", useOffset=False)
             if col == 0:
                 ax.set_ylabel("term / (E/d)")
     axes[1, 0].legend(fontsize=8)
