@@ -400,3 +400,24 @@ def test_a_figure_names_the_under_sampled_records_it_draws(monkeypatch, tmp_path
         assert [ln.split()[0] for ln in lines] == sorted(os.path.relpath(u, ROOT) for u in used)
         assert [common.SPARSE_NOTE in ln for ln in lines] == [u == sparse for u in sorted(used)]
     assert notes[0] == ["%s: cyclic_sigma_x_s1_f1_m0.8_a0.07" % common.SPARSE_NOTE] and notes[1] == []
+
+
+def test_momentum_closure_reads_a_balanced_layer_as_closed_and_an_unbalanced_one_as_open(monkeypatch):
+    """A drained layer whose sigma' + P is uniform closes (residual / largest term ~ 0) over the 3 periods
+    before its onset; the same layer with the skeleton's gradient reversed leaves the residual at twice
+    the largest term."""
+    import numpy as np
+    monkeypatch.syspath_prepend(FIG_DIR)
+    import momentum_closure
+    monkeypatch.setattr(momentum_closure, "summarize", lambda a, s, prof: {"t_fail": 6.0})
+    t = np.linspace(0.0, 10.0, 101)
+    y = np.tile(np.linspace(0.0, 1.0, 11), (t.size, 1))
+    P = np.tile((5.0 - 2.0 * np.linspace(0.0, 1.0, 21))[None, :, None], (t.size, 1, 3)) * (1 + 0.1 * np.sin(t))[:, None, None]
+    zero = np.zeros_like(y)
+    prof = dict(t=t, y_centre=y, density=zero + 2.0, vx=zero, vy=zero, sigma_yy=1.0 + 2.0 * y * (1 + 0.1 * np.sin(t))[:, None],
+                P_grid=P, grid_dy=np.full(t.size, 0.05))
+    attrs = dict(config={"grains.E": 1.0, "grains.d": 1.0}, y_bottom=0.0, ramp_time=0.0, period=1.0)
+    m = momentum_closure.closure(attrs, None, prof)
+    assert m["profiles"] == 30 and m["ratio"] < 1e-9                       # t in (3, 6]: 30 profiles
+    m = momentum_closure.closure(attrs, None, dict(prof, sigma_yy=1.0 - 2.0 * y * (1 + 0.1 * np.sin(t))[:, None]))
+    assert m["ratio"] == pytest.approx(2.0)
