@@ -461,15 +461,16 @@ def test_a_record_sampled_sparser_than_its_row_asks_is_undersampled_and_left_to_
 
 
 def test_ladder_rows_load_each_packing_from_its_own_threshold_and_ramps_name_their_replicate():
-    """make_sweeps ladder: dry rows at LADDER_FREQS, trough margin above each packing's own continuous-sliding
+    """make_sweeps ladder: dry rows at LADDER_FREQS in LADDER's order (a table's lines stay put as draws join),
+    trough margin above each packing's own continuous-sliding
     threshold; ladder_ramps: one dry threshold ramp per (packing, replicate) of LADDER_RAMPS, replicate kept."""
     import importlib
     sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
     ms = importlib.import_module("make_sweeps")
     thr = {4: {"dry": 0.71, "wet": 0.66}, 5: {"dry": 0.7628, "wet": 0.70}}
-    rows = ms.ladder_rows("small", thr, [4, 5], 0.02, {5: (1, 2)})
+    rows = ms.ladder_rows("small", thr, ((4, 0), (5, 0), (5, 1), (5, 2)), 0.02)
     assert [(r["layer.seed"], r["start.replicate"], r["forcing.frequency"]) for r in rows] == [
-        (s, k, f) for s, k in ((4, 0), (5, 0), (5, 1), (5, 2)) for f in ms.LADDER_FREQS]   # packings, then draws
+        (s, k, f) for s, k in ((4, 0), (5, 0), (5, 1), (5, 2)) for f in ms.LADDER_FREQS]   # in the given order
     assert rows[2]["forcing.mean_over_sigma0"] == rows[1]["forcing.mean_over_sigma0"]      # a draw: its packing's loads
     assert rows[2]["description"] != rows[1]["description"]
     for r in rows:

@@ -54,8 +54,9 @@ LADDER_FREQS = (10,)                     # Hz: the slip ladder's test on packing
                                          # ladder predicts the dry draws at 1-10 Hz, docs/results.md "slip ladder")
 LADDER_RAMPS = {1: (1, 2), 2: (1,)}      # packing: replicates whose own dry ladder is measured (a threshold ramp
                                          # from the replicate's perturbed packing: is a ladder the packing's?)
-LADDER_DRAWS = {2: (1,)}                 # packing: replicates with a measured ladder (LADDER_RAMPS) and no cyclic
-                                         # row of the study, run at LADDER_FREQS at the packing's loads (the ladder table)
+LADDER = ((4, 0), (5, 0), (6, 0), (2, 1), (7, 0))   # (packing, replicate) of the ladder table's rows, in the
+                                         # order they joined the test, so its lines stay put: packings without a cyclic
+                                         # row, and replicates whose own ladder is measured (LADDER_RAMPS)
 HIGH_F_T0 = 1.0e5                                                        # t0 of the runs from 500 Hz
 STEPS_PER_PERIOD = 60                                                    # > the refused 50 (configs/params.py)
 PREP = "configs/prep/granfrix.toml"                                      # the default preparation
@@ -76,7 +77,6 @@ OPTIONS = (PRESET,
            Option("replicates", int, 2, "perturbed draws of the main packing (start.replicate 1..n)"),
            Option("margin", float, 0.02, "sigma0 between the peak load and the packing's threshold"),
            Option("replicate_all", flag, False, "the replicates 1..n of every packing, not only of the main one"),
-           Option("ladder_packings", integers, [4, 5, 6], "packings of the slip ladder's test (the ladder table)"),
            Option("write", _table_names, None, "comma-separated tables to write (default: all); "
                   "the others are left as they are"))
 
@@ -269,13 +269,13 @@ def dt_rows(preset, thr, seed, margin):
     return rows
 
 
-def ladder_rows(preset, thr, packs, margin, draws=None):
+def ladder_rows(preset, thr, draws, margin):
     """The slip ladder's test (docs/results.md, "Which packings fail at 1-10 Hz: the slip ladder"): dry
-    rows at LADDER_FREQS on packings whose ladders predict them before they are run, then on the perturbed
-    replicates of ``draws`` ({packing: replicates}, LADDER_DRAWS), each at its packing's loads as every
-    replicate of the study (its own ladder: a ladder_ramps row)."""
+    rows at LADDER_FREQS for each (packing, replicate) of ``draws`` (LADDER), in its order, each predicted by
+    its ladder before it is run; a replicate at its packing's loads, as every replicate of the study (its
+    own ladder: a ladder_ramps row)."""
     amp, rows = PAIRS["i"], []
-    for seed, k in [(s, 0) for s in packs] + [(s, k) for s, reps in (draws or {}).items() for k in reps]:
+    for seed, k in draws:
         dry_mean, _ = loads(thr[seed], margin, amp)
         rows += rows_for(preset, thr, "dry_cyclic.toml", seed, dry_mean, amp, LADDER_FREQS, "ladder_dry", replicate=k)
     return rows
@@ -299,7 +299,7 @@ def main(argv):
     preset, margin, packs, n_rep = o.preset, o.margin, o.packings, o.replicates
     thr, missing = thresholds(preset)
     thr = {seed: v for (seed, prep), v in thr.items() if prep == PREP and "dry" in v and "wet" in v}
-    ladder = o.ladder_packings + list(LADDER_DRAWS) if "ladder" in (o.write or TABLES) else []
+    ladder = sorted({s for s, _ in LADDER}) if "ladder" in (o.write or TABLES) else []
     lacking = [s for s in packs + ladder if s not in thr]
     if lacking:
         sys.exit("no dry and wet continuous-sliding thresholds for packings %s of preset %s (%s): run "
@@ -326,9 +326,9 @@ def main(argv):
                               % (SHAKEDOWN_FREQS, SHAKEDOWN_CYCLES, packs, SHAKEDOWN_HIGH_FREQS, main_seed)),
         "literal": lambda: (literal_rows(preset, main_seed),
                             "the paper's literal loads (dry 0.75, wet P0 0.25, +-0.07 sigma0), packing %d" % main_seed),
-        "ladder": lambda: (ladder_rows(preset, thr, o.ladder_packings, margin, LADDER_DRAWS),
-                           "the slip ladder's test: dry at %s Hz on packings %s, then on the replicates %s (packing: "
-                           "replicates)" % (LADDER_FREQS, o.ladder_packings, LADDER_DRAWS)),
+        "ladder": lambda: (ladder_rows(preset, thr, LADDER, margin),
+                           "the slip ladder's test: dry at %s Hz on (packing, replicate) %s, in the order they "
+                           "joined it" % (LADDER_FREQS, list(LADDER))),
         "ladder_ramps": lambda: (ladder_ramp_rows(preset), "dry threshold ramps of the replicates %s (packing: "
                                  "replicates): each replicate's own slip ladder" % LADDER_RAMPS),
         "dtcheck": lambda: (dt_rows(preset, thr, main_seed, margin),
