@@ -54,9 +54,9 @@ LADDER_FREQS = (10,)                     # Hz: the slip ladder's test on packing
                                          # ladder predicts the dry draws at 1-10 Hz, docs/results.md "slip ladder")
 LADDER_RAMPS = {1: (1, 2), 2: (1,)}      # packing: replicates whose own dry ladder is measured (a threshold ramp
                                          # from the replicate's perturbed packing: is a ladder the packing's?)
-LADDER = ((4, 0), (5, 0), (6, 0), (2, 1), (7, 0))   # (packing, replicate) of the ladder table's rows, in the
-                                         # order they joined the test, so its lines stay put: packings without a cyclic
-                                         # row, and replicates whose own ladder is measured (LADDER_RAMPS)
+LADDER = ((4, 0), (5, 0), (6, 0), (2, 1), (7, 0), (8, 0))   # (packing, replicate) of the ladder table's rows,
+                                         # in the order they joined the test, so its lines stay put: packings without
+                                         # a cyclic row, and replicates whose own ladder is measured (LADDER_RAMPS)
 HIGH_F_T0 = 1.0e5                                                        # t0 of the runs from 500 Hz
 STEPS_PER_PERIOD = 60                                                    # > the refused 50 (configs/params.py)
 PREP = "configs/prep/granfrix.toml"                                      # the default preparation
