@@ -12,8 +12,6 @@ Usage: /usr/bin/python3 figures/momentum_closure.py [preset=small]
 """
 import sys
 
-import numpy as np
-
 from common import WET_PAIRS, figure_options, index, load, per_frequency, summarize  # noqa: E402
 from analysis.momentum import mean_magnitudes, momentum_terms  # noqa: E402
 from fig7_momentum_time import window  # noqa: E402

@@ -462,8 +462,8 @@ def test_a_record_sampled_sparser_than_its_row_asks_is_undersampled_and_left_to_
 
 def test_ladder_rows_load_each_packing_from_its_own_threshold_and_ramps_name_their_replicate():
     """make_sweeps ladder: dry rows at LADDER_FREQS in LADDER's order (a table's lines stay put as draws join),
-    trough margin above each packing's own continuous-sliding
-    threshold; ladder_ramps: one dry threshold ramp per (packing, replicate) of LADDER_RAMPS, replicate kept."""
+    trough margin above each packing's own continuous-sliding threshold; ladder_ramps: one dry threshold
+    ramp per (packing, replicate) of LADDER_RAMPS, replicate kept."""
     import importlib
     sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
     ms = importlib.import_module("make_sweeps")
