@@ -33,7 +33,7 @@ from physics.paper import PAIRS as WET_PAIRS  # noqa: E402,F401  (Delta P / sigm
 INJECTION_RATE = load_params([os.path.join(ROOT, "configs", "wet_injection.toml")]).forcing.rate_over_sigma0
 EXCLUDED = ("_replicates.table", "_startcompare.table", "_loadcriterion.table", "_dtcheck.table",
             "_shakedown.table", "_literal.table", "_ladder.table",
-            "_ladder_ramps.table")  # draws, comparisons:
+            "_ladder_ramps.table", "_ramprate.table")  # draws, comparisons:
 #                                              the regime table (figures/regimes.py) reads them, the figures do not
 USED = []                                    # files drawn since the last save()
 UNDERSAMPLED = set()                         # records index() found sampled sparser than their rows ask now

@@ -480,3 +480,23 @@ def test_ladder_rows_load_each_packing_from_its_own_threshold_and_ramps_name_the
     assert {(r["layer.seed"], r["start.replicate"]) for r in ramps} == {
         (s, k) for s, reps in ms.LADDER_RAMPS.items() for k in reps}
     assert all(r["config"].startswith("configs/dry_threshold.toml") and r["start.replicate"] > 0 for r in ramps)
+
+
+def test_ramp_rate_rows_are_the_threshold_ramps_slower_by_the_stated_factor():
+    """make_sweeps ramprate: one dry threshold ramp per RAMP_RATE_PACKINGS, at the threshold config's rate over
+    SLOWER, resolving to a run name of its own (not the threshold table's run of that packing)."""
+    import importlib
+    from catalog.naming import run_name
+    from configs import load_params
+    sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
+    ms = importlib.import_module("make_sweeps")
+    files = [os.path.join(ROOT, "configs", "dry_threshold.toml"), os.path.join(ROOT, ms.PREP)]
+    base = load_params(files, {"preset": "small"})
+    rows = ms.ramp_rate_rows("small")
+    assert [r["layer.seed"] for r in rows] == list(ms.RAMP_RATE_PACKINGS)
+    for r in rows:
+        assert abs(r["forcing.rate_over_sigma0"] * ms.SLOWER - base.forcing.rate_over_sigma0) < 1e-12
+        keys = {k: v for k, v in r.items() if "." in k}
+        slow = load_params(files, dict(keys, preset="small"))
+        fast = load_params(files, {"preset": "small", "layer.seed": r["layer.seed"]})
+        assert run_name(slow) != run_name(fast)

@@ -57,11 +57,14 @@ LADDER_RAMPS = {1: (1, 2), 2: (1,)}      # packing: replicates whose own dry lad
 LADDER = ((4, 0), (5, 0), (6, 0), (2, 1), (7, 0), (8, 0))   # (packing, replicate) of the ladder table's rows,
                                          # in the order they joined the test, so its lines stay put: packings without
                                          # a cyclic row, and replicates whose own ladder is measured (LADDER_RAMPS)
+RAMP_RATE_PACKINGS = (8, 7)              # packings whose dry threshold ramp is run again SLOWER times slower: does the
+SLOWER = 10.0                            # ramp's rate (2 sigma0/s) set its onset below where the cycled layer slips
+                                         # (packing 8 fails at 10 Hz 0.025 above it; docs/results.md, the slip ladder)?
 HIGH_F_T0 = 1.0e5                                                        # t0 of the runs from 500 Hz
 STEPS_PER_PERIOD = 60                                                    # > the refused 50 (configs/params.py)
 PREP = "configs/prep/granfrix.toml"                                      # the default preparation
 TABLES = ("dry", "wet_i", "wet_ii", "tau0", "injection", "replicates", "startcompare", "loadcriterion",
-          "shakedown", "literal", "dtcheck", "ladder", "ladder_ramps")
+          "shakedown", "literal", "dtcheck", "ladder", "ladder_ramps", "ramprate")
 
 
 def _table_names(text):
@@ -294,6 +297,20 @@ def ladder_ramp_rows(preset):
     return rows
 
 
+def ramp_rate_rows(preset):
+    """Dry threshold ramps of RAMP_RATE_PACKINGS at 1/SLOWER of the threshold table's rate (forcing.rate_over_sigma0
+    of configs/dry_threshold.toml), otherwise the threshold table's rows."""
+    files = [os.path.join(ROOT, "configs", "dry_threshold.toml"), os.path.join(ROOT, PREP)]
+    rate = load_params(files, {"preset": preset}).forcing.rate_over_sigma0 / SLOWER
+    rows = []
+    for seed in RAMP_RATE_PACKINGS:
+        keys = {"layer.seed": seed, "forcing.rate_over_sigma0": rate}
+        load_params(files, dict(keys, preset=preset))
+        rows.append(dict(keys, description="ramprate_dry_s%d" % seed, config="configs/dry_threshold.toml,%s" % PREP,
+                         preset=preset))
+    return rows
+
+
 def main(argv):
     o = driver_options(argv, OPTIONS, "make_sweeps.py")
     preset, margin, packs, n_rep = o.preset, o.margin, o.packings, o.replicates
@@ -331,6 +348,8 @@ def main(argv):
                            "joined it" % (LADDER_FREQS, list(LADDER))),
         "ladder_ramps": lambda: (ladder_ramp_rows(preset), "dry threshold ramps of the replicates %s (packing: "
                                  "replicates): each replicate's own slip ladder" % LADDER_RAMPS),
+        "ramprate": lambda: (ramp_rate_rows(preset), "dry threshold ramps %g x slower than the threshold table's, "
+                             "packings %s" % (SLOWER, list(RAMP_RATE_PACKINGS))),
         "dtcheck": lambda: (dt_rows(preset, thr, main_seed, margin),
                             "the dry study rows at the dt/t_crit of %s they do not use, packing %d" % (DT_CHECK, main_seed)),
     }
