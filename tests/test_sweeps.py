@@ -216,15 +216,19 @@ def test_run_study_starts_a_piece_of_a_long_job_only_with_pieces_and_after_those
         jobs = [(es["long"], 5.0, made), (es["short"], 0.5, None)]
         held = [e.description for e, _, _ in run_study.over_budget(jobs, 1.0, o)]
         assert held == ([] if "long" in want else ["long"])             # said at once: not started, not waiting
-    # a job without a start from rest (a threshold ramp) is a piece only once it has a checkpoint (paused)
-    ramp = types.SimpleNamespace(status="paused", run_file=os.path.join(work_dir, "pieces_ramp.h5"), start_folder=None)
-    assert not run_study._pausable(ramp, 1.0, 1.0)
+    # a job without a start from rest (a threshold ramp) is a piece if its packing fits, or once it has a
+    # checkpoint (paused)
+    ramp = types.SimpleNamespace(status="paused", run_file=os.path.join(work_dir, "pieces_ramp.h5"), start_folder=None,
+                                 p=types.SimpleNamespace(preset="paper", wet=False))
+    packing_h = run_study.PACKING_STEPS * run_study.step_ms("paper") / 3.6e6
+    assert run_study._pausable(ramp, 1.1 * packing_h, 1.0) and not run_study._pausable(ramp, 0.9 * packing_h, 1.0)
+    assert not run_study._pausable(ramp, 1.0, 1.1 / packing_h)          # slowdown scales the packing
     with open(ramp.run_file + ".ckpt.json", "w") as f:
         f.write('{"k": 1, "folder": "pieces_ramp.h5.ckpt-1"}')
     os.makedirs(ramp.run_file + ".ckpt-1", exist_ok=True)
     with open(os.path.join(ramp.run_file + ".ckpt-1", "state.json"), "w") as f:
         f.write('{"time": 2.5, "t_start": 0.5}')
-    assert run_study._pausable(ramp, 1.0, 1.0)
+    assert run_study._pausable(ramp, 0.9 * packing_h, 1.0)
 
 
 def test_run_study_skips_a_job_another_scheduler_took_since_it_listed_it(work_dir, monkeypatch, capsys):

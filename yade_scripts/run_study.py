@@ -40,12 +40,13 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))
 from bootstrap import ROOT, Option, clock, driver_options, flag, positive, preset  # noqa: E402
 from catalog.status import checkpoint_progress, live_runs, lock_holder, run_status  # noqa: E402
 from configs.cli import PAUSE_ENV, PAUSE_MARGIN_S  # noqa: E402
-from catalog.study import TODO, entries, table_lines, tables_of  # noqa: E402
+from catalog.study import TODO, entries, step_ms, table_lines, tables_of  # noqa: E402
 
 
 ORDERS = ("cost", "long", "table")
 LAUNCH_WAIT_S = 120.0   # s a launched job may take to hold its run lock (YADE's start-up: ~5 s here)
 PACKING_OVER_START = 3.2   # a packing's steps over a start's (paper: ~290 k against ~90 k, docs/performance.md)
+PACKING_STEPS = 2.9e5      # DEM steps of a granfrix paper packing (docs/performance.md, "granfrix packing")
 
 
 def _nice(text):
@@ -141,12 +142,13 @@ def _pausable(e, left_h, slowdown):
     """A job may run as a piece if what it does before its first step, which cannot pause (its start from
     rest and maybe its packing), ends within left_h [h]: a session's end would lose it. A made start proves
     its packing exists; an unmade one is given PACKING_OVER_START more for a packing that may be missing. A
-    job without a start from rest (thresholds, ramp starts) runs only whole, unless it has a checkpoint to
-    resume from (a paused or dead run: it is past its first step)."""
+    job without a start from rest (thresholds, ramp starts) does at most its packing before its first step
+    (PACKING_STEPS at the preset's step cost); one with a checkpoint to resume from (a paused or dead run) is
+    past its first step."""
     if e.status in ("paused", "dead") and checkpoint_progress(e.run_file) > 0:
         return True
     if e.start_folder is None:
-        return False
+        return PACKING_STEPS * step_ms(e.p.preset, e.p.wet) / 3.6e6 * slowdown <= left_h
     return e.start_cpu_hours() * slowdown * (1.0 + PACKING_OVER_START) <= left_h
 
 
