@@ -2,7 +2,8 @@
 (docs/results.md, "Which packings fail at 1-10 Hz: the slip ladder"; analysis/slip_ladder.py).
 
 Prints, from the records: the slip episodes of each packing's threshold ramp (the <preset>_thresholds
-table) and of perturbed replicates' own (<preset>_ladder_ramps), then every map draw of the study (start
+table) and of perturbed replicates' own (<preset>_ladder_ramps), and of the slower ramps of the rate check
+(<preset>_ramprate), then every map draw of the study (start
 from rest, loads from continuous sliding, under the stop rule, sheared; figures/regimes.py) with the
 ladder it is scored by (its own where measured, else its packing's), its window [trough, mean) of
 sigma'_n/sigma0, the rungs inside it, what the ladder predicts (a rung inside: it fails; none: it does
@@ -22,14 +23,16 @@ from catalog.runfile import read_run  # noqa: E402
 
 
 RAMP_TABLES = ("_thresholds", "_ladder_ramps")    # the packings' ladders, and the replicates' own
+SLOW_TABLES = ("_ramprate",)                      # the same packings' ramps, slower (make_sweeps.py ramprate)
 
 
-def ladders(preset):
+def ladders(preset, tables=RAMP_TABLES, runs=None):
     """{(protocol "dry"/"wet", prep.kind, layer.walls, seed, replicate): {measure: rungs}} of the threshold
-    ramps: the packings' (<preset>_thresholds table) and the perturbed replicates' (<preset>_ladder_ramps)."""
+    ramps of ``tables``: by default the packings' (<preset>_thresholds table) and the perturbed replicates'
+    (<preset>_ladder_ramps). runs: the study's index (figures/common.py), read here if not given."""
     out = {}
-    for path, c in index(preset, replicates=True):
-        if not c["forcing.kind"].startswith("ramp_") or not any(n in t for t in c["study_tables"] for n in RAMP_TABLES):
+    for path, c in (index(preset, replicates=True) if runs is None else runs):
+        if not c["forcing.kind"].startswith("ramp_") or not any(n in t for t in c["study_tables"] for n in tables):
             continue
         a, s, _ = load(path)
         key = ("wet" if c["forcing.kind"] == "ramp_pressure" else "dry", c["prep.kind"], c["layer.walls"],
@@ -68,13 +71,16 @@ def start_slips(a):
 
 
 def main(preset):
-    lad = ladders(preset)
-    for m in MEASURES:
-        print("slip ladders of the threshold ramps, sigma'_n by the %s (sigma'_n/sigma0 where the criterion first-last "
-              "held; net slip; max windowed rate; the last rung slides on):\n" % m)
-        for key in sorted(lad):
-            print("- %s %s %s s%d r%d: %s" % (key + ("; ".join(_rung(r) for r in lad[key][m]) or "none",)))
-        print()
+    runs = index(preset, replicates=True)
+    lad = ladders(preset, runs=runs)
+    for which, found in (("the threshold ramps", lad), ("the slower ramps (%s tables)" % ", ".join(SLOW_TABLES),
+                                                        ladders(preset, SLOW_TABLES, runs))):
+        for m in MEASURES:
+            print("slip ladders of %s, sigma'_n by the %s (sigma'_n/sigma0 where the criterion first-last held; "
+                  "net slip; max windowed rate; the last rung slides on):\n" % (which, m))
+            for key in sorted(found):
+                print("- %s %s %s s%d r%d: %s" % (key + ("; ".join(_rung(r) for r in found[key][m]) or "none",)))
+            print()
     print("| protocol | pair | f [Hz] | packing | replicate | ladder | " + " | ".join(
         "%s window | rungs inside | predicted" % m for m in MEASURES) + " | start's slip | mode | max V/V* |")
     print("|---|---|---|---|---|---|" + "---|---|---|" * len(MEASURES) + "---|---|---|")
