@@ -12,13 +12,17 @@ not), the net slip and the slides of the draw's own start where its run file is 
 Under-sampled records (run again, docs/results.md) are marked and not counted.
 
 Usage: /usr/bin/python3 figures/slip_ladder_table.py [preset=paper]
+       /usr/bin/python3 figures/slip_ladder_table.py run=runs/<ramp>.h5
+``run=`` prints one run file's ladder instead, read-only, also while it runs or once paused (a piece):
+where it has reached, and its rungs by each measure.
 """
 import os
 import sys
 
 from common import ROOT, figure_options, index, load  # noqa: E402
+from bootstrap import Option  # noqa: E402
 import regimes  # noqa: E402
-from analysis.slip_ladder import MEASURES, ladder, net_slip, rungs_in_window, window  # noqa: E402
+from analysis.slip_ladder import MEASURES, effective_stress, ladder, net_slip, rungs_in_window, window  # noqa: E402
 from catalog.runfile import read_run  # noqa: E402
 
 
@@ -53,6 +57,19 @@ def _rung(r):
     return "%.3f-%.3f (%.2f d, %.1e V*)" % (r["sigma_start"], r["sigma_end"], r["slip"], r["max_rate"])
 
 
+def _rungs(rungs):
+    return "; ".join(_rung(r) for r in rungs) or "none"
+
+
+def run_ladder(path):
+    """Lines of one run file's ladder (read-only: a run in progress or paused too): its status, the t [s]
+    and sigma'_n/sigma0 (imposed) it has reached, then its rungs by each measure."""
+    a, s, _ = read_run(path)
+    sig = effective_stress(a, s)
+    return ["%s: %s, t = %.4g s, sigma'_n/sigma0 = %.3f" % (path, a.get("status"), s["t"][-1], sig[-1])] + [
+        "- by the %s: %s" % (m, _rungs(ladder(a, s, m))) for m in MEASURES]
+
+
 def _cell(rungs, trough, mean):
     """window, rungs inside, prediction: three table cells; and whether the ladder predicts failure."""
     inside = rungs_in_window(rungs, trough, mean)
@@ -79,7 +96,7 @@ def main(preset):
             print("slip ladders of %s, sigma'_n by the %s (sigma'_n/sigma0 where the criterion first-last held; "
                   "net slip; max windowed rate; the last rung slides on):\n" % (which, m))
             for key in sorted(found):
-                print("- %s %s %s s%d r%d: %s" % (key + ("; ".join(_rung(r) for r in found[key][m]) or "none",)))
+                print("- %s %s %s s%d r%d: %s" % (key + (_rungs(found[key][m]),)))
             print()
     print("| protocol | pair | f [Hz] | packing | replicate | ladder | " + " | ".join(
         "%s window | rungs inside | predicted" % m for m in MEASURES) + " | start's slip | mode | max V/V* |")
@@ -112,4 +129,11 @@ def main(preset):
 
 
 if __name__ == "__main__":
-    main(figure_options(sys.argv[1:], "slip_ladder_table.py").preset)
+    opts = figure_options(sys.argv[1:], "slip_ladder_table.py",
+                          (Option("run", str, None, "one run file: print its ladder only (a run in progress too)"),))
+    if opts.run is None:
+        main(opts.preset)
+    elif not os.path.isfile(opts.run):
+        raise SystemExit("slip_ladder_table.py: run=%s: no such run file" % opts.run)
+    else:
+        print("\n".join(run_ladder(opts.run)))
