@@ -43,17 +43,21 @@ def ladder(attrs, s, measure="base", t_after=None):
     """The slip episodes of a ramp run (its attrs and series, run file or record; analysis.failure.slides
     of its windowed net slip rate): a list of dicts sigma_start, sigma_end [sigma'_n/sigma0 by ``measure``
     where the criterion began to hold and where it stopped, or at the series' end], slip [grain diameters,
-    net], max_rate [V*]."""
+    net, from one window W before the criterion first held to its end: the window whose slip made it
+    hold, so a slip shorter than a sample interval is counted whole whatever the sampling; it includes
+    the creep in that window before the slip, under the criterion's rate], max_rate [V*]."""
     c = attrs["config"]
     t, x = np.asarray(s["t"], float), np.asarray(s["x_top"], float)
-    rate = failure.windowed_slip_rate(t, x, c["failure.window_t0"] * attrs["t0"])
+    w = c["failure.window_t0"] * attrs["t0"]
+    rate = failure.windowed_slip_rate(t, x, w)
     sig = effective_stress(attrs, s, measure)
     out = []
     after = attrs["ramp_time"] if t_after is None else t_after
     for start, end in failure.slides(t, rate, attrs["vstar"], c["failure.velocity_over_vstar"], after):
         i0 = int(np.searchsorted(t, start))
         i1 = t.size - 1 if end is None else int(np.searchsorted(t, end))
-        out.append(dict(sigma_start=float(sig[i0]), sigma_end=float(sig[i1]), slip=float((x[i1] - x[i0]) / c["grains.d"]),
+        slip = x[i1] - np.interp(max(start - w, t[0]), t, x)
+        out.append(dict(sigma_start=float(sig[i0]), sigma_end=float(sig[i1]), slip=float(slip / c["grains.d"]),
                         max_rate=float(np.nanmax(np.abs(rate[i0:i1 + 1]))) / attrs["vstar"], arrested=end is not None))
     return out
 

@@ -31,6 +31,18 @@ def test_ladder_finds_each_slip_where_the_criterion_holds():
     assert abs(last["sigma_end"] - (1 - RATE * 99.9)) < 1e-9
 
 
+@pytest.mark.parametrize("dt, phase", [(0.005, 0.0), (0.37, 0.0), (0.37, 0.2), (0.37, 0.31)])
+def test_a_burst_shorter_than_a_sample_counts_whole(dt, phase):
+    """A slip of 0.3 d in 0.05 W (W = 1 s) reads 0.3 d at 0.005 W and at 0.37 W sampling (a record's),
+    whatever the samples' phase; the criterion's first W of slip (v_th W = 1e-4 d here) is not lost."""
+    t = np.arange(phase, 60.0, dt)
+    x = 1e-7 * t + np.clip((t - 30.0) / 0.05, 0.0, 1.0) * 0.3
+    attrs, s = ramp()
+    s = dict(t=t, x_top=x, sigma_eff_target=S0 * (1.0 - RATE * t), sigma_n=np.full_like(t, S0))
+    (rung,) = slip_ladder.ladder(attrs, s)
+    assert rung["arrested"] and abs(rung["slip"] - 0.3) < 0.01
+
+
 def test_layer_measure_shifts_the_rungs_by_the_pressure_lag():
     base = slip_ladder.ladder(*ramp(wet=True), measure="base")
     layer = slip_ladder.ladder(*ramp(wet=True), measure="layer")
