@@ -37,7 +37,7 @@ def test_a_burst_shorter_than_a_sample_counts_whole(dt, phase):
     whatever the samples' phase; the criterion's first W of slip (v_th W = 1e-4 d here) is not lost."""
     t = np.arange(phase, 60.0, dt)
     x = 1e-7 * t + np.clip((t - 30.0) / 0.05, 0.0, 1.0) * 0.3
-    attrs, s = ramp()
+    attrs = ramp()[0]
     s = dict(t=t, x_top=x, sigma_eff_target=S0 * (1.0 - RATE * t), sigma_n=np.full_like(t, S0))
     (rung,) = slip_ladder.ladder(attrs, s)
     assert rung["arrested"] and abs(rung["slip"] - 0.3) < 0.01
