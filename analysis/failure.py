@@ -26,7 +26,7 @@ import numpy as np
 
 from analysis.cycles import cycle_masks
 
-__all__ = ["windowed_slip_rate", "slip_onsets", "WindowRate", "OnsetTracker", "RestTest", "running_mean", "failure_onset", "cycle_extrema", "slip_history", "slides", "classify_mode", "hold_outcome", "MEAN_LOAD_SLIDE", "max_velocity", "slip_lag", "wet_dry_delay", "MODES", "MODULATION",
+__all__ = ["windowed_slip_rate", "slip_onsets", "WindowRate", "OnsetTracker", "RestTest", "running_mean", "failure_onset", "cycle_extrema", "slip_history", "slides", "slide_at_end", "classify_mode", "hold_outcome", "MEAN_LOAD_SLIDE", "max_velocity", "slip_lag", "wet_dry_delay", "MODES", "MODULATION",
            "ARREST_FRACTION"]
 
 MODES = ("non-failure", "I", "II", "III")
@@ -196,6 +196,18 @@ def slides(t, rate, vstar, v_th, t_after=0.0):
     edges = np.diff(np.concatenate([[0], above.astype(int), [0]]))
     starts, ends = np.nonzero(edges == 1)[0], np.nonzero(edges == -1)[0]
     return [(float(t[i]), float(t[j]) if j < t.size else None) for i, j in zip(starts, ends)]
+
+
+def slide_at_end(t, rate, vstar, v_th, period, t_after=0.0):
+    """Start [s] of the last slide after t_after (rate the windowed net slip rate [m/s], slides as in
+    :func:`slides`) if it began less than one period [s] before the series' end or is under way there,
+    else None: a run stopped there was cut short in a slide, and the arrest its mode reads may not have
+    come (docs/analysis.md, "Stop rule")."""
+    got = slides(t, rate, vstar, v_th, t_after)
+    if not got:
+        return None
+    start, end = got[-1]
+    return start if (end is None or float(np.asarray(t)[-1]) - start < period) else None
 
 
 def classify_mode(t, v, vstar, v_th, period, t_ramp=0.0, window=0.0):

@@ -8,7 +8,9 @@ summarize(attrs, series, profiles) -> one dict of numbers per run:
   (``first_cycle_vmax``: max net slip rate over the windows that end within one window of the first
   cycle's end -- the start's imprint; ``first_cycle_vmax_inst``: max |V| in the first cycle), the hold before the cycles
   (``hold_t0``), which cycles slip (``slip_cycles``, ``last_slip_cycle``, ``quiet_cycles``:
-  analysis.failure.slip_history), time-averaged momentum-balance magnitudes (pre-failure, Eq. 18);
+  analysis.failure.slip_history), whether the stop rule ended the run in a slide (``slide_at_stop``: its
+  last slide after the onset began less than a period before the end, at ``late_slide_cycles``:
+  analysis.failure.slide_at_end), time-averaged momentum-balance magnitudes (pre-failure, Eq. 18);
 - ramps: the thresholds by both criteria (analysis.thresholds.ramp_thresholds);
 - holds (a start from rest): ``at_rest`` (the recorder's ``at_rest_t0``), ``slid`` (ran to start.max_hold_t0
   without rest: mode MEAN_LOAD_SLIDE), ``slip_d`` (net slip after the ramp [d]) and ``slip_rate`` (its mean / V*).
@@ -67,6 +69,10 @@ def summarize(attrs, s, prof):
     if cyclic:
         out.update(zip(("slip_cycles", "last_slip_cycle", "quiet_cycles"),
                        failure.slip_history(s["t"], rate, vstar, v_th, period, ramp)))
+        late = failure.slide_at_end(s["t"], rate, vstar, v_th, period, t_fail) if t_fail is not None else None
+        stopped = c.get("failure.stop_cycles", 0.0) > 0 and (s["t"][-1] - ramp) / period < c["forcing.cycles"] - 1e-6
+        out.update(late_slide_cycles=(late - ramp) / period if late is not None else None,
+                   slide_at_stop=bool(stopped and late is not None))
     # the first cycle's slip, seen by the windowed rate up to one window after the cycle's end
     w = min(c.get("failure.window_t0", 1000.0) * t0, period) if cyclic else 0.0
     first = after & (s["t"] <= ramp + period + w) if cyclic else after

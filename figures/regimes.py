@@ -28,7 +28,7 @@ CYCLIC = ("cyclic_sigma", "cyclic_pressure", "square_sigma")
 FIELDS = ("protocol", "pair", "loads", "mean", "frequency", "dt", "packing", "replicate", "perturb", "start", "tau0",
           "mode", "onset_t0",
           "onset_cycles", "vmax", "vmax_rate", "first_cycle_vmax", "slip_cycles", "last_slip_cycle", "quiet_cycles",
-          "phi0", "phi_f", "cycles", "undersampled", "record")
+          "slide_at_stop", "phi0", "phi_f", "cycles", "undersampled", "record")
 THRESHOLD_FACTORS = (0.5, 1.0, 2.0, 5.0)   # failure.velocity_over_vstar x these: does a mode hinge on it?
 STUDY_TABLES = tuple("_%s.table" % k for k in ("dry", "wet_i", "wet_ii", "tau0", "thresholds", "injection"))  # issue 10 §2
 SHORT = {"non-failure": "nf", "I": "I", "II": "II", "III": "III", MEAN_LOAD_SLIDE: "slide"}   # the map's cells
@@ -57,7 +57,8 @@ def _row(c, m, path, a):
                 onset_cycles=m.get("t_fail_cycles"), vmax=m["vmax"], vmax_rate=m.get("vmax_rate", float("nan")),
                 v_th=c["failure.velocity_over_vstar"], first_cycle_vmax=m.get("first_cycle_vmax"),
                 slip_cycles=m.get("slip_cycles"), last_slip_cycle=m.get("last_slip_cycle"),
-                quiet_cycles=m.get("quiet_cycles"), stop_rule=c["failure.stop_cycles"] > 0,
+                quiet_cycles=m.get("quiet_cycles"), slide_at_stop=m.get("slide_at_stop", False),
+                late_slide_cycles=m.get("late_slide_cycles"), stop_rule=c["failure.stop_cycles"] > 0,
                 phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"), undersampled=bool(c.get("undersampled")),
                 record=os.path.relpath(path, ROOT), seconds=_cost(m.get("seconds"), a), tables=c.get("study_tables", []),
                 makings=_makings(a))
@@ -343,6 +344,33 @@ def threshold_sensitivity(rs):
               key[3], key[4], len(g), " | ".join(cells), min(rates), max(rates)))
 
 
+def _draw(r):
+    """What makes a row one draw: a row run through without the stop rule repeats the stopped row's draw."""
+    return tuple(r[k] for k in ("protocol", "pair", "tau0", "mean", "frequency", "dt", "packing", "replicate",
+                                "perturb", "start"))
+
+
+def stopped_in_slide(rs):
+    """The Mode I draws the stop rule ended less than a period after a slide began (summary ``slide_at_stop``):
+    provisional, their last slide's arrest not seen (docs/analysis.md, "Stop rule"), with the mode of the same
+    draw run through without the stop rule where the shakedown table has it. (A Mode II or III stopped in a
+    slide is its mode.)"""
+    through = {_draw(r): r for r in rs if not r["stop_rule"]}
+    cut = [r for r in rs if r["slide_at_stop"] and r["mode"] == "I"]
+    print("\nMode I stopped by the stop rule less than a period after a slide began (provisional)\n")
+    print("| protocol | pair | f [Hz] | packing | replicate | onset [cycles] | last slide from [cycles] | cycles run "
+          "| run through: mode, cycles slipping / run | record |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for r in cut:
+        o = through.get(_draw(r))
+        seen = "%s, %s / %.0f" % (o["mode"], o["slip_cycles"], o["cycles"]) if o else "not run"
+        print("| %s | %s | %g | %d | %d | %.2f | %.2f | %.2f | %s | %s |" % (
+            r["protocol"], r["pair"] or "-", r["frequency"], r["packing"], r["replicate"], r["onset_cycles"],
+            r["late_slide_cycles"], r["cycles"], seen, os.path.basename(r["record"])))
+    if not cut:
+        print("(none)")
+
+
 def shakedown(rs):
     """The runs made without the stop rule (configs/sweeps/<preset>_shakedown.table): which cycles slip."""
     through = [r for r in rs if not r["stop_rule"]]
@@ -365,4 +393,5 @@ if __name__ == "__main__":
           " P: of the paper's mode):\n")
     print("\n".join(paper_map(rs)))
     threshold_sensitivity(rs)
+    stopped_in_slide(rs)
     shakedown(rs)

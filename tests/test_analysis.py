@@ -152,6 +152,22 @@ def test_slides_start_and_arrest_where_the_rate_crosses_the_threshold():
     assert failure.slides(t, np.full_like(t, 1e-5), VSTAR, TH) == []
 
 
+def test_a_slide_less_than_a_period_before_the_end_is_one_the_run_was_stopped_in():
+    """One slide per cycle from phase 0.5 to 0.6 (period 1): a series ending 0.3 or 0.9 periods after its last
+    slide began was cut short in it; one whose slides stop 1.9 periods before its end (shaken down), or with
+    no slide after t_after, was not; a slide under way at the end was."""
+    t = np.arange(0.0, 4.4, 1e-3)
+    r = np.where(((t % 1.0) >= 0.5) & ((t % 1.0) < 0.6), 1e-3, 1e-6)
+    for end, last in ((2.8, 2.5), (3.4, 2.5)):
+        m = t < end
+        got = failure.slide_at_end(t[m], r[m], VSTAR, TH, 1.0, 0.7)
+        assert got is not None and abs(got - last) < 2e-3
+    assert failure.slide_at_end(t, np.where(t < 3.0, r, 1e-6), VSTAR, TH, 1.0, 0.7) is None   # quiet from 2.6
+    under_way = np.where(t > 4.35, 1e-3, np.where(t < 3.0, r, 1e-6))
+    assert abs(failure.slide_at_end(t, under_way, VSTAR, TH, 1.0, 0.7) - 4.35) < 2e-3
+    assert failure.slide_at_end(t, np.where(t < 3.0, r, 1e-6), VSTAR, TH, 1.0, 3.6) is None   # none after t_after
+
+
 def test_slip_history_tells_recurring_slip_from_shakedown():
     t, v = series("I", n_cycles=10)          # slips in every cycle from the third on; 9 complete cycles
     assert failure.slip_history(t, v, VSTAR, TH, T, 0.0) == (7, 9, 0)

@@ -45,6 +45,9 @@ SHAKEDOWN_FREQS = (100, 200)            # Hz: in the paper's non-failure window,
 SHAKEDOWN_CYCLES = 20.0                  # run through: GranFrix's layer shook down within 4-7 cycles (docs/results.md)
 SHAKEDOWN_HIGH_FREQS = (10000,)          # Hz: the study's duration (HIGH_F_T0) without the stop rule, main packing:
                                          # does a slip that arrests turn into the paper's late Mode III (Fig. 3D)?
+SHAKEDOWN_CUT = ((0.5, 0), (100, 2))     # (Hz, replicate) of the main packing's wet (i) Mode I draws the stop
+                                         # rule ended in a slide (figures/regimes.py; docs/analysis.md, "Stop rule"):
+                                         # run through as the rows above at SHAKEDOWN_FREQS, else their whole duration
 LITERAL_FREQS = (1, 10, 20, 30, 100, 1000)   # Hz: the paper's four regimes (its Fig. 3), and 20-30 Hz: does a slide
                                             # outlast the cycle (its Mode II) just above 10 Hz? (docs/results.md, "Mode II")
 DT_CHECK = (0.075, 0.15, 0.3)            # dt/t_crit of the time-step check (issue: 0.3, 0.15, 0.075 t_crit)
@@ -223,7 +226,7 @@ def criterion_rows(preset, thr, seed, margin):
 def shakedown_rows(preset, thr, packs, margin):
     """Does a layer that slips in its first cycles go on failing, or shake down (docs/results.md, "shakedown")?
     The replicates' rows at SHAKEDOWN_FREQS on every packing, run through SHAKEDOWN_CYCLES without the stop rule,
-    and the main packing's SHAKEDOWN_HIGH_FREQS rows through their whole duration."""
+    and the main packing's SHAKEDOWN_HIGH_FREQS rows through their whole duration, then its SHAKEDOWN_CUT draws."""
     amp, rows = PAIRS["i"], []
 
     def protocols(seed):
@@ -237,6 +240,12 @@ def shakedown_rows(preset, thr, packs, margin):
     for proto, mean, tag in protocols(packs[0]):
         rows += rows_for(preset, thr, proto, packs[0], mean, amp, SHAKEDOWN_HIGH_FREQS, tag,
                          {"failure.stop_cycles": 0.0, "output.profiles_per_period": 0})   # not drawn in Figs. 7-8
+    _, mean, tag = protocols(packs[0])[1]
+    for f, k in SHAKEDOWN_CUT:
+        for r in rows_for(preset, thr, "wet_cyclic.toml", packs[0], mean, amp, (f,), tag, {"failure.stop_cycles": 0.0},
+                          replicate=k):
+            r["output.profiles_per_period"] = base_value("output.profiles_per_period")
+            rows.append(dict(r, **({"forcing.cycles": SHAKEDOWN_CYCLES} if f in SHAKEDOWN_FREQS else {})))
     return rows
 
 
@@ -339,8 +348,10 @@ def main(argv):
                                   "packing %d" % (first["first_dry"], first["first_wet"], main_seed)),
         "shakedown": lambda: (shakedown_rows(preset, thr, packs, margin),
                               "the %s Hz rows run through %g cycles without the stop rule, packings %s; %s Hz "
-                              "through the whole duration, packing %d"
-                              % (SHAKEDOWN_FREQS, SHAKEDOWN_CYCLES, packs, SHAKEDOWN_HIGH_FREQS, main_seed)),
+                              "through the whole duration, packing %d; then wet (i) draws (Hz, replicate) %s the stop "
+                              "rule ended in a slide"
+                              % (SHAKEDOWN_FREQS, SHAKEDOWN_CYCLES, packs, SHAKEDOWN_HIGH_FREQS, main_seed,
+                                 SHAKEDOWN_CUT)),
         "literal": lambda: (literal_rows(preset, main_seed),
                             "the paper's literal loads (dry 0.75, wet P0 0.25, +-0.07 sigma0), packing %d" % main_seed),
         "ladder": lambda: (ladder_rows(preset, thr, LADDER, margin),
