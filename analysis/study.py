@@ -70,7 +70,8 @@ def summarize(attrs, s, prof):
         out.update(zip(("slip_cycles", "last_slip_cycle", "quiet_cycles"),
                        failure.slip_history(s["t"], rate, vstar, v_th, period, ramp)))
         late = failure.slide_at_end(s["t"], rate, vstar, v_th, period, t_fail) if t_fail is not None else None
-        stopped = c.get("failure.stop_cycles", 0.0) > 0 and (s["t"][-1] - ramp) / period < c["forcing.cycles"] - 1e-6
+        gap = 1.5 * (s["t"][-1] - s["t"][-2]) if s["t"].size > 1 else 0.0     # the last sample ends the duration
+        stopped = c.get("failure.stop_cycles", 0.0) > 0 and s["t"][-1] + gap < ramp + c["forcing.cycles"] * period
         out.update(late_slide_cycles=(late - ramp) / period if late is not None else None,
                    slide_at_stop=bool(stopped and late is not None))
     # the first cycle's slip, seen by the windowed rate up to one window after the cycle's end

@@ -274,3 +274,26 @@ def test_contact_network_tells_load_free_contacts_and_rattlers_from_the_bearing_
     # a body force that presses the rattler harder makes its contact bear load
     m = network(id1, id2, fn[:-1] + [0.5], gouge=[1, 2, 3, 4, 5])
     assert (m["weak"], m["bearing"], m["rattlers"]) == (0, 6, 2)
+
+
+def test_the_summary_flags_a_run_the_stop_rule_ended_in_a_slide():
+    """A synthetic cyclic run (period 1 s, windowed rate over 0.05 s) slipping 1e-3 V* over phase 0.5-0.6 of
+    cycles 0 and 2, stopped at 2.7 cycles by a 2-cycle stop rule: flagged, its last slide from 2.5 cycles;
+    the same stopped at 2.4 (its last slide in cycle 0) or run to its whole duration is not flagged."""
+    from analysis.study import summarize
+    cfg = {"forcing.kind": "cyclic_sigma", "forcing.frequency": 1.0, "load.tau_over_sigma0": 0.5, "layer.seed": 1,
+           "forcing.mean_over_sigma0": 0.8, "forcing.amplitude_over_sigma0": 0.07, "failure.velocity_over_vstar": TH,
+           "failure.window_t0": 0.05, "failure.stop_cycles": 2.0, "forcing.cycles": 4.0, "grains.d": 1.0}
+    attrs = dict(config=cfg, t0=1.0, vstar=VSTAR, period=T, ramp_time=0.0, f_sim=1.0)
+
+    def run(t_end, c=cfg):
+        t = np.arange(0.0, t_end, 1e-3)
+        ph = t % 1.0
+        v = np.where((ph >= 0.5) & (ph < 0.6) & (np.floor(t) != 1.0), 1e-3, 0.0)
+        x = np.concatenate([[0.0], np.cumsum(v[1:] * np.diff(t))])
+        s = dict(t=t, x_top=x, vx_top=v, phi=np.full_like(t, 0.18), h=np.ones_like(t))
+        return summarize(dict(attrs, config=c), s, {})
+    got = run(2.7)
+    assert got["mode"] == "I" and got["slide_at_stop"] and abs(got["late_slide_cycles"] - 2.5) < 0.06
+    assert not run(2.4)["slide_at_stop"]
+    assert not run(2.7, dict(cfg, **{"forcing.cycles": 2.7}))["slide_at_stop"]      # ran its whole duration
