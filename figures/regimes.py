@@ -272,11 +272,19 @@ def paper_map(rs):
     """Markdown lines of map_cells: per frequency, the paper's mode and each forcing's draws as mode counts,
     with P(the paper's mode) [95 % Wilson] where the paper states one; then the draws agreeing with the
     paper, per forcing, and the draws that fail (any mode) in the paper's Mode I band (0.5-1 Hz) and above
-    it (the frequencies each row spans: "f [Hz]")."""
+    it (the frequencies each row spans: "f [Hz]"). A cell says how many of its Mode I draws the stop rule ended
+    in a slide (stopped_in_slide) are provisional (not run through without it) or ran through to another mode."""
     cells = {}
     for c in map_cells(rs):
         cells.setdefault(c["frequency"], {}).setdefault((c["protocol"], c["pair"], c["tau0"]), {})[c["mode"]] = c
     keys = sorted({k for by in cells.values() for k in by}, key=lambda k: (k[2], k[0], k[1]))
+    through = {_draw(r): r["mode"] for r in rs if not r["stop_rule"]}
+    cut = {}            # Mode I draws stopped in a slide (stopped_in_slide): provisional, or their run-through's mode
+    for r in map_rows(rs):
+        seen = through.get(_draw(r))
+        if r["mode"] == "I" and r.get("slide_at_stop") and seen != "I":
+            cut.setdefault((r["frequency"], (r["protocol"], r["pair"], r["tau0"])), []).append(
+                "run through: %s" % seen if seen else "provisional")
     out = ["| f [Hz] | paper (Sec. 3.1) | " + " | ".join(_column(k) for k in keys) + " |",
            "|---|---|" + "---|" * len(keys)]
     agree = {k: [0, 0] for k in keys}
@@ -293,6 +301,8 @@ def paper_map(rs):
             counts[0] += sum(c["count"] for m, c in by_mode.items() if m != "non-failure")
             counts[1] += next(iter(by_mode.values()))["draws"]
             text = ", ".join("%d %s" % (c["count"], SHORT[m]) for m, c in by_mode.items() if c["count"])
+            if (f, k) in cut:
+                text += " (%s)" % ", ".join("%d I %s" % (cut[(f, k)].count(v), v) for v in sorted(set(cut[(f, k)])))
             stated = next(iter(by_mode.values()))["paper_mode"]      # "" for tau = 0 and between the bands
             hit = by_mode[stated] if stated else None
             if hit:
@@ -346,7 +356,7 @@ def threshold_sensitivity(rs):
 
 def _draw(r):
     """What makes a row one draw: a row run through without the stop rule repeats the stopped row's draw."""
-    return tuple(r[k] for k in ("protocol", "pair", "tau0", "mean", "frequency", "dt", "packing", "replicate",
+    return tuple(r.get(k) for k in ("protocol", "pair", "tau0", "mean", "frequency", "dt", "packing", "replicate",
                                 "perturb", "start"))
 
 

@@ -148,6 +148,25 @@ def test_the_map_beside_the_papers_counts_its_draws_and_their_agreement(monkeypa
     assert cells[("wet", True, 1000, "I")]["paper_mode"] == "" and cells[("dry", False, 20, "I")]["paper_mode"] == ""
 
 
+def test_the_map_marks_a_mode_i_the_stop_rule_ended_in_a_slide(monkeypatch):
+    """A Mode I draw stopped in a slide (summary slide_at_stop) is provisional in its cell unless the same
+    draw run through without the stop rule (a shakedown row) is Mode I too; run through to another mode,
+    the cell says which. The run-through rows are not draws of the map."""
+    monkeypatch.syspath_prepend(FIG_DIR)
+    from regimes import paper_map
+
+    def draw(f, mode, packing, **kw):
+        return dict(dict(protocol="dry", pair="", frequency=f, mode=mode, tau0=False, start="rest", loads="sliding",
+                         stop_rule=True, perturb="", dt=0.15, undersampled=False, mean=0.8, packing=packing,
+                         replicate=0, slide_at_stop=False), **kw)
+    rs = [draw(1, "I", 1, slide_at_stop=True), draw(1, "I", 2),
+          draw(100, "I", 1, slide_at_stop=True), draw(100, "I", 1, stop_rule=False),             # decided: I
+          draw(100, "I", 2, slide_at_stop=True), draw(100, "II", 2, stop_rule=False)]
+    _, _, one, hundred = paper_map(rs)[:4]
+    assert one == "| 1 | I | 2 I (1 I provisional); P = 1.00 [0.34, 1.00] |"
+    assert hundred == "| 100 | non-failure | 2 I (1 I run through: II); P = 0.00 [0.00, 0.66] |"
+
+
 def test_the_cost_counts_each_making_of_a_start_once_and_splits_study_replicates_comparisons(monkeypatch):
     """Two runs on one start made once: one making; the same start made again on another machine (its
     seconds differ): a second making, under the table of its first run; a making only a superseded record
