@@ -278,10 +278,10 @@ def paper_map(rs):
     for c in map_cells(rs):
         cells.setdefault(c["frequency"], {}).setdefault((c["protocol"], c["pair"], c["tau0"]), {})[c["mode"]] = c
     keys = sorted({k for by in cells.values() for k in by}, key=lambda k: (k[2], k[0], k[1]))
-    through = {_draw(r): r["mode"] for r in rs if not r["stop_rule"]}
     cut = {}            # Mode I draws stopped in a slide (stopped_in_slide): provisional, or their run-through's mode
     for r in map_rows(rs):
-        seen = through.get(_draw(r))
+        o = run_through(rs, r)
+        seen = o["mode"] if o else None
         if r["mode"] == "I" and r.get("slide_at_stop") and seen != "I":
             cut.setdefault((r["frequency"], (r["protocol"], r["pair"], r["tau0"])), []).append(
                 "run through: %s" % seen if seen else "provisional")
@@ -354,25 +354,34 @@ def threshold_sensitivity(rs):
               key[3], key[4], len(g), " | ".join(cells), min(rates), max(rates)))
 
 
-def _draw(r):
-    """What makes a row one draw: a row run through without the stop rule repeats the stopped row's draw."""
-    return tuple(r.get(k) for k in ("protocol", "pair", "tau0", "mean", "frequency", "dt", "packing", "replicate",
-                                "perturb", "start"))
+SAME_ONSET_CYCLES = 1e-3    # a run-through repeats a stopped row's trajectory: the same onset, to the sample
+
+
+def run_through(rs, r):
+    """The row of rs that runs r's draw through without the stop rule (a shakedown row), or None: the same row
+    keys, and the same onset, since a wet start made again on another kind of CPU is another draw
+    (docs/choices.md, "Where a run is reproducible")."""
+    keys = ("protocol", "pair", "tau0", "mean", "frequency", "dt", "packing", "replicate", "perturb", "start")
+    for o in rs:
+        if (not o["stop_rule"] and all(o.get(k) == r.get(k) for k in keys)
+                and (o.get("onset_cycles") is None) == (r.get("onset_cycles") is None)
+                and abs((o.get("onset_cycles") or 0.0) - (r.get("onset_cycles") or 0.0)) < SAME_ONSET_CYCLES):
+            return o
+    return None
 
 
 def stopped_in_slide(rs):
     """The Mode I draws the stop rule ended less than a period after a slide began (summary ``slide_at_stop``):
     provisional, their last slide's arrest not seen (docs/analysis.md, "Stop rule"), with the mode of the same
-    draw run through without the stop rule where the shakedown table has it. (A Mode II or III stopped in a
+    draw run through without the stop rule where the shakedown table has it (run_through). (A Mode II or III stopped in a
     slide is its mode.)"""
-    through = {_draw(r): r for r in rs if not r["stop_rule"]}
     cut = [r for r in rs if r["slide_at_stop"] and r["mode"] == "I"]
     print("\nMode I stopped by the stop rule less than a period after a slide began (provisional)\n")
     print("| protocol | pair | f [Hz] | packing | replicate | onset [cycles] | last slide from [cycles] | cycles run "
           "| run through: mode, cycles slipping / run | record |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for r in cut:
-        o = through.get(_draw(r))
+        o = run_through(rs, r)
         seen = "%s, %s / %.0f" % (o["mode"], o["slip_cycles"], o["cycles"]) if o else "not run"
         print("| %s | %s | %g | %d | %d | %.2f | %.2f | %.2f | %s | %s |" % (
             r["protocol"], r["pair"] or "-", r["frequency"], r["packing"], r["replicate"], r["onset_cycles"],

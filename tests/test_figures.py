@@ -151,19 +151,20 @@ def test_the_map_beside_the_papers_counts_its_draws_and_their_agreement(monkeypa
 def test_the_map_marks_a_mode_i_the_stop_rule_ended_in_a_slide(monkeypatch):
     """A Mode I draw stopped in a slide (summary slide_at_stop) is provisional in its cell unless the same
     draw run through without the stop rule (a shakedown row) is Mode I too; run through to another mode,
-    the cell says which. The run-through rows are not draws of the map."""
+    the cell says which; a run-through with another onset is another draw (a wet start made again on another
+    CPU) and decides nothing. The run-through rows are not draws of the map."""
     monkeypatch.syspath_prepend(FIG_DIR)
     from regimes import paper_map
 
     def draw(f, mode, packing, **kw):
         return dict(dict(protocol="dry", pair="", frequency=f, mode=mode, tau0=False, start="rest", loads="sliding",
                          stop_rule=True, perturb="", dt=0.15, undersampled=False, mean=0.8, packing=packing,
-                         replicate=0, slide_at_stop=False), **kw)
-    rs = [draw(1, "I", 1, slide_at_stop=True), draw(1, "I", 2),
+                         replicate=0, slide_at_stop=False, onset_cycles=0.7), **kw)
+    rs = [draw(1, "I", 1, slide_at_stop=True), draw(1, "I", 2), draw(1, "I", 1, stop_rule=False, onset_cycles=0.8),
           draw(100, "I", 1, slide_at_stop=True), draw(100, "I", 1, stop_rule=False),             # decided: I
           draw(100, "I", 2, slide_at_stop=True), draw(100, "II", 2, stop_rule=False)]
     _, _, one, hundred = paper_map(rs)[:4]
-    assert one == "| 1 | I | 2 I (1 I provisional); P = 1.00 [0.34, 1.00] |"
+    assert one == "| 1 | I | 2 I (1 I provisional); P = 1.00 [0.34, 1.00] |"     # its run-through: another draw
     assert hundred == "| 100 | non-failure | 2 I (1 I run through: II); P = 0.00 [0.00, 0.66] |"
 
 

@@ -45,9 +45,11 @@ SHAKEDOWN_FREQS = (100, 200)            # Hz: in the paper's non-failure window,
 SHAKEDOWN_CYCLES = 20.0                  # run through: GranFrix's layer shook down within 4-7 cycles (docs/results.md)
 SHAKEDOWN_HIGH_FREQS = (10000,)          # Hz: the study's duration (HIGH_F_T0) without the stop rule, main packing:
                                          # does a slip that arrests turn into the paper's late Mode III (Fig. 3D)?
-SHAKEDOWN_CUT = ((0.5, 0), (100, 2))     # (Hz, replicate) of the main packing's wet (i) Mode I draws the stop
+SHAKEDOWN_CUT = ((0.5, 0),)             # (Hz, replicate) of the main packing's wet (i) Mode I draws the stop
                                          # rule ended in a slide (figures/regimes.py; docs/analysis.md, "Stop rule"):
                                          # run through as the rows above at SHAKEDOWN_FREQS, else their whole duration
+                                         # (not 100 Hz draw 2: its wet start was made on another kind of CPU, so a
+                                         # run-through here would be another draw, docs/choices.md)
 LITERAL_FREQS = (1, 10, 20, 30, 100, 1000)   # Hz: the paper's four regimes (its Fig. 3), and 20-30 Hz: does a slide
                                             # outlast the cycle (its Mode II) just above 10 Hz? (docs/results.md, "Mode II")
 DT_CHECK = (0.075, 0.15, 0.3)            # dt/t_crit of the time-step check (issue: 0.3, 0.15, 0.075 t_crit)
