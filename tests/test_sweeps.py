@@ -504,3 +504,24 @@ def test_ramp_rate_rows_are_the_threshold_ramps_slower_by_the_stated_factor():
         slow = load_params(files, dict(keys, preset="small"))
         fast = load_params(files, {"preset": "small", "layer.seed": r["layer.seed"]})
         assert run_name(slow) != run_name(fast)
+
+
+def test_shakedown_rows_run_the_cut_draws_through_as_the_study_rows_they_repeat():
+    """make_sweeps shakedown: the SHAKEDOWN_CUT rows come last (the table's earlier lines stay put), without
+    the stop rule, through the study row's whole duration (or SHAKEDOWN_CYCLES at SHAKEDOWN_FREQS), and
+    otherwise the keys of the wet (i) study row or replicate they repeat (the same draw)."""
+    import importlib
+    sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
+    ms = importlib.import_module("make_sweeps")
+    thr = {1: {"dry": 0.7184, "wet": 0.6686}, 2: {"dry": 0.7046, "wet": 0.7158}}
+    rows = ms.shakedown_rows("paper", thr, [1, 2], 0.02)
+    cut = rows[-len(ms.SHAKEDOWN_CUT):]
+    _, p0 = ms.loads(thr[1], 0.02, ms.PAIRS["i"])
+    for r, (f, k) in zip(cut, ms.SHAKEDOWN_CUT):
+        study = ms.rows_for("paper", thr, "wet_cyclic.toml", 1, p0, ms.PAIRS["i"], (f,), "wet_i", replicate=k)[0]
+        assert r["failure.stop_cycles"] == 0.0 and r["forcing.frequency"] == f and r["start.replicate"] == k
+        want = ms.SHAKEDOWN_CYCLES if f in ms.SHAKEDOWN_FREQS else study["forcing.cycles"]
+        assert r["forcing.cycles"] == want
+        same = [key for key in study if "." in key and key not in ("forcing.cycles", "failure.stop_cycles")]
+        assert all(r[key] == study[key] for key in same), [key for key in same if r[key] != study[key]]
+    assert len({r["description"] for r in rows}) == len(rows)
