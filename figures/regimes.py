@@ -373,8 +373,8 @@ def run_through(rs, r):
 def stopped_in_slide(rs):
     """The Mode I draws the stop rule ended less than a period after a slide began (summary ``slide_at_stop``):
     provisional, their last slide's arrest not seen (docs/analysis.md, "Stop rule"), with the mode of the same
-    draw run through without the stop rule where the shakedown table has it (run_through). (A Mode II or III stopped in a
-    slide is its mode.)"""
+    draw run through without the stop rule where the shakedown table has it (run_through). (A Mode II or III
+    stopped in a slide is its mode.)"""
     cut = [r for r in rs if r["slide_at_stop"] and r["mode"] == "I"]
     print("\nMode I stopped by the stop rule less than a period after a slide began (provisional)\n")
     print("| protocol | pair | f [Hz] | packing | replicate | onset [cycles] | last slide from [cycles] | cycles run "
