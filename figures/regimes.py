@@ -279,10 +279,10 @@ def paper_map(rs):
         cells.setdefault(c["frequency"], {}).setdefault((c["protocol"], c["pair"], c["tau0"]), {})[c["mode"]] = c
     keys = sorted({k for by in cells.values() for k in by}, key=lambda k: (k[2], k[0], k[1]))
     cut = {}            # Mode I draws stopped in a slide (stopped_in_slide): provisional, or their run-through's mode
-    for r in map_rows(rs):
+    for r in (r for r in map_rows(rs) if r["mode"] == "I" and r.get("slide_at_stop")):
         o = run_through(rs, r)
         seen = o["mode"] if o else None
-        if r["mode"] == "I" and r.get("slide_at_stop") and seen != "I":
+        if seen != "I":
             cut.setdefault((r["frequency"], (r["protocol"], r["pair"], r["tau0"])), []).append(
                 "run through: %s" % seen if seen else "provisional")
     out = ["| f [Hz] | paper (Sec. 3.1) | " + " | ".join(_column(k) for k in keys) + " |",
