@@ -250,19 +250,21 @@ def max_velocity(t, v, vstar, t_ramp=0.0):
     return float(np.max(np.abs(np.asarray(v)[t > t_ramp])) / vstar)
 
 
-def slip_lag(t, v, sigma_eff, period, t_start):
+def slip_lag(t, v, sigma_eff, period, t_start, v_min=0.0):
     """Mean over cycles of (time of peak |V|) - (time of minimum sigma'_n) [s]: how long after the
-    weakest point of each cycle the layer slips fastest."""
+    weakest point of each cycle the layer slips fastest. v_min [m/s]: only cycles whose peak |V| exceeds
+    it count (the slipping cycles; 0: all). nan if no cycle counts."""
     t, v, s = np.asarray(t), np.abs(np.asarray(v)), np.asarray(sigma_eff)
     lags = []
     for m in cycle_masks(t, period, t_start):
-        if np.count_nonzero(m) >= 3:
+        if np.count_nonzero(m) >= 3 and v[m].max() > v_min:
             lags.append(t[m][np.argmax(v[m])] - t[m][np.argmin(s[m])])
     return float(np.mean(lags)) if lags else float("nan")
 
 
-def wet_dry_delay(dry, wet, period):
+def wet_dry_delay(dry, wet, period, v_min=0.0):
     """Fig. 2 delay [s]: slip lag of the wet run minus that of the dry run, each measured against its own
     effective-stress minimum (dry forcing is sin, wet cos, so clock times are not comparable).
-    dry, wet: (t, V, sigma'_n, t_start) tuples."""
-    return slip_lag(*wet[:3], period, wet[3]) - slip_lag(*dry[:3], period, dry[3])
+    dry, wet: (t, V, sigma'_n, t_start) tuples; v_min [m/s]: count only each run's cycles that peak above
+    it (slip_lag), so a run that slips once is timed by its slip, not by the creep of its quiet cycles."""
+    return slip_lag(*wet[:3], period, wet[3], v_min) - slip_lag(*dry[:3], period, dry[3], v_min)

@@ -1,7 +1,8 @@
 """Fig. 2: periodicity and wet-dry delay at 1 Hz: |V|/V* wet (solid) and dry (dotted), on a log axis so that a
 creeping run shows beside a sliding one, with the failure threshold, over P/E (red) and
 sigma_n/E (green); the delay (analysis.failure.wet_dry_delay) and both runs' modes are printed on each panel
-(a slip delay when both fail; else the lag between the cycles' velocity peaks: title()).
+(a slip delay when both fail, timed on the cycles whose peak |V| exceeds v_th, so a layer that slips once is
+timed by its slip; else the lag between all the cycles' velocity peaks: title()).
 
 One panel per 1 Hz pair of packing 1: the study's (its trough 0.02 sigma0 short of the packing's
 continuous-sliding threshold, docs/choices.md) and, once both of its rows are run, the pair at the paper's literal loads
@@ -38,11 +39,16 @@ def pairs(preset, runs=None, study=None):
 
 def title(label, means, modes, delay_t0, delay_T):
     """A panel's title: its loads, both runs' modes, and the delay, called a slip delay only when both runs fail
-    (else it is the lag between the two runs' velocity peaks in each cycle: creep bursts, not slips).
+    (a negative one: the wet slip ahead of the dry; else it is the lag between the two runs' velocity peaks
+    in each cycle: creep bursts, not slips).
     means: (dry sigma_n, wet P0) over sigma0; modes: (dry, wet) as analysis.failure classifies them."""
     both_fail = "non-failure" not in modes
     named = tuple(m if m == "non-failure" else "Mode " + m for m in modes)
-    what = "wet slip delayed by" if both_fail else "wet - dry lag of the cycles' peak V:"
+    if both_fail:   # a slip delay; a negative one is a lead, named so
+        what = "wet slip delayed by" if delay_t0 >= 0 else "wet slip ahead of dry by"
+        delay_t0, delay_T = abs(delay_t0), abs(delay_T)
+    else:
+        what = "wet - dry lag of the cycles' peak V:"
     return ("1 Hz, %s (dry mean %.3g $\\sigma_0$, wet $P_0$ %.3g $\\sigma_0$)\ndry %s, wet %s; %s %.0f t0 (%.2f T)"
             % ((label,) + tuple(means) + named + (what, delay_t0, delay_T)))
 
@@ -61,9 +67,13 @@ def panel(ax, label, dry, wet):
     ax2.plot(sw["t"] / aw["t0"], sw["P_base"] / E, "r", lw=0.8)
     ax2.plot(sd["t"] / ad["t0"], sd["sigma_n"] / E, "g", lw=0.8)
     ax2.set_ylabel(r"$P/E$ (red), $\sigma_n/E$ (green)")
-    delay = wet_dry_delay((sd["t"], sd["vx_top"], sd["reaction_n"], ad["ramp_time"]),
-                          (sw["t"], sw["vx_top"], sw["reaction_n"], aw["ramp_time"]), ad["period"])
     modes = (summarize(ad, sd, pd)["mode"], summarize(aw, sw, pw)["mode"])
+    v_th = ad["config"]["failure.velocity_over_vstar"] * ad["vstar"]   # both fail: time their slipping cycles only
+    # each lag counted from the imposed sigma'_n minimum: the wall reaction dips in a burst (docs/results.md,
+    # "The wet partner at the paper's loads"), and its argmin at a flat trough is noise
+    delay = wet_dry_delay((sd["t"], sd["vx_top"], sd["sigma_eff_target"], ad["ramp_time"]),
+                          (sw["t"], sw["vx_top"], sw["sigma_eff_target"], aw["ramp_time"]), ad["period"],
+                          v_min=v_th if "non-failure" not in modes else 0.0)
     ax.set_title(title(label, (ad["config"]["forcing.mean_over_sigma0"], aw["config"]["forcing.mean_over_sigma0"]),
                        modes, delay / ad["t0"], delay / ad["period"]), fontsize=9)
     ax.legend(loc="upper left")

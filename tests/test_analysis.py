@@ -44,6 +44,12 @@ def test_max_velocity_and_lags():
     assert failure.slip_lag(t[t >= 2], v[t >= 2], s[t >= 2], T, 2.0) == pytest.approx(0.0, abs=2e-3)
     shifted = (t, np.roll(v, 40), s, 2.0)                   # 40 samples = 0.1 T later
     assert failure.wet_dry_delay((t, v, s, 2.0), shifted, T) == pytest.approx(0.1, abs=3e-3)
+    quiet = np.where(t < 3, v, 1e-3 * v)                   # slips in one cycle only, creeps after
+    late = np.where(t < 3, np.roll(v, 40), 1e-3 * np.roll(v, -40))   # its slip 0.1 T late, its creep early
+    all_cycles = failure.wet_dry_delay((t, quiet, s, 2.0), (t, late, s, 2.0), T)
+    slipping = failure.wet_dry_delay((t, quiet, s, 2.0), (t, late, s, 2.0), T, v_min=0.1 * v.max())
+    assert slipping == pytest.approx(0.1, abs=3e-3) and all_cycles < 0.05
+    assert np.isnan(failure.slip_lag(t, quiet, s, T, 2.0, v_min=10 * v.max()))
 
 
 def test_ratchet_drift_and_failure_porosity():

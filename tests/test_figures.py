@@ -379,6 +379,8 @@ def test_fig2_calls_the_delay_a_slip_delay_only_when_both_runs_fail(monkeypatch)
     one = title("the paper's loads", (0.75, 0.25), ("I", "non-failure"), -40.0, -0.02)
     assert "slip delayed" not in one and "lag of the cycles' peak V: -40 t0 (-0.02 T)" in one
     assert "wet non-failure" in one
+    ahead = title("the paper's loads", (0.75, 0.25), ("I", "I"), -9898.0, -0.037)
+    assert "wet slip ahead of dry by 9898 t0 (0.04 T)" in ahead
 
 
 def test_sampling_resolution_finds_a_short_slip_only_where_the_samples_resolve_the_window(monkeypatch):
