@@ -26,7 +26,7 @@ import numpy as np
 
 from analysis.cycles import cycle_masks
 
-__all__ = ["windowed_slip_rate", "slip_onsets", "WindowRate", "OnsetTracker", "RestTest", "running_mean", "failure_onset", "cycle_extrema", "slip_history", "slides", "slide_at_end", "classify_mode", "hold_outcome", "MEAN_LOAD_SLIDE", "max_velocity", "slip_lag", "wet_dry_delay", "MODES", "MODULATION",
+__all__ = ["windowed_slip_rate", "slip_onsets", "WindowRate", "OnsetTracker", "RestTest", "running_mean", "failure_onset", "cycle_extrema", "slip_history", "slides", "slide_at_end", "classify_mode", "hold_outcome", "MEAN_LOAD_SLIDE", "max_velocity", "slip_lag", "onset_phase", "wet_dry_delay", "MODES", "MODULATION",
            "ARREST_FRACTION"]
 
 MODES = ("non-failure", "I", "II", "III")
@@ -260,6 +260,12 @@ def slip_lag(t, v, sigma_eff, period, t_start, v_min=0.0):
         if np.count_nonzero(m) >= 3 and v[m].max() > v_min:
             lags.append(t[m][np.argmax(v[m])] - t[m][np.argmin(s[m])])
     return float(np.mean(lags)) if lags else float("nan")
+
+
+def onset_phase(onset_cycles, trough_cycles):
+    """Cycles [-0.5, 0.5) from the nearest sigma'_n trough (at trough_cycles [cycles] in each period of the
+    forcing clock) to an onset at onset_cycles [cycles]: negative before the trough, positive after."""
+    return float((onset_cycles - trough_cycles + 0.5) % 1.0 - 0.5)
 
 
 def wet_dry_delay(dry, wet, period, v_min=0.0):

@@ -30,7 +30,7 @@ from collections import namedtuple
 
 import numpy as np
 
-__all__ = ["Kind", "KINDS", "is_periodic", "is_wet", "is_ramp", "is_hold", "entry_phase", "effective_stress",
+__all__ = ["Kind", "KINDS", "is_periodic", "is_wet", "is_ramp", "is_hold", "entry_phase", "waveform_entry_phase", "trough_cycles", "effective_stress",
            "top_normal_stress", "base_pressure", "force_table", "forcing_clock", "hold_kind"]
 
 Kind = namedtuple("Kind", "carrier waveform")
@@ -71,10 +71,23 @@ def hold_kind(kind):
 
 def entry_phase(p):
     """Phase [rad] of the waveform at the forcing clock's zero (module docstring)."""
-    wave = KINDS[p.forcing.kind].waveform
-    if p.start.kind == "rest" and wave == "cosine":
-        return 0.5 * np.pi
-    return 0.0
+    return waveform_entry_phase(p.forcing.kind, p.start.kind)
+
+
+def waveform_entry_phase(kind, start_kind):
+    """entry_phase of a forcing kind entered by start_kind ("rest" or "ramp")."""
+    return 0.5 * np.pi if start_kind == "rest" and KINDS[kind].waveform == "cosine" else 0.0
+
+
+def trough_cycles(kind, start_kind):
+    """Forcing-clock phase [cycles, in [0, 1)] of the periodic kinds' sigma'_n minimum: the sine's
+    sigma_n at m - a, the cosine's P at m + a; the middle of the square's low half. 0.75 for every kind
+    entered from rest (dry and wet are aligned in sigma'_n)."""
+    wave = KINDS[kind].waveform
+    if wave not in ("sine", "cosine", "square"):
+        raise ValueError("forcing.kind %r has no cycle, so no trough" % kind)
+    low = 0.0 if wave == "cosine" else 1.5 * np.pi        # the argument at which sigma'_n is lowest
+    return float(((low - waveform_entry_phase(kind, start_kind)) / (2 * np.pi)) % 1.0)
 
 
 def forcing_clock(p, t):

@@ -25,6 +25,7 @@ import numpy as np
 from scipy.optimize import fsolve
 
 from common import figure_options, index, load, summarize  # noqa: E402
+from analysis.cycles import harmonic_ratio  # noqa: E402
 from catalog.naming import LATE_DEFAULTS  # noqa: E402
 from engines.pore_fluid_ref import calibrated_k_c, carman_kozeny  # noqa: E402
 from physics.fluid import column_response, diffusivity, ramp_lag, skeleton_storage  # noqa: E402
@@ -74,14 +75,9 @@ def at_sliding(attrs, s, sliding):
 def penetration(attrs, s):
     """(complex P_top / P_base at the forcing frequency over the whole cycles after the start, cycles used),
     or None when the series hold fewer than MIN_SAMPLES_PER_PERIOD samples a period."""
-    t, period, start = np.asarray(s["t"]), attrs["period"], attrs["ramp_time"]
-    n = int((t[-1] - start) / period)
-    m = (t >= start) & (t < start + n * period)
-    if n < 1 or m.sum() < MIN_SAMPLES_PER_PERIOD * n:
-        return None
-    e = np.exp(-2j * np.pi * t[m] / period)
-    amp = [np.trapz((np.asarray(s[k])[m] - np.mean(np.asarray(s[k])[m])) * e, t[m]) for k in ("P_top", "P_base")]
-    return amp[0] / amp[1], n
+    ratio, n = harmonic_ratio(s["t"], s["P_top"], s["P_base"], attrs["period"], attrs["ramp_time"],
+                              MIN_SAMPLES_PER_PERIOD)
+    return None if np.isnan(ratio) else (ratio, n)
 
 
 def _column(attrs):

@@ -303,3 +303,22 @@ def test_the_summary_flags_a_run_the_stop_rule_ended_in_a_slide():
     assert got["mode"] == "I" and got["slide_at_stop"] and abs(got["late_slide_cycles"] - 2.5) < 0.06
     assert not run(2.4)["slide_at_stop"]
     assert not run(2.7, dict(cfg, **{"forcing.cycles": 2.7}))["slide_at_stop"]      # ran its whole duration
+
+
+def test_onset_phase_counts_from_the_nearest_trough():
+    assert failure.onset_phase(0.61, 0.75) == pytest.approx(-0.14)
+    assert failure.onset_phase(2.80, 0.75) == pytest.approx(0.05)        # a later cycle's trough
+    assert failure.onset_phase(1.30, 0.75) == pytest.approx(-0.45)       # nearer the next trough than the last
+    assert failure.onset_phase(0.25, 0.75) == pytest.approx(-0.5)        # half way: [-0.5, 0.5)
+
+
+def test_harmonic_reads_a_sinusoids_mean_amplitude_and_lag():
+    from analysis.cycles import harmonic, harmonic_ratio
+    t = np.linspace(0.0, 3.5, 7001)
+    y = 2.0 + 0.5 * np.cos(2 * np.pi * t - 0.3) + 0.1 * np.cos(6 * np.pi * t)   # a third harmonic: ignored
+    x = np.cos(2 * np.pi * t)
+    mean, amp, n = harmonic(t, y, 1.0, 0.25)
+    assert n == 3 and mean == pytest.approx(2.0, abs=1e-3) and amp == pytest.approx(0.5 * np.exp(-0.3j), abs=1e-3)
+    ratio, _ = harmonic_ratio(t, y, x, 1.0, 0.25)
+    assert abs(ratio) == pytest.approx(0.5, abs=1e-3) and np.angle(ratio) == pytest.approx(-0.3, abs=1e-3)
+    assert np.isnan(harmonic_ratio(t[::1000], y[::1000], x[::1000], 1.0, 0.0)[0])   # 2 samples a cycle

@@ -443,3 +443,27 @@ def test_momentum_closure_reads_a_balanced_layer_as_closed_and_an_unbalanced_one
     assert m["profiles"] == 30 and m["ratio"] < 1e-9                       # t in (3, 6]: 30 profiles
     m = momentum_closure.closure(attrs, None, dict(prof, sigma_yy=1.0 - 2.0 * y * (1 + 0.1 * np.sin(t))[:, None]))
     assert m["ratio"] == pytest.approx(2.0)
+
+
+def test_onset_delay_measures_the_wet_delay_and_what_the_layers_lag_leaves(monkeypatch):
+    """Synthetic draws: wet onsets 0.2 T after the dry ones, the layer's pressure 0.2 T behind the base: the
+    delay is 0.2 T with an interval that excludes 0, none of it left by the layer's own trough; a cluster
+    that straddles +-0.5 T (the 1 kHz dry onsets) is one cluster, so its delay is ~0, not ~0.5 T."""
+    monkeypatch.syspath_prepend(FIG_DIR)
+    from onset_delay import about, circular_mean, table, welch
+    def draw(protocol, f, phase, lag=float("nan")):
+        return dict(loads="sliding", protocol=protocol, pair="i" if protocol == "wet" else "", frequency=f,
+                    phase_base=phase, layer_lag=lag, layer_swing=0.5, vmax_rate=1e-4,
+                    phase_layer=phase - lag if protocol == "wet" else float("nan"))
+    ps = ([draw("dry", 100.0, p) for p in (-0.12, -0.10, -0.08)]
+          + [draw("wet", 100.0, p + 0.2, 0.2) for p in (-0.11, -0.10, -0.09)]
+          + [draw("dry", 1000.0, p) for p in (0.48, -0.48, 0.49)] + [draw("wet", 1000.0, p) for p in (0.47, -0.49)])
+    d, h = welch([-0.12, -0.10, -0.08], [0.09, 0.10, 0.11])
+    assert d == pytest.approx(0.2) and 0 < h < 0.2
+    assert abs(abs(circular_mean([0.48, -0.48, 0.49])) - 0.497) < 0.01
+    assert max(about([0.48, -0.48], 0.49)) - min(about([0.48, -0.48], 0.49)) == pytest.approx(0.04)
+    rows = {r.split(" | ")[2]: r.split(" | ") for r in table(ps)[2:]}
+    assert rows["100"][5].startswith("+0.200 [") and rows["100"][9].startswith("+0.000 [")
+    lo = float(rows["100"][5].split("[")[1].split(",")[0])
+    assert lo > 0
+    assert abs(float(rows["1000"][5].split()[0])) < 0.05 and rows["1000"][9] == "-"

@@ -61,3 +61,16 @@ def test_hold_and_ramp_levels():
 def test_negative_base_pressure_is_refused():
     with pytest.raises(ConfigError, match="negative"):
         tiny_params(["wet_cyclic.toml"], forcing__mean_over_sigma0=0.05, forcing__amplitude_over_sigma0=0.07)
+
+
+@pytest.mark.parametrize("toml,start", [("dry_cyclic.toml", "rest"), ("wet_cyclic.toml", "rest"),
+                                        ("dry_cyclic.toml", "ramp"), ("wet_cyclic.toml", "ramp")])
+def test_trough_cycles_is_where_the_imposed_effective_stress_is_lowest(toml, start):
+    p = tiny_params([toml], start__kind=start)
+    tau = np.linspace(0, p.period, 4001)[:-1]
+    got = forcing.trough_cycles(p.forcing.kind, start)
+    lowest = tau[np.argmin(forcing.effective_stress(p, p.ramp_time + tau))] / p.period
+    assert got == pytest.approx(lowest, abs=1e-3)
+    assert (got == pytest.approx(0.75)) == (start == "rest" or "dry" in toml)   # the ramped cosine: its trough at 0
+    with pytest.raises(ValueError, match="hold_sigma"):
+        forcing.trough_cycles("hold_sigma", start)

@@ -1,0 +1,179 @@
+"""The wet-dry delay over the draws: when, in its cycle, each failing draw first slips, dry against wet.
+
+The paper (Sec. 3.2): "in all sliding modes, slip onset in the saturated layers is delayed relative to the dry
+case", by dilatant hardening; Fig. 2 shows one pair. Here every failing draw of the map (figures/regimes.py
+map_rows: start from rest, loads from continuous sliding, stop rule; and, apart, the pairs at the paper's
+literal loads) gives its onset phase: cycles from the nearest trough of the imposed sigma'_n to its onset
+(analysis/failure.py onset_phase; the trough from engines/forcing.py trough_cycles, 0.75 for every start from
+rest: dry and wet are aligned in sigma'_n). A wet draw's onset is also counted from the trough of its layer's
+own sigma'_n, sigma0 - P_mean: the base's trough delayed by the lag of the layer's mean pore pressure behind
+the base at the forcing frequency (analysis/cycles.py harmonic_ratio over the record's whole cycles; docs/
+results.md, "The pressure lag is the skeleton's storage"). What is left of the delay once that lag is taken
+off is what the layer itself adds: dilatant hardening, or another draw.
+
+Prints per loads, wet pair and frequency: the dry and wet draws' onset phases (mean, sd), the delay wet - dry
+[periods and ms] with a Welch 95 % interval where both sides have two draws or more, the layer's pressure lag
+and the share of the base's swing it holds,
+and the delay left when the wet onset is counted from the layer's own trough; the median max windowed rates
+(the paper: the wet peak rate "reduced by fluid drag"). Writes results/<preset>/onset_phase.csv (one row a
+draw) and figures/out/onset_delay_<preset>.png (onset phase against frequency).
+
+Usage: /usr/bin/python3 figures/onset_delay.py [preset=paper]
+"""
+import cmath
+import math
+import os
+import sys
+
+import numpy as np
+from scipy import stats
+
+from common import ROOT, USED, figure_options, load, plt, save, units_note  # noqa: E402
+from regimes import map_rows, rows, write_csv  # noqa: E402
+from analysis.cycles import harmonic_ratio  # noqa: E402
+from analysis.failure import onset_phase  # noqa: E402
+from engines.forcing import trough_cycles  # noqa: E402
+
+FAILING = ("I", "II", "III")
+MIN_SAMPLES_PER_PERIOD = 10   # the record resolves the forcing frequency (as figures/pressure_lag.py)
+FIELDS = ("loads", "protocol", "pair", "frequency", "packing", "replicate", "dt", "mode", "onset_cycles",
+          "phase_base", "layer_lag", "layer_swing", "phase_layer", "vmax_rate", "record")
+
+
+def draws(rs):
+    """The failing draws whose onsets are compared: the map's (loads "sliding") and those at the paper's
+    literal loads ("paper"), each started from rest under the stop rule."""
+    literal = [r for r in rs if r["loads"] == "paper" and r["start"] == "rest" and r["stop_rule"]
+               and not r["undersampled"] and not r["tau0"]]
+    return [r for r in map_rows(rs) + literal if r["mode"] in FAILING and not r["tau0"]
+            and r["onset_cycles"] is not None]
+
+
+def layer_response(attrs, s):
+    """(lag [cycles, > 0 when behind], swing over the base's) of the layer's mean pore pressure against the
+    base pressure at the forcing frequency, over the record's whole cycles; nan where the record does not
+    resolve a period."""
+    ratio, _ = harmonic_ratio(s["t"], s["P_mean"], s["P_base"], attrs["period"], attrs["ramp_time"],
+                              MIN_SAMPLES_PER_PERIOD)
+    if np.isnan(ratio):
+        return float("nan"), float("nan")
+    return -cmath.phase(ratio) / (2 * math.pi), abs(ratio)
+
+
+def phases(r):
+    """r with phase_base (onset from the imposed sigma'_n trough [cycles]) and, for a wet draw, layer_lag and
+    phase_layer (onset from the trough of sigma0 - P_mean [cycles])."""
+    attrs, s, _ = load(os.path.join(ROOT, r["record"]))
+    c = attrs["config"]
+    trough = trough_cycles(c["forcing.kind"], c.get("start.kind", "rest"))
+    out = dict(r, phase_base=onset_phase(r["onset_cycles"], trough), layer_lag=float("nan"),
+               layer_swing=float("nan"), phase_layer=float("nan"))
+    if r["protocol"] == "wet":
+        lag, swing = layer_response(attrs, s)
+        out.update(layer_lag=lag, layer_swing=swing, phase_layer=onset_phase(r["onset_cycles"], trough + lag))
+    return out
+
+
+def welch(a, b):
+    """(mean(b) - mean(a), half-width of its Welch 95 % interval; nan if either side has < 2 draws)."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    d = b.mean() - a.mean()
+    if len(a) < 2 or len(b) < 2:
+        return d, float("nan")
+    va, vb = a.var(ddof=1) / len(a), b.var(ddof=1) / len(b)
+    if va + vb == 0:
+        return d, 0.0
+    dof = (va + vb) ** 2 / (va ** 2 / (len(a) - 1) + vb ** 2 / (len(b) - 1))
+    return d, float(stats.t.ppf(0.975, dof) * math.sqrt(va + vb))
+
+
+def circular_mean(xs):
+    """Circular mean [cycles, in [-0.5, 0.5)] of phases xs [cycles]."""
+    return onset_phase(np.angle(np.mean(np.exp(2j * np.pi * np.asarray(xs, float)))) / (2 * np.pi), 0.0)
+
+
+def about(xs, centre):
+    """Phases xs [cycles] each moved by whole cycles to within half a cycle of centre: a cluster that
+    straddles +-0.5 (the 1 kHz dry onsets, near the sigma'_n peak) is one cluster, not two."""
+    return [centre + onset_phase(x, centre) for x in xs]
+
+
+def _ms(x):
+    """Mean (wrapped into [-0.5, 0.5)) and sd of phases already moved about one centre."""
+    m = onset_phase(np.mean(x), 0.0)
+    return "%.3f ± %.3f" % (m, np.std(x, ddof=1)) if len(x) > 1 else "%.3f" % m
+
+
+def _delay(d, h):
+    return "%+.3f" % d + ("" if np.isnan(h) else " [%+.3f, %+.3f]" % (d - h, d + h))
+
+
+def table(ps):
+    """Markdown rows: per loads, wet pair and frequency where both dry and wet draws failed."""
+    out = ["| loads | pair | f [Hz] | dry: draws, onset from trough [T] | wet: draws, onset from the base's trough [T] "
+           "| delay wet - dry [T] (95 %) | [ms] | layer's mean P: lag [T], swing / base's | wet onset from the layer's trough [T] "
+           "| delay left [T] (95 %) | median max rate / V*: dry, wet |",
+           "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for loads in ("sliding", "paper"):
+        for pair in ("i", "ii"):
+            for f in sorted({p["frequency"] for p in ps}):
+                dry = [p for p in ps if p["loads"] == loads and p["protocol"] == "dry" and p["frequency"] == f]
+                wet = [p for p in ps if p["loads"] == loads and p["protocol"] == "wet" and p["pair"] == pair
+                       and p["frequency"] == f]
+                if not dry or not wet:
+                    continue
+                a, b = [p["phase_base"] for p in dry], [p["phase_base"] for p in wet]
+                centre = circular_mean(a + b)
+                a, b = about(a, centre), about(b, centre)
+                d, h = welch(a, b)
+                lag = [p["layer_lag"] for p in wet]
+                left = about([p["phase_layer"] for p in wet], circular_mean(a + [p["phase_layer"] for p in wet]))
+                a_left = about(a, circular_mean(a + left))
+                lag_s = "-" if np.isnan(lag).all() else "%.3f, %.2f" % (np.nanmean(lag),
+                                                                      np.nanmean([p["layer_swing"] for p in wet]))
+                if np.isnan(left).any():
+                    left_s, dl_s = "-", "-"
+                else:
+                    left_s, dl_s = "%d, %s" % (len(left), _ms(left)), _delay(*welch(a_left, left))
+                out.append("| %s | %s | %g | %d, %s | %d, %s | %s | %+.1f | %s | %s | %s | %.2e, %.2e |" % (
+                    loads, pair, f, len(a), _ms(a), len(b), _ms(b), _delay(d, h), 1e3 * d / f, lag_s, left_s, dl_s,
+                    np.median([p["vmax_rate"] for p in dry]), np.median([p["vmax_rate"] for p in wet])))
+    return out
+
+
+def figure(ps, preset):
+    """Onset phase against frequency: dry, wet from the base's trough, wet from the layer's own trough."""
+    fig, ax = plt.subplots(figsize=(7, 4))
+    sliding = [p for p in ps if p["loads"] == "sliding"]
+    jitter = {"dry": 0.94, "wet": 1.06}
+    for protocol, pair, style, label in (("dry", "", "ko", "dry"), ("wet", "i", "b^", "wet (i), from the base's trough"),
+                                         ("wet", "ii", "gs", "wet (ii), from the base's trough")):
+        sel = [p for p in sliding if p["protocol"] == protocol and p["pair"] == pair]
+        ax.semilogx([p["frequency"] * jitter[protocol] for p in sel], [p["phase_base"] for p in sel], style,
+                    ms=5, alpha=0.8, label=label)
+    wet = [p for p in sliding if p["protocol"] == "wet" and not np.isnan(p["phase_layer"])]
+    ax.semilogx([p["frequency"] * 1.12 for p in wet], [p["phase_layer"] for p in wet], "^", mfc="none", mec="r",
+                ms=5, label="wet, from its layer's own trough (σ0 − P_mean)")
+    ax.axhline(0, color="0.5", lw=0.6, ls="--")
+    ax.set(xlabel="f [Hz]", ylabel="onset − nearest σ'n trough [periods]", ylim=(-0.5, 0.5),
+           title="When each failing draw first slips (study loads; >0: after the trough)")
+    ax.legend(fontsize=7, loc="upper left")
+    fig.tight_layout()
+    units_note(fig, load(os.path.join(ROOT, ps[0]["record"]))[0])
+    save(fig, "onset_delay_" + preset)
+
+
+def main(preset):
+    read = len(USED)
+    found = draws(rows(preset))
+    del USED[read:]                                  # rows() read every record of the study: list those drawn
+    ps = [phases(r) for r in found]
+    if not ps:
+        sys.exit("onset_delay.py: no failing draw among the %s study's records" % preset)
+    write_csv(os.path.join(ROOT, "results", preset, "onset_phase.csv"), FIELDS, ps)
+    print("\n".join(table(ps)))
+    figure(ps, preset)
+
+
+if __name__ == "__main__":
+    main(figure_options(sys.argv[1:], "onset_delay.py").preset)
