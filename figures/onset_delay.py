@@ -5,18 +5,19 @@ case", by dilatant hardening; Fig. 2 shows one pair. Here every failing draw of 
 map_rows: start from rest, loads from continuous sliding, stop rule; and, apart, the pairs at the paper's
 literal loads) gives its onset phase: cycles from the nearest trough of the imposed sigma'_n to its onset
 (analysis/failure.py onset_phase; the trough from engines/forcing.py trough_cycles, 0.75 for every start from
-rest: dry and wet are aligned in sigma'_n). A wet draw's onset is also counted from the trough of its layer's
-own sigma'_n, sigma0 - P_mean: the base's trough delayed by the lag of the layer's mean pore pressure behind
-the base at the forcing frequency (analysis/cycles.py harmonic_ratio over the record's whole cycles; docs/
-results.md, "The pressure lag is the skeleton's storage"). What is left of the delay once that lag is taken
-off is what the layer itself adds: dilatant hardening, or another draw.
+rest: dry and wet are aligned in sigma'_n). A wet draw's onset is also counted from the troughs of its
+layer's own sigma'_n, sigma0 - P, by its mean pore pressure (P_mean) and under its top wall (P_top): the
+base's trough delayed by the lag of that pressure behind the base at the forcing frequency
+(analysis/cycles.py harmonic_ratio over the record's whole cycles; docs/results.md, "The pressure lag is
+the skeleton's storage"). What is left of the delay once a lag is taken off is what the layer adds beyond
+the pressure's diffusion.
 
 Prints per loads, wet pair and frequency: the dry and wet draws' onset phases (mean, sd), the delay wet - dry
-[periods and ms] with a Welch 95 % interval where both sides have two draws or more, the layer's pressure lag
-and the share of the base's swing it holds,
-and the delay left when the wet onset is counted from the layer's own trough; the median max windowed rates
-(the paper: the wet peak rate "reduced by fluid drag"). Writes results/<preset>/onset_phase.csv (one row a
-draw) and figures/out/onset_delay_<preset>.png (onset phase against frequency).
+[periods and ms] with a Welch 95 % interval where both sides have two draws or more; for each layer
+reference its lag and the share of the base's swing it holds, and the delay left; the median max windowed
+rates (the paper: the wet peak rate "reduced by fluid drag"). Writes results/<preset>/onset_phase.csv (one
+row a draw, with sigma'_n at the onset over sigma0: imposed, sigma_base; by each layer reference's mean and
+forcing-frequency oscillation, sigma_mean and sigma_top) and figures/out/onset_delay_<preset>.png (onset phase against frequency).
 
 Usage: /usr/bin/python3 figures/onset_delay.py [preset=paper]
 """
@@ -30,14 +31,16 @@ from scipy import stats
 
 from common import ROOT, USED, figure_options, load, plt, save, units_note  # noqa: E402
 from regimes import map_rows, rows, write_csv  # noqa: E402
-from analysis.cycles import harmonic_ratio  # noqa: E402
+from analysis.cycles import harmonic, harmonic_ratio  # noqa: E402
 from analysis.failure import onset_phase  # noqa: E402
 from engines.forcing import trough_cycles  # noqa: E402
 
 FAILING = ("I", "II", "III")
 MIN_SAMPLES_PER_PERIOD = 10   # the record resolves the forcing frequency (as figures/pressure_lag.py)
+LAYER = (("mean", "P_mean"), ("top", "P_top"))   # the wet layer's own sigma'_n: by its mean, under the top wall
 FIELDS = ("loads", "protocol", "pair", "frequency", "packing", "replicate", "dt", "mode", "onset_cycles",
-          "phase_base", "layer_lag", "layer_swing", "phase_layer", "vmax_rate", "record")
+          "phase_base", "sigma_base", "lag_mean", "swing_mean", "phase_mean", "sigma_mean", "lag_top", "swing_top",
+          "phase_top", "sigma_top", "vmax_rate", "record")
 
 
 def draws(rs):
@@ -49,11 +52,11 @@ def draws(rs):
             and r["onset_cycles"] is not None]
 
 
-def layer_response(attrs, s):
-    """(lag [cycles, > 0 when behind], swing over the base's) of the layer's mean pore pressure against the
-    base pressure at the forcing frequency, over the record's whole cycles; nan where the record does not
-    resolve a period."""
-    ratio, _ = harmonic_ratio(s["t"], s["P_mean"], s["P_base"], attrs["period"], attrs["ramp_time"],
+def layer_response(attrs, s, key):
+    """(lag [cycles, > 0 when behind], swing over the base's) of the pore pressure series key (P_mean: the
+    layer's mean; P_top: under the top wall) against the base pressure at the forcing frequency, over the
+    record's whole cycles; nan where the record does not resolve a period."""
+    ratio, _ = harmonic_ratio(s["t"], s[key], s["P_base"], attrs["period"], attrs["ramp_time"],
                               MIN_SAMPLES_PER_PERIOD)
     if np.isnan(ratio):
         return float("nan"), float("nan")
@@ -61,17 +64,30 @@ def layer_response(attrs, s):
 
 
 def phases(r):
-    """r with phase_base (onset from the imposed sigma'_n trough [cycles]) and, for a wet draw, layer_lag and
-    phase_layer (onset from the trough of sigma0 - P_mean [cycles])."""
+    """r with phase_base (onset from the imposed sigma'_n trough [cycles]) and, for a wet draw and each
+    layer reference of LAYER, lag_<ref>, swing_<ref> and phase_<ref> (onset from the trough of sigma0 - P
+    there [cycles]); nan for a dry draw."""
     attrs, s, _ = load(os.path.join(ROOT, r["record"]))
     c = attrs["config"]
     trough = trough_cycles(c["forcing.kind"], c.get("start.kind", "rest"))
-    out = dict(r, phase_base=onset_phase(r["onset_cycles"], trough), layer_lag=float("nan"),
-               layer_swing=float("nan"), phase_layer=float("nan"))
-    if r["protocol"] == "wet":
-        lag, swing = layer_response(attrs, s)
-        out.update(layer_lag=lag, layer_swing=swing, phase_layer=onset_phase(r["onset_cycles"], trough + lag))
+    s0, t_on = c["load.sigma0"], attrs["ramp_time"] + r["onset_cycles"] * attrs["period"]
+    out = dict(r, phase_base=onset_phase(r["onset_cycles"], trough),
+               sigma_base=float(np.interp(t_on, s["t"], s["sigma_eff_target"])) / s0)
+    for ref, key in LAYER:
+        wet = r["protocol"] == "wet"
+        lag, swing = layer_response(attrs, s, key) if wet else (float("nan"), float("nan"))
+        out.update({"lag_" + ref: lag, "swing_" + ref: swing,
+                    "phase_" + ref: onset_phase(r["onset_cycles"], trough + lag),
+                    "sigma_" + ref: layer_sigma(attrs, s, key, t_on) if wet else float("nan")})
     return out
+
+
+def layer_sigma(attrs, s, key, t):
+    """sigma'_n [sigma0] the cycle imposes on the layer at run time t [s] by the pore pressure series key:
+    sigma0 - (its mean + its forcing-frequency oscillation), the burst's own pressure drop left out."""
+    mean, amp, _ = harmonic(s["t"], s[key], attrs["period"], attrs["ramp_time"], MIN_SAMPLES_PER_PERIOD)
+    s0 = attrs["config"]["load.sigma0"]
+    return float(1.0 - (mean + (amp * np.exp(2j * np.pi * t / attrs["period"])).real) / s0)
 
 
 def welch(a, b):
@@ -108,12 +124,24 @@ def _delay(d, h):
     return "%+.3f" % d + ("" if np.isnan(h) else " [%+.3f, %+.3f]" % (d - h, d + h))
 
 
+def _left(dry_phases, wet, ref):
+    """(the layer's lag and swing, the delay left once the wet onsets are counted from that trough) cells."""
+    lag = [p["lag_" + ref] for p in wet]
+    if np.isnan(lag).any():
+        return "-", "-"
+    left = [p["phase_" + ref] for p in wet]
+    centre = circular_mean(dry_phases + left)
+    return ("%.3f, %.2f" % (np.mean(lag), np.mean([p["swing_" + ref] for p in wet])),
+            _delay(*welch(about(dry_phases, centre), about(left, centre))))
+
+
 def table(ps):
     """Markdown rows: per loads, wet pair and frequency where both dry and wet draws failed."""
     out = ["| loads | pair | f [Hz] | dry: draws, onset from trough [T] | wet: draws, onset from the base's trough [T] "
-           "| delay wet - dry [T] (95 %) | [ms] | layer's mean P: lag [T], swing / base's | wet onset from the layer's trough [T] "
-           "| delay left [T] (95 %) | median max rate / V*: dry, wet |",
-           "|---|---|---|---|---|---|---|---|---|---|---|"]
+           "| delay wet - dry [T] (95 %) | [ms] | layer's mean P: lag [T], swing / base's | delay left, from the "
+           "mean's trough [T] (95 %) | P under the top wall: lag, swing | delay left, from the top's trough "
+           "| median max rate / V*: dry, wet |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for loads in ("sliding", "paper"):
         for pair in ("i", "ii"):
             for f in sorted({p["frequency"] for p in ps}):
@@ -126,23 +154,15 @@ def table(ps):
                 centre = circular_mean(a + b)
                 a, b = about(a, centre), about(b, centre)
                 d, h = welch(a, b)
-                lag = [p["layer_lag"] for p in wet]
-                left = about([p["phase_layer"] for p in wet], circular_mean(a + [p["phase_layer"] for p in wet]))
-                a_left = about(a, circular_mean(a + left))
-                lag_s = "-" if np.isnan(lag).all() else "%.3f, %.2f" % (np.nanmean(lag),
-                                                                      np.nanmean([p["layer_swing"] for p in wet]))
-                if np.isnan(left).any():
-                    left_s, dl_s = "-", "-"
-                else:
-                    left_s, dl_s = "%d, %s" % (len(left), _ms(left)), _delay(*welch(a_left, left))
-                out.append("| %s | %s | %g | %d, %s | %d, %s | %s | %+.1f | %s | %s | %s | %.2e, %.2e |" % (
-                    loads, pair, f, len(a), _ms(a), len(b), _ms(b), _delay(d, h), 1e3 * d / f, lag_s, left_s, dl_s,
-                    np.median([p["vmax_rate"] for p in dry]), np.median([p["vmax_rate"] for p in wet])))
+                cells = _left(a, wet, "mean") + _left(a, wet, "top")
+                out.append("| %s | %s | %g | %d, %s | %d, %s | %s | %+.1f | %s | %s | %s | %s | %.2e, %.2e |" % (
+                    (loads, pair, f, len(a), _ms(a), len(b), _ms(b), _delay(d, h), 1e3 * d / f) + cells
+                    + (np.median([p["vmax_rate"] for p in dry]), np.median([p["vmax_rate"] for p in wet]))))
     return out
 
 
 def figure(ps, preset):
-    """Onset phase against frequency: dry, wet from the base's trough, wet from the layer's own trough."""
+    """Onset phase against frequency: dry, wet from the base's trough, wet from the trough under its top wall."""
     fig, ax = plt.subplots(figsize=(7, 4))
     sliding = [p for p in ps if p["loads"] == "sliding"]
     jitter = {"dry": 0.94, "wet": 1.06}
@@ -151,9 +171,9 @@ def figure(ps, preset):
         sel = [p for p in sliding if p["protocol"] == protocol and p["pair"] == pair]
         ax.semilogx([p["frequency"] * jitter[protocol] for p in sel], [p["phase_base"] for p in sel], style,
                     ms=5, alpha=0.8, label=label)
-    wet = [p for p in sliding if p["protocol"] == "wet" and not np.isnan(p["phase_layer"])]
-    ax.semilogx([p["frequency"] * 1.12 for p in wet], [p["phase_layer"] for p in wet], "^", mfc="none", mec="r",
-                ms=5, label="wet, from its layer's own trough (σ0 − P_mean)")
+    wet = [p for p in sliding if p["protocol"] == "wet" and not np.isnan(p["phase_top"])]
+    ax.semilogx([p["frequency"] * 1.12 for p in wet], [p["phase_top"] for p in wet], "^", mfc="none", mec="r",
+                ms=5, label="wet, from the trough under its top wall (σ0 − P_top)")
     ax.axhline(0, color="0.5", lw=0.6, ls="--")
     ax.set(xlabel="f [Hz]", ylabel="onset − nearest σ'n trough [periods]", ylim=(-0.5, 0.5),
            title="When each failing draw first slips (study loads; >0: after the trough)")

@@ -452,9 +452,10 @@ def test_onset_delay_measures_the_wet_delay_and_what_the_layers_lag_leaves(monke
     monkeypatch.syspath_prepend(FIG_DIR)
     from onset_delay import about, circular_mean, table, welch
     def draw(protocol, f, phase, lag=float("nan")):
-        return dict(loads="sliding", protocol=protocol, pair="i" if protocol == "wet" else "", frequency=f,
-                    phase_base=phase, layer_lag=lag, layer_swing=0.5, vmax_rate=1e-4,
-                    phase_layer=phase - lag if protocol == "wet" else float("nan"))
+        layer = {k + ref: v for ref in ("mean", "top")
+                 for k, v in (("lag_", lag), ("swing_", 0.5), ("phase_", phase - lag))}
+        return dict(layer, loads="sliding", protocol=protocol, pair="i" if protocol == "wet" else "",
+                    frequency=f, phase_base=phase, vmax_rate=1e-4)
     ps = ([draw("dry", 100.0, p) for p in (-0.12, -0.10, -0.08)]
           + [draw("wet", 100.0, p + 0.2, 0.2) for p in (-0.11, -0.10, -0.09)]
           + [draw("dry", 1000.0, p) for p in (0.48, -0.48, 0.49)] + [draw("wet", 1000.0, p) for p in (0.47, -0.49)])
@@ -463,7 +464,8 @@ def test_onset_delay_measures_the_wet_delay_and_what_the_layers_lag_leaves(monke
     assert abs(abs(circular_mean([0.48, -0.48, 0.49])) - 0.497) < 0.01
     assert max(about([0.48, -0.48], 0.49)) - min(about([0.48, -0.48], 0.49)) == pytest.approx(0.04)
     rows = {r.split(" | ")[2]: r.split(" | ") for r in table(ps)[2:]}
-    assert rows["100"][5].startswith("+0.200 [") and rows["100"][9].startswith("+0.000 [")
+    assert rows["100"][5].startswith("+0.200 [") and rows["100"][8].startswith("+0.000 [")
+    assert rows["100"][7] == "0.200, 0.50" and rows["100"][10].startswith("+0.000 [")
     lo = float(rows["100"][5].split("[")[1].split(",")[0])
     assert lo > 0
-    assert abs(float(rows["1000"][5].split()[0])) < 0.05 and rows["1000"][9] == "-"
+    assert abs(float(rows["1000"][5].split()[0])) < 0.05 and rows["1000"][8] == "-"
