@@ -30,13 +30,13 @@ import numpy as np
 from scipy import stats
 
 from common import ROOT, USED, figure_options, load, plt, save, units_note  # noqa: E402
+from pressure_lag import MIN_SAMPLES_PER_PERIOD  # noqa: E402 (a record resolves the forcing frequency)
 from regimes import map_rows, rows, write_csv  # noqa: E402
 from analysis.cycles import harmonic, harmonic_ratio  # noqa: E402
 from analysis.failure import onset_phase  # noqa: E402
 from engines.forcing import trough_cycles  # noqa: E402
 
 FAILING = ("I", "II", "III")
-MIN_SAMPLES_PER_PERIOD = 10   # the record resolves the forcing frequency (as figures/pressure_lag.py)
 LAYER = (("mean", "P_mean"), ("top", "P_top"))   # the wet layer's own sigma'_n: by its mean, under the top wall
 FIELDS = ("loads", "protocol", "pair", "frequency", "packing", "replicate", "dt", "mode", "onset_cycles",
           "phase_base", "sigma_base", "lag_mean", "swing_mean", "phase_mean", "sigma_mean", "lag_top", "swing_top",
@@ -163,8 +163,10 @@ def table(ps):
 
 def figure(ps, preset):
     """Onset phase against frequency: dry, wet from the base's trough, wet from the trough under its top wall."""
-    fig, ax = plt.subplots(figsize=(7, 4))
     sliding = [p for p in ps if p["loads"] == "sliding"]
+    if not sliding:
+        return
+    fig, ax = plt.subplots(figsize=(7, 4))
     jitter = {"dry": 0.94, "wet": 1.06}
     for protocol, pair, style, label in (("dry", "", "ko", "dry"), ("wet", "i", "b^", "wet (i), from the base's trough"),
                                          ("wet", "ii", "gs", "wet (ii), from the base's trough")):
@@ -179,7 +181,9 @@ def figure(ps, preset):
            title="When each failing draw first slips (study loads; >0: after the trough)")
     ax.legend(fontsize=7, loc="upper left")
     fig.tight_layout()
-    units_note(fig, load(os.path.join(ROOT, ps[0]["record"]))[0])
+    units_note(fig, load(os.path.join(ROOT, sliding[0]["record"]))[0])
+    del USED[:]                                      # list the draws drawn (the literal ones are in the table only)
+    USED.extend(os.path.join(ROOT, p["record"]) for p in sliding)
     save(fig, "onset_delay_" + preset)
 
 
