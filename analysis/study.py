@@ -21,17 +21,20 @@ from analysis import dilation, failure, momentum
 from analysis.thresholds import ramp_thresholds
 from engines.forcing import is_hold, is_periodic, is_ramp
 
-__all__ = ["summarize", "slip_rate"]
+__all__ = ["summarize", "slip_rate", "failure_window"]
+
+
+def failure_window(attrs):
+    """The failure criterion's window W [s]: failure.window_t0 t0, at most one period for a cyclic run."""
+    c = attrs["config"]
+    w = c.get("failure.window_t0", 1000.0) * attrs["t0"]
+    return min(w, attrs["period"]) if is_periodic(c["forcing.kind"]) else w
 
 
 def slip_rate(attrs, s):
-    """Net slip rate of the top wall [m/s] over min(T, failure.window_t0) (cyclic) or the window (ramps);
-    0 where less than a window has elapsed."""
-    c = attrs["config"]
-    w = c.get("failure.window_t0", 1000.0) * attrs["t0"]
-    if is_periodic(c["forcing.kind"]):
-        w = min(w, attrs["period"])
-    return np.nan_to_num(failure.windowed_slip_rate(s["t"], s["x_top"], w), nan=0.0)
+    """Net slip rate of the top wall [m/s] over failure_window (the trailing window); 0 where less than a
+    window has elapsed."""
+    return np.nan_to_num(failure.windowed_slip_rate(s["t"], s["x_top"], failure_window(attrs)), nan=0.0)
 
 
 def summarize(attrs, s, prof):
@@ -75,7 +78,7 @@ def summarize(attrs, s, prof):
         out.update(late_slide_cycles=(late - ramp) / period if late is not None else None,
                    slide_at_stop=bool(stopped and late is not None))
     # the first cycle's slip, seen by the windowed rate up to one window after the cycle's end
-    w = min(c.get("failure.window_t0", 1000.0) * t0, period) if cyclic else 0.0
+    w = failure_window(attrs) if cyclic else 0.0
     first = after & (s["t"] <= ramp + period + w) if cyclic else after
     out.update(mode=mode, t_fail=t_fail, t_fail_t0=(t_fail - ramp) / t0 if t_fail is not None else None,
                t_fail_cycles=(t_fail - ramp) / period if (t_fail is not None and cyclic) else None,

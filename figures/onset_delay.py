@@ -15,7 +15,9 @@ the pressure's diffusion.
 Prints per loads, wet pair and frequency: the dry and wet draws' onset phases (mean, sd), the delay wet - dry
 [periods and ms] with a Welch 95 % interval where both sides have two draws or more; for each layer
 reference its lag and the share of the base's swing it holds, and the delay left; the median max windowed
-rates (the paper: the wet peak rate "reduced by fluid drag"). Writes results/<preset>/onset_phase.csv (one
+rates (the paper: the wet peak rate "reduced by fluid drag"). A second table times each draw by its burst,
+the peak |V| in the failure window that crossed the threshold (the onset, read off a trailing window,
+lags the slip by up to W, more for a slower slip). Writes results/<preset>/onset_phase.csv (one
 row a draw, with sigma'_n at the onset over sigma0: imposed, sigma_base; by each layer reference's mean and
 forcing-frequency oscillation, sigma_mean and sigma_top) and figures/out/onset_delay_<preset>.png (onset phase against frequency).
 
@@ -34,12 +36,13 @@ from pressure_lag import MIN_SAMPLES_PER_PERIOD  # noqa: E402 (a record resolves
 from regimes import map_rows, rows, write_csv  # noqa: E402
 from analysis.cycles import harmonic, harmonic_ratio  # noqa: E402
 from analysis.failure import onset_phase  # noqa: E402
+from analysis.study import failure_window  # noqa: E402
 from engines.forcing import trough_cycles  # noqa: E402
 
 FAILING = ("I", "II", "III")
 LAYER = (("mean", "P_mean"), ("top", "P_top"))   # the wet layer's own sigma'_n: by its mean, under the top wall
 FIELDS = ("loads", "protocol", "pair", "frequency", "packing", "replicate", "dt", "mode", "onset_cycles",
-          "phase_base", "sigma_base", "lag_mean", "swing_mean", "phase_mean", "sigma_mean", "lag_top", "swing_top",
+          "phase_base", "phase_peak", "window", "sigma_base", "lag_mean", "swing_mean", "phase_mean", "sigma_mean", "lag_top", "swing_top",
           "phase_top", "sigma_top", "vmax_rate", "record")
 
 
@@ -72,6 +75,7 @@ def phases(r):
     trough = trough_cycles(c["forcing.kind"], c.get("start.kind", "rest"))
     s0, t_on = c["load.sigma0"], attrs["ramp_time"] + r["onset_cycles"] * attrs["period"]
     out = dict(r, phase_base=onset_phase(r["onset_cycles"], trough),
+               phase_peak=onset_phase(burst_peak(attrs, s, t_on), trough), window=failure_window(attrs) / attrs["period"],
                sigma_base=float(np.interp(t_on, s["t"], s["sigma_eff_target"])) / s0)
     for ref, key in LAYER:
         wet = r["protocol"] == "wet"
@@ -80,6 +84,17 @@ def phases(r):
                     "phase_" + ref: onset_phase(r["onset_cycles"], trough + lag),
                     "sigma_" + ref: layer_sigma(attrs, s, key, t_on) if wet else float("nan")})
     return out
+
+
+def burst_peak(attrs, s, t_on):
+    """Forcing-clock time [cycles] of the peak |V| in the failure window that ends at the onset t_on [s]: the
+    burst that crossed the threshold (nan if no sample falls in it). The onset itself comes up to a window W after the slip begins
+    (the trailing window of analysis/study.py failure_window), later for a slower slip."""
+    t, v = np.asarray(s["t"]), np.abs(np.asarray(s["vx_top"]))
+    m = (t >= t_on - failure_window(attrs)) & (t <= t_on)
+    if not m.any():                                  # a record sampled sparser than W (>= 5 kHz): not resolved
+        return float("nan")
+    return float((t[m][np.argmax(v[m])] - attrs["ramp_time"]) / attrs["period"])
 
 
 def layer_sigma(attrs, s, key, t):
@@ -142,23 +157,46 @@ def table(ps):
            "mean's trough [T] (95 %) | P under the top wall: lag, swing | delay left, from the top's trough "
            "| median max rate / V*: dry, wet |",
            "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for loads, pair, f, dry, wet in groups(ps):
+        a, b = [p["phase_base"] for p in dry], [p["phase_base"] for p in wet]
+        centre = circular_mean(a + b)
+        a, b = about(a, centre), about(b, centre)
+        d, h = welch(a, b)
+        cells = _left(a, wet, "mean") + _left(a, wet, "top")
+        out.append("| %s | %s | %g | %d, %s | %d, %s | %s | %+.1f | %s | %s | %s | %s | %.2e, %.2e |" % (
+            (loads, pair, f, len(a), _ms(a), len(b), _ms(b), _delay(d, h), 1e3 * d / f) + cells
+            + (np.median([p["vmax_rate"] for p in dry]), np.median([p["vmax_rate"] for p in wet]))))
+    return out
+
+
+def peak_table(ps):
+    """Markdown rows: the delay wet - dry timed by each draw's onset and by the peak |V| of the burst that
+    crossed the threshold (burst_peak), per loads, wet pair and frequency where both sides have >= 2 draws;
+    W/T: the failure window over the period (the onset's possible lag behind the burst)."""
+    out = ["| loads | pair | f [Hz] | W/T | delay by the onsets [T] (95 %) | by the bursts' peaks [T] (95 %) |",
+           "|---|---|---|---|---|---|"]
+    for loads, pair, f, dry, wet in groups(ps):
+        if len(dry) < 2 or len(wet) < 2:
+            continue
+        cells = []
+        for key in ("phase_base", "phase_peak"):
+            a, b = [p[key] for p in dry], [p[key] for p in wet]
+            centre = circular_mean(a + b)
+            cells.append(_delay(*welch(about(a, centre), about(b, centre))))
+        out.append("| %s | %s | %g | %.2f | %s | %s |" % (loads, pair, f, dry[0]["window"], *cells))
+    return out
+
+
+def groups(ps):
+    """(loads, wet pair, frequency, dry draws, wet draws) where both protocols have failing draws."""
     for loads in ("sliding", "paper"):
         for pair in ("i", "ii"):
             for f in sorted({p["frequency"] for p in ps}):
                 dry = [p for p in ps if p["loads"] == loads and p["protocol"] == "dry" and p["frequency"] == f]
                 wet = [p for p in ps if p["loads"] == loads and p["protocol"] == "wet" and p["pair"] == pair
                        and p["frequency"] == f]
-                if not dry or not wet:
-                    continue
-                a, b = [p["phase_base"] for p in dry], [p["phase_base"] for p in wet]
-                centre = circular_mean(a + b)
-                a, b = about(a, centre), about(b, centre)
-                d, h = welch(a, b)
-                cells = _left(a, wet, "mean") + _left(a, wet, "top")
-                out.append("| %s | %s | %g | %d, %s | %d, %s | %s | %+.1f | %s | %s | %s | %s | %.2e, %.2e |" % (
-                    (loads, pair, f, len(a), _ms(a), len(b), _ms(b), _delay(d, h), 1e3 * d / f) + cells
-                    + (np.median([p["vmax_rate"] for p in dry]), np.median([p["vmax_rate"] for p in wet]))))
-    return out
+                if dry and wet:
+                    yield loads, pair, f, dry, wet
 
 
 def figure(ps, preset):
@@ -196,6 +234,8 @@ def main(preset):
         sys.exit("onset_delay.py: no failing draw among the %s study's records" % preset)
     write_csv(os.path.join(ROOT, "results", preset, "onset_phase.csv"), FIELDS, ps)
     print("\n".join(table(ps)))
+    print("\nthe same delays timed by each draw's burst (its peak |V| in the window that crossed the threshold):\n")
+    print("\n".join(peak_table(ps)))
     figure(ps, preset)
 
 
