@@ -357,17 +357,29 @@ def threshold_sensitivity(rs):
 SAME_ONSET_CYCLES = 1e-3    # a run-through repeats a stopped row's trajectory: the same onset, to the sample
 
 
+ROW_KEYS = ("protocol", "pair", "tau0", "mean", "frequency", "dt", "packing", "replicate", "perturb", "start")
+
+
 def run_through(rs, r):
     """The row of rs that runs r's draw through without the stop rule (a shakedown row), or None: the same row
-    keys, and the same onset, since a wet start made again on another kind of CPU is another draw
-    (docs/choices.md, "Where a run is reproducible")."""
-    keys = ("protocol", "pair", "tau0", "mean", "frequency", "dt", "packing", "replicate", "perturb", "start")
-    for o in rs:
-        if (not o["stop_rule"] and all(o.get(k) == r.get(k) for k in keys)
-                and (o.get("onset_cycles") is None) == (r.get("onset_cycles") is None)
+    keys, and the same onset. A wet start made again on another kind of CPU is another draw, and so is a run
+    resumed from a checkpoint before its onset: a resume matches to round-off, which grows (docs/choices.md,
+    "Where a run is reproducible"; tests/test_checkpoint.py)."""
+    for o in _through_rows(rs, r):
+        if ((o.get("onset_cycles") is None) == (r.get("onset_cycles") is None)
                 and abs((o.get("onset_cycles") or 0.0) - (r.get("onset_cycles") or 0.0)) < SAME_ONSET_CYCLES):
             return o
     return None
+
+
+def other_draw_through(rs, r):
+    """A run-through row with r's row keys that is another draw (another onset), or None."""
+    same = run_through(rs, r)
+    return next((o for o in _through_rows(rs, r) if o is not same), None)
+
+
+def _through_rows(rs, r):
+    return [o for o in rs if not o["stop_rule"] and all(o.get(k) == r.get(k) for k in ROW_KEYS)]
 
 
 def stopped_in_slide(rs):
@@ -381,8 +393,12 @@ def stopped_in_slide(rs):
           "| run through: mode, cycles slipping / run | record |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for r in cut:
-        o = run_through(rs, r)
+        o, other = run_through(rs, r), other_draw_through(rs, r)
         seen = "%s, %s / %.0f" % (o["mode"], o["slip_cycles"], o["cycles"]) if o else "not run"
+        if other is not None:
+            seen += "; another draw (onset %s) run through: %s" % (
+                "-" if other["onset_cycles"] is None else "%.3f" % other["onset_cycles"],
+                "%s, %s / %.0f" % (other["mode"], other["slip_cycles"], other["cycles"]))
         print("| %s | %s | %g | %d | %d | %.2f | %.2f | %.2f | %s | %s |" % (
             r["protocol"], r["pair"] or "-", r["frequency"], r["packing"], r["replicate"], r["onset_cycles"],
             r["late_slide_cycles"], r["cycles"], seen, os.path.basename(r["record"])))

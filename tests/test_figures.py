@@ -485,3 +485,21 @@ def test_onset_delay_times_a_burst_by_its_peak_in_the_window_that_crossed(monkey
     v = 1e-6 + np.exp(-((t - 0.0071) / 2e-4) ** 2) + 2 * np.exp(-((t - 0.0150) / 2e-4) ** 2)   # the later one: bigger
     assert burst_peak(attrs, dict(t=t, vx_top=v), 0.0075) == pytest.approx(0.71, abs=0.002)
     assert np.isnan(burst_peak(attrs, dict(t=t[::1000], vx_top=v[::1000]), 0.0075))
+
+
+def test_the_provisional_table_names_a_run_through_that_is_another_draw(monkeypatch, capsys):
+    """A run-through with the stopped draw's row keys but another onset (resumed from a checkpoint before its
+    onset, or its start made on another CPU) is reported beside it as another draw, not as its mode."""
+    monkeypatch.syspath_prepend(FIG_DIR)
+    from regimes import other_draw_through, run_through, stopped_in_slide
+
+    def draw(**kw):
+        return dict(dict(protocol="wet", pair="i", frequency=0.5, mode="I", tau0=False, start="rest", perturb="",
+                         dt=0.3, mean=0.2414, packing=1, replicate=0, stop_rule=True, slide_at_stop=True,
+                         onset_cycles=0.685, late_slide_cycles=2.67, cycles=2.69, slip_cycles=1,
+                         record="results/paper/x.npz"), **kw)
+    stopped, other = draw(), draw(stop_rule=False, slide_at_stop=False, onset_cycles=0.592, cycles=4.0, slip_cycles=2)
+    assert run_through([stopped, other], stopped) is None and other_draw_through([stopped, other], stopped) is other
+    stopped_in_slide([stopped, other])
+    line = [x for x in capsys.readouterr().out.splitlines() if "x.npz" in x][0]
+    assert "not run; another draw (onset 0.592) run through: I, 2 / 4" in line

@@ -49,7 +49,9 @@ SHAKEDOWN_CUT = ((0.5, 0),)             # (Hz, replicate) of the main packing's 
                                          # rule ended in a slide (figures/regimes.py; docs/analysis.md, "Stop rule"):
                                          # run through as the rows above at SHAKEDOWN_FREQS, else their whole duration
                                          # (not 100 Hz draw 2: its wet start was made on another kind of CPU, so a
-                                         # run-through here would be another draw, docs/choices.md)
+                                         # run-through here would be another draw, docs/choices.md); a run-through
+                                         # repeats its draw only if its first piece runs past the onset (a resume
+                                         # matches to round-off: docs/choices.md, "A resume is another draw")
 LITERAL_FREQS = (1, 10, 20, 30, 100, 1000)   # Hz: the paper's four regimes (its Fig. 3), and 20-30 Hz: does a slide
                                             # outlast the cycle (its Mode II) just above 10 Hz? (docs/results.md, "Mode II")
 DT_CHECK = (0.075, 0.15, 0.3)            # dt/t_crit of the time-step check (issue: 0.3, 0.15, 0.075 t_crit)
