@@ -8,7 +8,7 @@ literal loads) gives its onset phase: cycles from the nearest trough of the impo
 rest: dry and wet are aligned in sigma'_n). A wet draw's onset is also counted from the troughs of its
 layer's own sigma'_n, sigma0 - P, by its mean pore pressure (P_mean) and under its top wall (P_top): the
 base's trough delayed by the lag of that pressure behind the base at the forcing frequency
-(analysis/cycles.py harmonic_ratio over the record's whole cycles; docs/results.md, "The pressure lag is
+(analysis/cycles.py harmonic over the record's whole cycles; docs/results.md, "The pressure lag is
 the skeleton's storage"). What is left of the delay once a lag is taken off is what the layer adds beyond
 the pressure's diffusion.
 
@@ -34,7 +34,7 @@ from scipy import stats
 from common import ROOT, USED, figure_options, load, plt, save, units_note  # noqa: E402
 from pressure_lag import MIN_SAMPLES_PER_PERIOD  # noqa: E402 (a record resolves the forcing frequency)
 from regimes import map_rows, rows, write_csv  # noqa: E402
-from analysis.cycles import harmonic, harmonic_ratio  # noqa: E402
+from analysis.cycles import harmonic  # noqa: E402
 from analysis.failure import onset_phase  # noqa: E402
 from analysis.study import failure_window  # noqa: E402
 from engines.forcing import trough_cycles  # noqa: E402
@@ -55,15 +55,18 @@ def draws(rs):
             and r["onset_cycles"] is not None]
 
 
-def layer_response(attrs, s, key):
-    """(lag [cycles, > 0 when behind], swing over the base's) of the pore pressure series key (P_mean: the
-    layer's mean; P_top: under the top wall) against the base pressure at the forcing frequency, over the
-    record's whole cycles; nan where the record does not resolve a period."""
-    ratio, _ = harmonic_ratio(s["t"], s[key], s["P_base"], attrs["period"], attrs["ramp_time"],
-                              MIN_SAMPLES_PER_PERIOD)
-    if np.isnan(ratio):
-        return float("nan"), float("nan")
-    return -cmath.phase(ratio) / (2 * math.pi), abs(ratio)
+def layer_response(attrs, s, key, t):
+    """(lag [cycles, > 0 when behind], swing over the base's, sigma'_n [sigma0] at run time t [s]) of the pore
+    pressure series key (P_mean: the layer's mean; P_top: under the top wall) against the base pressure at the
+    forcing frequency, over the record's whole cycles: sigma'_n = sigma0 - (its mean + its forcing-frequency
+    oscillation), the burst's own pressure drop left out. nan where the record does not resolve a period."""
+    args = (attrs["period"], attrs["ramp_time"], MIN_SAMPLES_PER_PERIOD)
+    (mean, amp, _), (_, base, _) = harmonic(s["t"], s[key], *args), harmonic(s["t"], s["P_base"], *args)
+    if np.isnan(mean) or np.isnan(base):
+        return float("nan"), float("nan"), float("nan")
+    ratio = amp / base
+    sigma = 1.0 - (mean + (amp * np.exp(2j * np.pi * t / attrs["period"])).real) / attrs["config"]["load.sigma0"]
+    return -cmath.phase(ratio) / (2 * math.pi), abs(ratio), float(sigma)
 
 
 def phases(r):
@@ -75,14 +78,14 @@ def phases(r):
     trough = trough_cycles(c["forcing.kind"], c.get("start.kind", "rest"))
     s0, t_on = c["load.sigma0"], attrs["ramp_time"] + r["onset_cycles"] * attrs["period"]
     out = dict(r, phase_base=onset_phase(r["onset_cycles"], trough),
-               phase_peak=onset_phase(burst_peak(attrs, s, t_on), trough), window=failure_window(attrs) / attrs["period"],
+               phase_peak=onset_phase(burst_peak(attrs, s, t_on), trough),
+               window=failure_window(attrs) / attrs["period"],
                sigma_base=float(np.interp(t_on, s["t"], s["sigma_eff_target"])) / s0)
     for ref, key in LAYER:
-        wet = r["protocol"] == "wet"
-        lag, swing = layer_response(attrs, s, key) if wet else (float("nan"), float("nan"))
-        out.update({"lag_" + ref: lag, "swing_" + ref: swing,
-                    "phase_" + ref: onset_phase(r["onset_cycles"], trough + lag),
-                    "sigma_" + ref: layer_sigma(attrs, s, key, t_on) if wet else float("nan")})
+        nan = float("nan")
+        lag, swing, sigma = layer_response(attrs, s, key, t_on) if r["protocol"] == "wet" else (nan, nan, nan)
+        out.update({"lag_" + ref: lag, "swing_" + ref: swing, "sigma_" + ref: sigma,
+                    "phase_" + ref: onset_phase(r["onset_cycles"], trough + lag)})
     return out
 
 
@@ -95,14 +98,6 @@ def burst_peak(attrs, s, t_on):
     if not m.any():                                  # a record sampled sparser than W (>= 5 kHz): not resolved
         return float("nan")
     return float((t[m][np.argmax(v[m])] - attrs["ramp_time"]) / attrs["period"])
-
-
-def layer_sigma(attrs, s, key, t):
-    """sigma'_n [sigma0] the cycle imposes on the layer at run time t [s] by the pore pressure series key:
-    sigma0 - (its mean + its forcing-frequency oscillation), the burst's own pressure drop left out."""
-    mean, amp, _ = harmonic(s["t"], s[key], attrs["period"], attrs["ramp_time"], MIN_SAMPLES_PER_PERIOD)
-    s0 = attrs["config"]["load.sigma0"]
-    return float(1.0 - (mean + (amp * np.exp(2j * np.pi * t / attrs["period"])).real) / s0)
 
 
 def welch(a, b):
