@@ -145,7 +145,11 @@ class PoreFluid:
         return arrays, scalars
 
     def restore(self, arrays, scalars):
+        """The saved field on its own grid: the node count is the saved one, not one rounded from the layer's
+        height now (a resume after the layer dilated by half a grid spacing would otherwise change ny)."""
         self.P, self.phi_prev = arrays["P"], arrays["phi_prev"]
+        self.ny, self.nx = self.P.shape
+        self._cv = control_volumes(self.nx, self.ny, 1.0, 1.0)
         self._fx, self._fy = arrays["fx"], arrays["fy"]
         for k in ("t_prev", "pb", "p_top", "calls", "k_c", "phi0_grid"):
             setattr(self, k, scalars[k])

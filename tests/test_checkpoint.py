@@ -8,6 +8,7 @@ import subprocess
 import time
 
 import numpy as np
+import pytest
 
 from catalog.runfile import read_run
 from catalog.status import checkpoint_progress, run_status
@@ -110,3 +111,34 @@ def test_a_pause_deadline_in_the_past_is_refused_before_anything_runs(work_dir):
     out = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=ROOT, timeout=120)
     assert out.returncode != 0 and "GOUGE_PAUSE_AT" in out.stderr and "past" in out.stderr
     assert not os.path.exists(os.path.join(work_dir, "ckruns", "never.h5"))
+
+
+def test_a_resumed_pore_field_keeps_its_grid_when_the_layer_has_dilated(work_dir, tiny_packing):
+    """A resume builds the fluid engine at the layer's height then; the restored field keeps the saved node
+    count (the paper-scale 0.5 Hz row failed on resume with P (24, 24) against control areas (25, 24))."""
+    from engines import runner
+    from engines.pore_fluid import PoreFluid
+    from engines.pore_fluid_ref import control_volumes
+    from engines.yade_env import O
+    from tests.conftest import tiny_params
+    p = tiny_params(["wet_cyclic.toml"], output__packing_dir=os.path.join(work_dir, "packings"),
+                    output__dir=os.path.join(work_dir, "ckruns"), output__name="regrid", output__overwrite=True,
+                    forcing__cycles=0.05)
+    s = runner.build_run(p, ROOT, log=lambda *a: None)
+    try:
+        fluid = s.fluid
+        arrays, scalars = fluid.state()
+        top = O.bodies[s.layer.top_clump].state
+        spacing = p.fluid.grid_spacing_over_d * p.d
+        top.pos = top.pos + (0, 1.5 * spacing, 0)                 # dilated by 1.5 grid spacings since the save
+        fresh = PoreFluid(p, s.layer, s.t_start)
+        assert fresh.ny > fluid.ny                                # what the height alone would give
+        fresh.restore({k: np.array(v) for k, v in arrays.items()}, scalars)
+        assert (fresh.ny, fresh.nx) == arrays["P"].shape == fresh.vol.shape
+        assert fresh.dy == pytest.approx(fluid.dy + 1.5 * spacing / (fluid.ny - 1), rel=1e-12)
+        cv = control_volumes(fluid.nx, fluid.ny, 1.0, 1.0)        # half cells on the walls
+        assert fresh.mean_pressure() == pytest.approx(np.sum(arrays["P"] * cv) / np.sum(cv), rel=1e-12)
+        fresh.step()                                              # the helper runs on the saved grid
+        assert fresh.P.shape == arrays["P"].shape and np.all(np.isfinite(fresh.P))
+    finally:
+        s.lock.release()
