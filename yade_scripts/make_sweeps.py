@@ -55,7 +55,7 @@ SHAKEDOWN_CUT = ((0.5, 0),)             # (Hz, replicate) of the main packing's 
 LITERAL_FREQS = (1, 10, 20, 30, 100, 1000)   # Hz: the paper's four regimes (its Fig. 3), and 20-30 Hz: does a slide
                                             # outlast the cycle (its Mode II) just above 10 Hz? (docs/results.md, "Mode II")
 DT_CHECK = (0.075, 0.15, 0.3)            # dt/t_crit of the time-step check (issue: 0.3, 0.15, 0.075 t_crit)
-DT_CHECK_DRAWS = {1000: 3, 10: 1}        # Hz: draws per step (replicates 0..n-1): a >= 500 Hz and a low-f failing case
+DT_CHECK_DRAWS = {1000: 3, 10: 3}        # Hz: draws per step (replicates 0..n-1): a >= 500 Hz and a low-f failing case
 LOW_F_HZ, LOW_F_DT = 10, 0.3             # rows up to 10 Hz run at 0.3 t_crit (docs/choices.md, "time step")
 LADDER_FREQS = (10,)                     # Hz: the slip ladder's test on packings without cyclic runs (dry; the
                                          # ladder predicts the dry draws at 1-10 Hz, docs/results.md "slip ladder")
