@@ -525,3 +525,21 @@ def test_shakedown_rows_run_the_cut_draws_through_as_the_study_rows_they_repeat(
         same = [key for key in study if "." in key and key not in ("forcing.cycles", "failure.stop_cycles")]
         assert all(r[key] == study[key] for key in same), [key for key in same if r[key] != study[key]]
     assert len({r["description"] for r in rows}) == len(rows)
+
+
+def test_dt_check_rows_give_each_frequency_its_draws_at_every_step_the_study_does_not_use():
+    """make_sweeps dtcheck: for each DT_CHECK_DRAWS frequency, replicates 0..n-1 at each DT_CHECK step other
+    than the study's own for that frequency (issue 10: replicates at each step), at the study's dry loads."""
+    import importlib
+    sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
+    ms = importlib.import_module("make_sweeps")
+    thr = {1: {"dry": 0.7184, "wet": 0.6686}}
+    rows = ms.dt_rows("paper", thr, 1, 0.02)
+    for f, n in ms.DT_CHECK_DRAWS.items():
+        mine = [r for r in rows if r["forcing.frequency"] == f]
+        steps = {r["numerics.dt_over_tcrit"] for r in mine}
+        assert len(steps) == len(ms.DT_CHECK) - 1 and steps < set(ms.DT_CHECK)   # the study's own step is its rows
+        for dt in steps:
+            assert sorted(r["start.replicate"] for r in mine if r["numerics.dt_over_tcrit"] == dt) == list(range(n))
+    assert len({r["description"] for r in rows}) == len(rows)
+    assert all(abs(r["forcing.mean_over_sigma0"] - r["forcing.amplitude_over_sigma0"] - 0.7384) < 1e-9 for r in rows)
