@@ -57,8 +57,7 @@ class PoreFluid:
         self.inward = np.concatenate([np.ones(len(layer.bottom_members)), -np.ones(len(layer.top_members))])
         self.split = fl.wall_spreading == "rows"
         self.nx = max(int(round(layer.length / (fl.grid_spacing_over_d * p.d))), 1)
-        self.ny = max(int(round(self._h() / (fl.grid_spacing_over_d * p.d))) + 1, 2)
-        self._cv = control_volumes(self.nx, self.ny, 1.0, 1.0)       # control area / (dx dy): half cells on the walls
+        self._set_grid(max(int(round(self._h() / (fl.grid_spacing_over_d * p.d))) + 1, 2))
         self._idx = np.concatenate([self.gouge, self.walls])
         self._update_geometry()
         self.P = np.zeros((self.ny, self.nx))
@@ -76,6 +75,12 @@ class PoreFluid:
         self._fx = self._fy = np.zeros(self.gouge.size)
 
     # ---- grid geometry: x0 = 0, y0 = y_bottom; spacing follows the wall positions ------------
+    def _set_grid(self, ny):
+        """ny node rows (base to top wall, fixed for the run) and their control areas / (dx dy): half cells
+        on the walls."""
+        self.ny = ny
+        self._cv = control_volumes(self.nx, self.ny, 1.0, 1.0)
+
     def _h(self):
         return O.bodies[self.layer.top_clump].state.pos[1] - self.layer.y_bottom
 
@@ -148,8 +153,7 @@ class PoreFluid:
         """The saved field on its own grid: the node count is the saved one, not one rounded from the layer's
         height now (a resume after the layer dilated by half a grid spacing would otherwise change ny)."""
         self.P, self.phi_prev = arrays["P"], arrays["phi_prev"]
-        self.ny, self.nx = self.P.shape
-        self._cv = control_volumes(self.nx, self.ny, 1.0, 1.0)
+        self._set_grid(self.P.shape[0])                  # nx is the cell's length over the spacing: unchanged
         self._fx, self._fy = arrays["fx"], arrays["fy"]
         for k in ("t_prev", "pb", "p_top", "calls", "k_c", "phi0_grid"):
             setattr(self, k, scalars[k])

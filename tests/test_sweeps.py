@@ -542,4 +542,5 @@ def test_dt_check_rows_give_each_frequency_its_draws_at_every_step_the_study_doe
         for dt in steps:
             assert sorted(r["start.replicate"] for r in mine if r["numerics.dt_over_tcrit"] == dt) == list(range(n))
     assert len({r["description"] for r in rows}) == len(rows)
-    assert all(abs(r["forcing.mean_over_sigma0"] - r["forcing.amplitude_over_sigma0"] - 0.7384) < 1e-9 for r in rows)
+    trough = thr[1]["dry"] + 0.02                                  # the margin above the sliding threshold
+    assert all(abs(r["forcing.mean_over_sigma0"] - r["forcing.amplitude_over_sigma0"] - trough) < 1e-9 for r in rows)
