@@ -1,6 +1,6 @@
 """Porosity, dilation and friction: ratchet drift, failure porosity, phase space, Chen-Spiers mu(phi).
 
-Arrays in SI; porosity is the layer's 2D porosity (engines.geometry.layer_porosity).
+Arrays in SI; porosity is the layer's 2D porosity (physics.geometry.layer_porosity).
 """
 import numpy as np
 

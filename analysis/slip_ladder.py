@@ -20,7 +20,7 @@ fast cycle. Dry, the two are one. Pure numpy.
 import numpy as np
 
 from analysis import failure
-from engines.forcing import KINDS
+from physics.forcing import KINDS
 
 __all__ = ["MEASURES", "effective_stress", "ladder", "net_slip", "cycle_window", "window", "rungs_in_window"]
 
@@ -69,7 +69,7 @@ def net_slip(attrs, s):
 
 
 def cycle_window(config):
-    """(trough, mean) imposed sigma'_n/sigma0 of a cyclic run's forcing (engines/forcing.py: a wall
+    """(trough, mean) imposed sigma'_n/sigma0 of a cyclic run's forcing (physics/forcing.py: a wall
     carrier imposes m +- a; a base carrier imposes the pressure m +- a, so sigma'_n = 1 - m -+ a)."""
     m, a = config["forcing.mean_over_sigma0"], config["forcing.amplitude_over_sigma0"]
     if KINDS[config["forcing.kind"]].carrier == "base":

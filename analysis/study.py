@@ -19,7 +19,7 @@ import numpy as np
 
 from analysis import dilation, failure, momentum
 from analysis.thresholds import ramp_thresholds
-from engines.forcing import is_hold, is_periodic, is_ramp
+from physics.forcing import is_hold, is_periodic, is_ramp
 
 __all__ = ["summarize", "slip_rate", "failure_window"]
 

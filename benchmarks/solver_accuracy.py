@@ -21,7 +21,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import ROOT  # noqa: E402
 
-from engines import pore_fluid_ref  # noqa: E402
+from physics import pore_fluid_ref  # noqa: E402
 from engines.native import porefluid_native as native  # noqa: E402
 from physics.fluid import diffusivity  # noqa: E402
 from physics.paper import PHI0  # noqa: E402

@@ -34,7 +34,8 @@ def _clock(text):
 OPTIONS = (Option("steps", int, 20000, "DEM steps timed per scene"),
            Option("clock", _clock, "cpu", "cpu: this process's CPU seconds; wall: the wall clock"),
            Option("tag", str, None, "suffix of the JSON file in benchmarks/out"))
-from engines import packing, pore_fluid_ref, runner, scene  # noqa: E402
+from engines import packing, runner, scene  # noqa: E402
+from physics import pore_fluid_ref  # noqa: E402
 from engines.observables import layer_state  # noqa: E402
 from engines.yade_env import O, wrapper as w  # noqa: E402
 

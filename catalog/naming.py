@@ -17,7 +17,9 @@ NON_PHYSICS = ("output.", "numerics.threads")
 LATE_FLUID_KEYS = ("fluid.wall_spreading", "fluid.phi_clip_min", "fluid.carman_kozeny_exponent")
 # keys added later still, at the value that reproduces the runs made before them: left out of every hash
 # while they hold it, so those runs keep their names
-LATE_DEFAULTS = {"fluid.carman_kozeny_exponent": 2.0, "grains.contact_law": "linear_viscoelastic"}
+LATE_DEFAULTS = {"fluid.carman_kozeny_exponent": 2.0, "grains.contact_law": "linear_viscoelastic",
+                 "forcing.velocity_over_vstar": 0.0, "forcing.velocity_step_t0": 0.0,
+                 "forcing.velocity_after_over_vstar": 0.0}
 
 
 def _irrelevant(flat):
@@ -32,7 +34,7 @@ def _irrelevant(flat):
 
 def physics_hash(flat, n=8):
     """Short sha1 of every key of a resolved flat config that changes the simulated physics."""
-    from engines.forcing import is_wet          # pure numpy
+    from physics.forcing import is_wet          # pure numpy
     skip = (() if is_wet(flat["forcing.kind"]) else LATE_FLUID_KEYS) + _irrelevant(flat)
     items = sorted((k, v) for k, v in flat.items() if not k.startswith(NON_PHYSICS) and k not in skip
                    and not (k in LATE_DEFAULTS and v == LATE_DEFAULTS[k]))

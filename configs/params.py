@@ -18,7 +18,7 @@ CONFIG_DIR = os.path.dirname(os.path.abspath(__file__))
 PRESETS = os.path.join(CONFIG_DIR, "presets.toml")
 BASE = os.path.join(CONFIG_DIR, "base.toml")
 
-from engines.forcing import KINDS as FORCING_KINDS, is_hold, is_periodic, is_ramp, is_wet  # noqa: E402 (pure numpy)
+from physics.forcing import KINDS as FORCING_KINDS, is_hold, is_periodic, is_ramp, is_velocity, is_wet  # noqa: E402
 from physics import contact, fluid as fluid_physics  # noqa: E402 (pure)
 
 START_KINDS = ("rest", "ramp")                  # engines/start.py; docs/choices.md "start from rest"
@@ -26,7 +26,7 @@ PERTURB_AT = ("hold", "cycle")                  # engines/start.py perturb; docs
 DEFAULT_PRESET = "small"        # a forgotten preset= must not start a paper-scale (hours) job
 SCHEMES = ("backward_euler", "crank_nicolson", "explicit")
 PREP_KINDS = ("compaction", "granfrix")         # engines/packing.py PREPARATIONS
-WALL_KINDS = ("uniform", "alternating")         # engines/geometry.py LAYOUTS
+WALL_KINDS = ("uniform", "alternating")         # physics/geometry.py LAYOUTS
 WALL_MASSES = ("sum", "mean_per_grain")
 RESTITUTION_MATCHES = ("coefficient", "rebound")
 CONTACT_LAWS = ("linear_viscoelastic",)         # engines/scene.py CONTACT_LAWS
@@ -115,6 +115,9 @@ RANGES = {
     "forcing.ramp_stop_over_sigma0": in_range(0, 1),
     "forcing.failure_threshold_over_sigma0": in_range(0, 1),
     "forcing.duration": nonneg("s"),
+    "forcing.velocity_over_vstar": nonneg(),
+    "forcing.velocity_step_t0": nonneg(),
+    "forcing.velocity_after_over_vstar": nonneg(),
     "start.kind": one_of(START_KINDS),
     "start.rest_rate_over_vstar": positive(),
     "start.window_t0": positive(),
@@ -332,6 +335,11 @@ class Params:
         return is_ramp(self.forcing.kind)
 
     @property
+    def velocity_driven(self):
+        """True when the top wall is driven at an imposed x velocity (physics.forcing.is_velocity)."""
+        return is_velocity(self.forcing.kind)
+
+    @property
     def from_rest(self):
         """True when the run starts from its protocol's state at rest at the mean load (engines/start.py)."""
         return self.periodic and self.start.kind == "rest"
@@ -521,7 +529,22 @@ def _check_coupling_stable(p):
 
 
 # (applies to, check): the cross-key limits, each named for what it protects
+def _check_velocity_drive(p):
+    """A velocity-driven run needs a velocity and an end: it has no cycles and no threshold to stop at."""
+    fc = p.forcing
+    if fc.velocity_over_vstar <= 0:
+        raise ConfigError("forcing.velocity_over_vstar = %r: a velocity-driven kind (%s) needs a wall velocity > 0"
+                          % (fc.velocity_over_vstar, fc.kind))
+    if fc.duration <= 0:
+        raise ConfigError("forcing.duration = %r: a velocity-driven kind (%s) runs for a set time (s) > 0"
+                          % (fc.duration, fc.kind))
+    if fc.velocity_step_t0 > 0 and fc.velocity_step_t0 * p.t0 >= fc.duration:
+        raise ConfigError("forcing.velocity_step_t0 = %g t0 lies beyond forcing.duration = %g s: the step would "
+                          "never happen" % (fc.velocity_step_t0, fc.duration))
+
+
 PHYSICS_CHECKS = (
+    (lambda p: p.velocity_driven, _check_velocity_drive),
     (lambda p: p.periodic and not p.wet, _check_dry_load_stays_above_threshold),
     (lambda p: p.periodic and p.wet, _check_wet_pressure_stays_physical),
     (lambda p: p.ramp, _check_ramp_moves),

@@ -7,7 +7,7 @@ perturbed before the hold (``start.perturb = "hold"``) has a hold of its own.
 import os
 
 from configs.params import Params, base_value
-from engines import forcing
+from physics import forcing
 
 __all__ = ["hold_params", "state_dir"]
 

@@ -1,12 +1,12 @@
 """What the preparation and the recorder measure on a built layer (SI units; no state of their own).
 
 ``top_reaction``: the contact force the gouge exerts on the top wall; ``layer_state``: thickness and 2D
-porosity between the wall centre lines (engines.geometry.layer_porosity); ``gouge_unbalanced``: YADE's
+porosity between the wall centre lines (physics.geometry.layer_porosity); ``gouge_unbalanced``: YADE's
 unbalanced-force measure restricted to the gouge grains.
 """
 import numpy as np
 
-from engines import geometry
+from physics import geometry
 from engines.yade_env import O
 
 __all__ = ["top_reaction", "layer_state", "gouge_unbalanced"]

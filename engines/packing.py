@@ -22,7 +22,8 @@ import time
 
 from catalog import naming
 from catalog.runfile import machine
-from engines import geometry, scene
+from engines import scene
+from physics import geometry
 from engines.observables import gouge_unbalanced, layer_state, top_reaction
 from engines.yade_env import O, VERSION, wrapper as w
 

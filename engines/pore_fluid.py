@@ -14,18 +14,18 @@ Called from a PyRunner every ``fluid.coupling_interval`` DEM steps. Each call:
    the coupling interval dt_f (solid mass conservation, Eq. 3, in the frame of the stretching grid);
 4. permeability from Carman-Kozeny (Eq. 7) with k_c set so that k(phi0) = ``fluid.k_mean`` (Table 1);
 5. implicit theta-step of beta phi dP/dt = div(k grad P)/eta - div(u_s) (Eq. 6), P imposed at the base
-   (engines.forcing.base_pressure), no flux through the impermeable top wall, periodic in x;
+   (physics.forcing.base_pressure), no flux through the impermeable top wall, periodic in x;
 6. grid -> grain: drag F_i = -V_i/(1 - phi) grad P (Eq. 8) interpolated bilinearly, V_i = pi r_i^2 D with
    the scene's out-of-plane thickness D = wall_area/L, set as permanent forces (kept between couplings);
    the top wall gets the pore pressure under it, mean(P_top) * wall_area, so sigma'_n = sigma_n - P.
 
 Steps 2-6 are one call of the compiled helper ``engines.native.porefluid_native.couple`` (``make build``);
-``engines.pore_fluid_ref.couple`` is the same computation in numpy/scipy (tests compare them).
+``physics.pore_fluid_ref.couple`` is the same computation in numpy/scipy (tests compare them).
 """
 import numpy as np
 
-from engines import forcing, geometry
-from engines.pore_fluid_ref import calibrated_k_c, control_volumes
+from physics import forcing, geometry
+from physics.pore_fluid_ref import calibrated_k_c, control_volumes
 from engines.yade_env import O, utils
 
 try:

@@ -24,7 +24,7 @@ import time
 import numpy as np
 
 from analysis.failure import OnsetTracker, RestTest
-from engines import forcing, geometry
+from physics import forcing, geometry
 from engines.observables import layer_state, top_reaction
 from engines.yade_env import O, utils
 

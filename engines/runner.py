@@ -25,7 +25,8 @@ from bootstrap import ROOT as REPO
 from catalog import naming
 from catalog.naming import run_name
 from catalog.status import SAMPLING_KEYS, RunLock, RunLocked, file_undersampled, run_status
-from engines import checkpoint, forcing, packing, scene, start
+from engines import checkpoint, packing, scene, start
+from physics import forcing
 from engines.recorder import Recorder
 from catalog.runfile import RunFile, git_commit, machine, read_attr
 from engines.yade_env import O, VERSION, wrapper as w
@@ -172,6 +173,10 @@ def _build(p, root, log, path, lock, pause_at=None):
     builtins._gouge = session
     # 3. the engines: pore fluid (wet), recorder's sampling, checkpoints, wall loads
     extra = [_pore_fluid(session, folder, state, start_meta, start_fluid)] if p.wet else []
+    if p.velocity_driven:       # the top wall driven in x at the imposed velocity (physics.forcing.wall_velocity)
+        session.drive = lambda: scene.drive_wall(p, layer, O.time - session.t_start)
+        session.drive()
+        extra.append(w.PyRunner(command="_gouge.drive()", iterPeriod=scene.drive_steps(p), label="drive"))
     n_sample = p.sample_steps
     extra.append(w.PyRunner(command="_gouge.recorder.sample()", iterPeriod=n_sample, label="recorder"))
     ckpt = checkpoint.Checkpointer(path, p.output.checkpoint_every, p.output.checkpoint_s,

@@ -24,7 +24,7 @@ import math
 import numpy as np
 
 from engines.yade_env import Matrix3, O, utils, wrapper as w
-from engines import forcing
+from physics import forcing
 
 __all__ = ["BuiltLayer", "contact_material", "create_bodies", "install_engines", "set_friction",
            "MASK_GOUGE", "MASK_BOTTOM", "MASK_TOP"]
@@ -97,7 +97,7 @@ def _spheres(mat, dia, x, y, z, mask):
 
 
 def create_bodies(p, lay, friction=False):
-    """Reset YADE and create the periodic cell and bodies of layout ``lay`` (engines.geometry.layout)."""
+    """Reset YADE and create the periodic cell and bodies of layout ``lay`` (physics.geometry.layout)."""
     O.reset()
     O.periodic = True
     d_big = max(p.d_max, float(np.max(lay.bottom[0])), float(np.max(lay.top[0])))
@@ -146,9 +146,28 @@ def wall_load_engines(p, layer, t_start):
         eng.append(w.InterpolatingDirectedForceEngine(
             ids=[layer.top_clump], direction=(0, -1, 0), times=list(t_start + t),
             magnitudes=list(s * layer.wall_area), wrap=False, label="normal_load"))
-    if tau > 0:
+    if tau > 0 and not forcing.is_velocity(p.forcing.kind):     # a driven wall's x is imposed, not loaded
         eng.append(w.ForceEngine(ids=[layer.top_clump], force=(tau * layer.wall_area, 0, 0), label="shear_load"))
     return eng
+
+
+def drive_steps(p):
+    """DEM steps between updates of a driven wall's velocity: at most DRIVE_T0 t0 apart."""
+    return max(1, int(DRIVE_T0 * p.t0 / p.dt))
+
+
+# t0 between updates of a velocity-driven top wall's x velocity: the velocity step is placed to within this,
+# against the momentum-diffusion times it is used to measure (>= 1e3 t0 at h >= 16 d, docs/clocks.md)
+DRIVE_T0 = 10.0
+
+
+def drive_wall(p, layer, t):
+    """Set the top wall's x velocity to the imposed one at run time t [s] (velocity kinds): its x degree of
+    freedom is blocked, so Newton keeps that velocity, while y stays free under sigma_n."""
+    st = O.bodies[layer.top_clump].state
+    st.blockedDOFs = "xzXYZ"
+    v = st.vel
+    st.vel = type(v)(float(forcing.wall_velocity(p, t)), v[1], 0.0)
 
 
 def install_engines(p, layer, extra=(), t_start=None, damping=0.0, loads=None, first=()):

@@ -4,7 +4,7 @@ The paper (Sec. 3.2): "in all sliding modes, slip onset in the saturated layers 
 case", by dilatant hardening; Fig. 2 shows one pair. Here every failing draw of the map (figures/regimes.py
 map_rows: start from rest, loads from continuous sliding, stop rule; and, apart, the pairs at the paper's
 literal loads) gives its onset phase: cycles from the nearest trough of the imposed sigma'_n to its onset
-(analysis/failure.py onset_phase; the trough from engines/forcing.py trough_cycles, 0.75 for every start from
+(analysis/failure.py onset_phase; the trough from physics/forcing.py trough_cycles, 0.75 for every start from
 rest: dry and wet are aligned in sigma'_n). A wet draw's onset is also counted from the troughs of its
 layer's own sigma'_n, sigma0 - P, by its mean pore pressure (P_mean) and under its top wall (P_top): the
 base's trough delayed by the lag of that pressure behind the base at the forcing frequency
@@ -37,7 +37,7 @@ from regimes import map_rows, rows, write_csv  # noqa: E402
 from analysis.cycles import harmonic  # noqa: E402
 from analysis.failure import onset_phase  # noqa: E402
 from analysis.study import failure_window  # noqa: E402
-from engines.forcing import trough_cycles  # noqa: E402
+from physics.forcing import trough_cycles  # noqa: E402
 
 FAILING = ("I", "II", "III")
 LAYER = (("mean", "P_mean"), ("top", "P_top"))   # the wet layer's own sigma'_n: by its mean, under the top wall

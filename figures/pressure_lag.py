@@ -27,7 +27,7 @@ from scipy.optimize import fsolve
 from common import figure_options, index, load, summarize  # noqa: E402
 from analysis.cycles import harmonic_ratio  # noqa: E402
 from catalog.naming import LATE_DEFAULTS  # noqa: E402
-from engines.pore_fluid_ref import calibrated_k_c, carman_kozeny  # noqa: E402
+from physics.pore_fluid_ref import calibrated_k_c, carman_kozeny  # noqa: E402
 from physics.fluid import column_response, diffusivity, ramp_lag, skeleton_storage  # noqa: E402
 
 WINDOW = (0.25, 0.5)    # fractions of the time to the first slip: after ~3 diffusion times, well before it

@@ -49,7 +49,7 @@ def skeleton_storage(phi_a, phi_b, dP):
 def ramp_lag(storage, k, dy, rate, eta):
     """Steady lag P_base - P_top [Pa] of a base pressure rising at ``rate`` [Pa/s] through a column of grid
     nodes (bottom node first, at the imposed pressure; spacing dy [m]; half control lengths at both ends,
-    as engines/pore_fluid_ref.py's grid; no flux through the top). Once steady, every node rises at the
+    as physics/pore_fluid_ref.py's grid; no flux through the top). Once steady, every node rises at the
     rate, so each face carries the storage above it, rate * sum(S l), across dy at the harmonic mean of
     its two nodes' k. storage S [1/Pa] (beta phi, plus skeleton_storage), k [m2] per node, eta [Pa s].
     Uniform S and k: rate S eta h^2 / (2 k), h = (n - 1) dy (Table 1's estimate, with S = beta phi)."""

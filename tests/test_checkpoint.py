@@ -118,7 +118,7 @@ def test_a_resumed_pore_field_keeps_its_grid_when_the_layer_has_dilated(work_dir
     count (the paper-scale 0.5 Hz row failed on resume with P (24, 24) against control areas (25, 24))."""
     from engines import runner
     from engines.pore_fluid import PoreFluid
-    from engines.pore_fluid_ref import control_volumes
+    from physics.pore_fluid_ref import control_volumes
     from engines.yade_env import O
     from tests.conftest import tiny_params
     p = tiny_params(["wet_cyclic.toml"], output__packing_dir=os.path.join(work_dir, "packings"),

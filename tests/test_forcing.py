@@ -1,15 +1,16 @@
-"""The forcing vocabulary and waveforms (engines/forcing.py): pure numpy, no YADE."""
+"""The forcing vocabulary and waveforms (physics/forcing.py): pure numpy, no YADE."""
 import numpy as np
 import pytest
 
 from configs.params import ConfigError
-from engines import forcing
+from physics import forcing
 from tests.conftest import tiny_params
 
 
 def test_every_kind_is_declared_once_with_its_flags():
     for kind, k in forcing.KINDS.items():
-        assert k.carrier in ("wall", "base") and k.waveform in ("none", "sine", "cosine", "square", "ramp", "hold")
+        assert k.carrier in ("wall", "base") and k.waveform in ("none", "sine", "cosine", "square", "ramp", "hold", "steady")
+        assert k.shear in ("stress", "velocity") and forcing.is_velocity(kind) == (k.shear == "velocity")
         assert forcing.is_wet(kind) == (k.carrier == "base")
     assert forcing.is_periodic("square_sigma") and not forcing.is_periodic("ramp_sigma")
     with pytest.raises(ConfigError, match="forcing.kind"):
@@ -74,3 +75,27 @@ def test_trough_cycles_is_where_the_imposed_effective_stress_is_lowest(toml, sta
     assert (got == pytest.approx(0.75)) == (start == "rest" or "dry" in toml)   # the ramped cosine: its trough at 0
     with pytest.raises(ValueError, match="hold_sigma"):
         forcing.trough_cycles("hold_sigma", start)
+
+
+def test_a_velocity_kind_holds_its_mean_and_steps_the_wall_velocity_once():
+    p = tiny_params(["dry_velocity.toml"], forcing__velocity_over_vstar=1e-3, forcing__velocity_step_t0=500.0,
+                    forcing__velocity_after_over_vstar=4e-3, forcing__duration=0.01)
+    assert p.velocity_driven and not p.periodic and not p.wet
+    t_step = p.ramp_time + 500.0 * p.t0
+    t = np.array([0.0, p.ramp_time, t_step - 1e-9, t_step + 1e-9, p.duration])
+    v = forcing.wall_velocity(p, t) / p.vstar
+    assert np.allclose(v, [1e-3, 1e-3, 1e-3, 4e-3, 4e-3])
+    assert forcing.effective_stress(p, p.ramp_time + 1e-9) == pytest.approx(0.75 * p.load.sigma0)
+    wet = tiny_params(["wet_velocity.toml"], forcing__duration=0.01)
+    assert wet.wet and forcing.base_pressure(wet, wet.ramp_time) == pytest.approx(0.25 * wet.load.sigma0)
+    assert np.all(forcing.wall_velocity(tiny_params(["dry_cyclic.toml"]), t) == 0)    # stress-driven kinds
+
+
+@pytest.mark.parametrize("keys, match", [
+    (dict(forcing__velocity_over_vstar=0.0), "forcing.velocity_over_vstar"),
+    (dict(forcing__duration=0.0), "forcing.duration"),
+    (dict(forcing__velocity_step_t0=1e9), "forcing.velocity_step_t0"),
+])
+def test_a_velocity_run_without_a_velocity_or_an_end_is_refused(keys, match):
+    with pytest.raises(ConfigError, match=match):
+        tiny_params(["dry_velocity.toml"], **keys)

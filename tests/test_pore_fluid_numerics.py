@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from engines import pore_fluid_ref as ref
+from physics import pore_fluid_ref as ref
 from engines.native import porefluid_native as native
 
 RNG = np.random.default_rng(3)

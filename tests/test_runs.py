@@ -46,6 +46,26 @@ def test_tau_zero_scene_has_no_shear_load(work_dir, tiny_packing):
     assert np.all(s["tau"] == 0)
 
 
+def test_a_velocity_driven_wall_moves_at_its_imposed_velocity_steps_once_and_keeps_sigma_n(work_dir, tiny_packing):
+    """The velocity kind (physics.forcing.wall_velocity): the top wall's x advances at exactly V, then at the
+    stepped V; its y stays free under the imposed sigma_n (the wall's mean reaction carries it); no shear load."""
+    p, path = run_tiny(work_dir, ["dry_velocity.toml"], "dry_velocity", forcing__velocity_over_vstar=1e-2,
+                       forcing__velocity_step_t0=800.0, forcing__velocity_after_over_vstar=2e-2,
+                       forcing__duration=0.008)
+    attrs, s, prof = read_run(path)
+    assert attrs["status"] == "complete" and "shear_load" not in labels(attrs) and "drive" in labels(attrs)
+    v = np.gradient(s["x_top"], s["t"]) / p.vstar
+    t_step = p.ramp_time + 800.0 * p.t0
+    before = (s["t"] > 0.1 * t_step) & (s["t"] < t_step - 20 * p.t0)
+    after = s["t"] > t_step + 20 * p.t0
+    assert np.allclose(v[before], 1e-2, rtol=1e-6) and np.allclose(v[after], 2e-2, rtol=1e-6)
+    held = s["t"] > p.ramp_time
+    assert np.allclose(s["sigma_n"][held], 0.75 * p.load.sigma0, rtol=1e-9)
+    assert np.mean(s["reaction_n"][held]) == pytest.approx(0.75 * p.load.sigma0, rel=0.05)
+    assert np.mean(s["reaction_t"][held]) > 0          # the layer resists the wall's motion
+    assert "vx" in prof
+
+
 def test_static_saturated_layer_obeys_terzaghi(work_dir, tiny_packing):
     """Uniform P0 at the base, at steady state: the grains' stress on the top wall is sigma_n - P0."""
     p, path = run_tiny(work_dir, ["wet_cyclic.toml"], "terzaghi", forcing__amplitude_over_sigma0=0.0,
@@ -59,7 +79,7 @@ def test_static_saturated_layer_obeys_terzaghi(work_dir, tiny_packing):
     assert np.mean(s["P_top"][late]) == pytest.approx(0.25 * s0, rel=0.1)   # near P0: diffusion + dilatancy
     assert prof["P_grid"].shape[1:] == (attrs["grid_ny"], attrs["grid_nx"])
     # Carman-Kozeny (Eq. 7) calibrated so that the mean permeability at phi0 is Table 1's k
-    from engines.pore_fluid_ref import carman_kozeny
+    from physics.pore_fluid_ref import carman_kozeny
     assert carman_kozeny(attrs["phi0_grid"], attrs["k_c"]) == pytest.approx(p.fluid.k_mean)
     # the alternating walls' 2x grains over-fill some wall-row nodes of the 2 d grid: those are floored at
     # the densest disk packing, so the grid holds a little less solid than the layer (docs/stability.md)

@@ -6,7 +6,8 @@ import pytest
 
 from physics.contact import tension_free_rebound
 
-from engines import geometry, packing, scene
+from engines import packing, scene
+from physics import geometry
 from engines.yade_env import Matrix3, O, utils, wrapper as w
 from tests.conftest import ROOT, tiny_params
 

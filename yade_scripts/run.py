@@ -1,7 +1,7 @@
 """Run one protocol scene (dry Protocol 1, wet Protocol 2, thresholds, injection) from its initial state.
 
 Physics: a periodic 2D gouge layer between rough walls (engines/scene.py) under the loads of the
-protocol file (configs/*.toml, engines/forcing.py); wet protocols add the pore-fluid engine.
+protocol file (configs/*.toml, physics/forcing.py); wet protocols add the pore-fluid engine.
 Non-dimensional output uses t0 = d sqrt(pi rho_s/6E) and V* = d/t0 (paper Table 1).
 
 Usage (from the repository root):

@@ -16,7 +16,14 @@ m = forcing.mean_over_sigma0, a = forcing.amplitude_over_sigma0:
 - "square" (sigma_n):             sigma_n = s0 (m + a sgn(sin(w tau + phase)))
 - "ramp":  sigma'_n falls at rate_sim from s0 to ramp_stop*s0, then stays (quasi-static thresholds)
 - "hold":  the mean load of a cyclic protocol, held (the start from rest, engines/start.py)
+- "steady": sigma'_n held at m (from s0 over the ramp), while the top wall is driven at an imposed velocity
 - "none":  sigma'_n = s0
+
+Shear (the third field of a kind): "stress" (the paper's protocols: tau imposed on the top wall) or
+"velocity" (the velocity-controlled kinds: the top wall moves in x at :func:`wall_velocity`, its x degree of
+freedom blocked, while sigma_n stays imposed in y; its shear resistance is what is measured: docs/clocks.md).
+The wall velocity is forcing.velocity_over_vstar V* from the run's start, and forcing.velocity_after_over_vstar
+V* from forcing-clock time forcing.velocity_step_t0 t0 on (a velocity step; 0 = none).
 
 Entry into the cycle (docs/choices.md, "start from rest"): with ``start.kind = "rest"`` a cyclic run
 begins from the state held at rest at its mean load, with phase 0 for the sine (sigma_n at its mean,
@@ -30,10 +37,10 @@ from collections import namedtuple
 
 import numpy as np
 
-__all__ = ["Kind", "KINDS", "is_periodic", "is_wet", "is_ramp", "is_hold", "entry_phase", "waveform_entry_phase", "trough_cycles", "effective_stress",
+__all__ = ["Kind", "KINDS", "is_periodic", "is_wet", "is_ramp", "is_hold", "is_velocity", "wall_velocity", "entry_phase", "waveform_entry_phase", "trough_cycles", "effective_stress",
            "top_normal_stress", "base_pressure", "force_table", "forcing_clock", "hold_kind"]
 
-Kind = namedtuple("Kind", "carrier waveform")
+Kind = namedtuple("Kind", "carrier waveform shear", defaults=("stress",))
 KINDS = {
     "none": Kind("wall", "none"),
     "cyclic_sigma": Kind("wall", "sine"),
@@ -43,6 +50,8 @@ KINDS = {
     "ramp_pressure": Kind("base", "ramp"),
     "hold_sigma": Kind("wall", "hold"),
     "hold_pressure": Kind("base", "hold"),
+    "velocity_sigma": Kind("wall", "steady", "velocity"),        # dry: sigma_n = m s0, wall driven at V
+    "velocity_pressure": Kind("base", "steady", "velocity"),     # wet: P_base = m s0, sigma_n = s0, wall driven at V
 }
 PERIODIC = ("sine", "cosine", "square")
 JUMPS = ("square",)          # waveforms with discontinuities: the force table gets knots at the jumps
@@ -62,6 +71,23 @@ def is_ramp(kind):
 
 def is_hold(kind):
     return KINDS[kind].waveform == "hold"
+
+
+def is_velocity(kind):
+    """True for the velocity-controlled kinds (the top wall driven in x, module docstring)."""
+    return KINDS[kind].shear == "velocity"
+
+
+def wall_velocity(p, t):
+    """Imposed x velocity of the top wall [m/s] at run time t [s] (velocity kinds; 0 for the others)."""
+    t = np.asarray(t, dtype=float)
+    fc = p.forcing
+    if not is_velocity(fc.kind):
+        return np.zeros_like(t)
+    v = np.full_like(t, fc.velocity_over_vstar * p.vstar)
+    if fc.velocity_step_t0 > 0:
+        v = np.where(forcing_clock(p, t) >= fc.velocity_step_t0 * p.t0, fc.velocity_after_over_vstar * p.vstar, v)
+    return v
 
 
 def hold_kind(kind):
@@ -118,7 +144,7 @@ def _forcing_value(p, tau):
         return level(p, m + a * np.cos(arg))
     if kind.waveform == "square":
         return level(p, m + a * np.where(np.sin(arg) >= 0, 1.0, -1.0))
-    if kind.waveform == "hold":
+    if kind.waveform in ("hold", "steady"):
         return level(p, m + 0 * tau)
     if kind.waveform == "ramp":
         return np.maximum(s0 - p.rate_sim * tau, fc.ramp_stop_over_sigma0 * s0)

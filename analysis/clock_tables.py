@@ -1,0 +1,114 @@
+"""Rows of the clock study's tables (docs/clocks.md): the layer's own times measured, and the thickness series.
+
+- ``lambda_rows``: steady sliding at an imposed wall velocity (configs/dry_velocity.toml, wet_velocity.toml) at
+  paper scale, the shear rates ``LAMBDA_INERTIAL`` in inertial number I = gamma_dot d / sqrt(sigma'_n/rho_s), each
+  run long enough for ``LAMBDA_STRAIN`` of shear strain: mu(gamma_dot) = tau/sigma'_n against mu_k + lambda
+  gamma_dot (paper Eq. 16, Table 1).
+- ``zeta_rows``: the same sliding at ``STEP_INERTIAL[0]``, stepped to ``STEP_INERTIAL[1]`` after ``STEP_STRAIN``, at
+  every thickness of ``THICKNESSES``: the velocity profile's relaxation gives the momentum diffusivity, so zeta_v.
+- ``map_rows``: the thickness series of the map (dry Protocol 1, no frequency scaling),
+  loads by the study's rule from each packing's own threshold (analysis.thresholds), ``MAP_FREQS`` at each h.
+
+A wall velocity / V* for a shear rate is I sqrt(sigma'_n/rho_s) h / V*: the same I at every h is the same shear
+rate, so the rate-dependent friction the relaxation probes is the same. Pure: no YADE.
+"""
+import math
+
+__all__ = ["THICKNESSES", "PRESET_OF_H", "LAMBDA_INERTIAL", "LAMBDA_STRAIN", "STEP_INERTIAL", "STEP_STRAIN",
+           "STEP_AFTER_T0", "MAP_FREQS", "velocity_over_vstar", "lambda_rows", "zeta_rows", "map_rows"]
+
+THICKNESSES = (16, 24, 32, 48, 64)                         # h/d of the series (issue: 16, 24, 32, 48, 64 d)
+PRESET_OF_H = {16: "h16", 24: "h24", 32: "h32", 48: "paper", 64: "h64"}   # configs/presets.toml
+LAMBDA_INERTIAL = (3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 1e-1)    # I of the steady-sliding runs (issue: 3e-4 to 1e-1)
+LAMBDA_STRAIN = 1.5        # shear strain of each run: the start's dilation transient is over by ~0.5 (docs/clocks.md)
+LAMBDA_PACKINGS = (1, 2, 3)                                 # dry; the wet runs on the first
+SLOW_I, SLOW_DT = 3e-3, 0.3    # up to this I, dt = 0.3 t_crit (gentle contacts, as the cyclic runs up to 10 Hz:
+#                                docs/choices.md "time step"); faster runs keep base.toml's 0.15, and one row checks it
+STEP_INERTIAL = (3e-3, 1e-2)   # I before and after the velocity step (the lambda range's middle)
+STEP_STRAIN = 1.0              # shear strain of steady sliding before the step
+STEP_AFTER_T0 = 5.0e4          # t0 run after the step: > 5 zeta_v of Eq. 16 at 64 d (1.8e4 t0 / 4 per Dirichlet mode)
+ZETA_PACKINGS = (1, 2)
+ZETA_SAMPLE_T0 = 4.0           # a sample every 4 t0, a profile every 20 t0 after (and before) the step
+ZETA_PROFILE_EVERY = 5
+MAP_FREQS = {16: (100, 500, 1000, 2000, 5000, 10000), 24: (100, 500, 1000, 2000, 5000, 10000),
+             32: (30, 100, 500, 1000, 2000, 5000), 48: (10, 30, 100, 500, 1000, 5000),
+             64: (10, 30, 100, 500, 1000, 2000)}
+# Hz at each h/d: a common grid 30 Hz - 5 kHz shifted with h so that each set brackets both candidate clocks of
+# the response minimum and of the Mode III onset at that h: the paper's zeta_v (25 Hz at 48 d, x (48/h)^2) and
+# the quarter-wave resonance (970 Hz at 48 d, x 48/h; docs/results.md "Mode III"); 48 d uses the paper study's
+# frequencies, so that its records are those cells' draws
+MAP_PACKINGS = (1, 2, 3)
+PREP = "configs/prep/granfrix.toml"
+SIGMA_EFF = 0.75   # sigma'_n/sigma0 of the velocity runs: configs/dry_velocity.toml's mean, 1 - wet_velocity.toml's P0
+
+
+def velocity_over_vstar(inertial, h_over_d, sigma_eff_over_sigma0, p):
+    """Wall velocity / V* of a uniform shear at inertial number I over a layer h_over_d thick (Params p for
+    sigma0, rho_s, d, V*): gamma_dot = I sqrt(sigma'_n/rho_s)/d, V = gamma_dot h."""
+    rate = inertial * math.sqrt(sigma_eff_over_sigma0 * p.load.sigma0 / p.grains.rho_s) / p.d
+    return rate * h_over_d * p.d / p.vstar
+
+
+def _velocity_row(p, h, inertial, strain, proto, seed, tag, extra=None):
+    v = velocity_over_vstar(inertial, h, SIGMA_EFF, p)
+    row = {"description": tag, "config": "configs/%s,%s" % (proto, PREP), "preset": PRESET_OF_H[h],
+           "layer.seed": seed, "forcing.velocity_over_vstar": float("%.4g" % v),
+           "forcing.duration": float("%.4g" % (strain * h / v * p.t0)),
+           "numerics.dt_over_tcrit": SLOW_DT if inertial <= SLOW_I else 0.15}
+    row.update(extra or {})
+    return row
+
+
+def lambda_rows(p):
+    """Steady sliding at paper scale (h = 48 d): dry on LAMBDA_PACKINGS, wet on the first, every LAMBDA_INERTIAL;
+    one dry row at SLOW_I with the faster runs' step checks SLOW_DT. p: Params of any preset (for the scales)."""
+    rows = []
+    for proto, packs in (("dry_velocity.toml", LAMBDA_PACKINGS), ("wet_velocity.toml", LAMBDA_PACKINGS[:1])):
+        for seed in packs:
+            for i in LAMBDA_INERTIAL:
+                rows.append(_velocity_row(p, 48, i, LAMBDA_STRAIN, proto, seed,
+                                          "lambda_%s_s%d_I%g" % (proto.split("_")[0], seed, i)))
+    rows.append(_velocity_row(p, 48, SLOW_I, LAMBDA_STRAIN, "dry_velocity.toml", LAMBDA_PACKINGS[0],
+                              "lambda_dry_s%d_I%g_dt0.15" % (LAMBDA_PACKINGS[0], SLOW_I),
+                              {"numerics.dt_over_tcrit": 0.15}))
+    return rows
+
+
+def zeta_rows(p):
+    """Velocity steps at every THICKNESSES on ZETA_PACKINGS (dry): STEP_STRAIN at STEP_INERTIAL[0], then
+    STEP_AFTER_T0 at STEP_INERTIAL[1], densely profiled."""
+    rows = []
+    for h in THICKNESSES:
+        for seed in ZETA_PACKINGS:
+            v1 = velocity_over_vstar(STEP_INERTIAL[0], h, SIGMA_EFF, p)
+            v2 = velocity_over_vstar(STEP_INERTIAL[1], h, SIGMA_EFF, p)
+            t_step = STEP_STRAIN * h / v1                                   # t0
+            rows.append({"description": "zeta_h%d_s%d" % (h, seed), "config": "configs/dry_velocity.toml,%s" % PREP,
+                         "preset": PRESET_OF_H[h], "layer.seed": seed,
+                         "forcing.velocity_over_vstar": float("%.4g" % v1),
+                         "forcing.velocity_after_over_vstar": float("%.4g" % v2),
+                         "forcing.velocity_step_t0": float("%.5g" % t_step),
+                         "forcing.duration": float("%.4g" % ((t_step + STEP_AFTER_T0) * p.t0 + 1000 * p.t0)),
+                         "output.min_sample_t0": ZETA_SAMPLE_T0, "output.profile_every": ZETA_PROFILE_EVERY,
+                         "numerics.dt_over_tcrit": 0.15})
+    return rows
+
+
+def map_rows(thresholds, duration_keys, margin, amplitude):
+    """The thickness series' map: dry Protocol 1 at MAP_FREQS[h] on MAP_PACKINGS, loads by the study's rule
+    (trough ``margin`` above the packing's continuous-sliding threshold, amplitude ``amplitude``).
+    thresholds: {(h, seed): sigma'/sigma0}; duration_keys(preset, f) -> the study's duration and step keys."""
+    rows = []
+    for h in THICKNESSES:
+        preset = PRESET_OF_H[h]
+        for seed in MAP_PACKINGS:
+            thr = thresholds[(h, seed)]
+            for f in MAP_FREQS[h]:
+                row = {"description": "dry_s%d_r0_f%g" % (seed, f) if h == 48 else "h%d_dry_s%d_f%g" % (h, seed, f),
+                       "config": "configs/dry_cyclic.toml,%s" % PREP, "preset": preset,
+                       "forcing.mean_over_sigma0": round(thr + margin + amplitude, 4),
+                       "forcing.amplitude_over_sigma0": amplitude, "layer.seed": seed, "start.replicate": 0,
+                       "forcing.failure_threshold_over_sigma0": round(thr, 4)}
+                row.update(duration_keys(preset, f))
+                rows.append(row)
+    return rows

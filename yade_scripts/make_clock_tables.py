@@ -1,0 +1,73 @@
+"""Write the clock study's yade-batch tables (docs/clocks.md; rows: analysis/clock_tables.py).
+
+- configs/sweeps/clocks_lambda.table: steady sliding at imposed wall velocities, paper scale (lambda);
+- configs/sweeps/clocks_zeta.table: velocity steps at h = 16-64 d (the momentum diffusion time zeta_v);
+- configs/sweeps/thickness_map.table: dry Protocol 1 at each h, loads by the study's rule from the dry
+  thresholds of configs/sweeps/thickness_thresholds.table (h = 16, 24, 32, 64 d; a fixed table) and
+  paper_thresholds.table (48 d), written once every one is measured.
+
+Usage: /usr/bin/python3 yade_scripts/make_clock_tables.py [margin=0.02]
+Needs no YADE. Then: yade_scripts/sweep_status.py configs/sweeps/clocks_lambda.table (cost bound, lines left).
+"""
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import ROOT, Option, driver_options  # noqa: E402
+
+from analysis import clock_tables as ct, sweeps  # noqa: E402
+from analysis.thresholds import thresholds_of  # noqa: E402
+from catalog import records  # noqa: E402
+from catalog.runfile import read_run  # noqa: E402
+from catalog.study import entries, write_table  # noqa: E402
+from configs import load_params  # noqa: E402
+from physics.paper import PAIRS  # noqa: E402
+
+OPTIONS = (Option("margin", float, 0.02, "sigma0 between the trough and the packing's threshold (the study's rule)"),)
+SWEEPS = os.path.join(ROOT, "configs", "sweeps")
+GENERATOR = "yade_scripts/make_clock_tables.py"
+
+
+def measured_thresholds():
+    """{(h/d, seed): continuous-sliding sigma'/sigma0} of the series' dry ramps and the paper study's, and the
+    rows still missing."""
+    out, missing = {}, []
+    for table in ("thickness_thresholds.table", "paper_thresholds.table"):
+        for e in entries([os.path.join(SWEEPS, table)], ROOT):
+            if e.p.wet or "granfrix" not in e.row.get("config", "") or e.p.layer.seed not in ct.MAP_PACKINGS:
+                continue
+            src = e.source()
+            thr = None
+            if src is not None:
+                attrs, s, _ = records.read_record(src) if src == e.record else read_run(src)
+                thr = thresholds_of(attrs, s)["sliding"]
+            if thr is None:
+                missing.append("%s (%s)" % (e.description, e.status))
+            else:
+                out[(int(round(e.p.layer.h_over_d)), e.p.layer.seed)] = thr
+    return out, missing
+
+
+def main(argv):
+    o = driver_options(argv, OPTIONS, "make_clock_tables.py")
+    p = load_params([], {"preset": "paper"})
+    print(write_table(os.path.join(SWEEPS, "clocks_lambda.table"), ct.lambda_rows(p),
+                      "steady sliding at imposed wall velocities, inertial numbers %s, %g shear strain (lambda)"
+                      % (list(ct.LAMBDA_INERTIAL), ct.LAMBDA_STRAIN), ROOT, GENERATOR))
+    print(write_table(os.path.join(SWEEPS, "clocks_zeta.table"), ct.zeta_rows(p),
+                      "velocity steps I = %g -> %g at h/d = %s (zeta_v)" % (ct.STEP_INERTIAL + (list(ct.THICKNESSES),)),
+                      ROOT, GENERATOR))
+    thr, missing = measured_thresholds()
+    if missing:
+        print("thickness_map.table not written: thresholds missing for %s" % "; ".join(missing))
+        return
+    def keys(preset, f):
+        return sweeps.duration_keys(preset, f, "dry_cyclic.toml", {}, ROOT, ct.PREP)
+    rows = ct.map_rows(thr, keys, o.margin, PAIRS["i"])
+    print(write_table(os.path.join(SWEEPS, "thickness_map.table"), rows,
+                      "dry Protocol 1 at h/d = %s, trough %g sigma0 above each packing's threshold, amplitude %g"
+                      % (list(ct.THICKNESSES), o.margin, PAIRS["i"]), ROOT, GENERATOR))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
