@@ -12,14 +12,15 @@ summarize(attrs, series, profiles) -> one dict of numbers per run:
   last slide after the onset began less than a period before the end, at ``late_slide_cycles``:
   analysis.failure.slide_at_end), time-averaged momentum-balance magnitudes (pre-failure, Eq. 18);
 - ramps: the thresholds by both criteria (analysis.thresholds.ramp_thresholds);
+- velocity-driven runs (the clocks): the steady friction and a velocity step's relaxation (analysis.clocks);
 - holds (a start from rest): ``at_rest`` (the recorder's ``at_rest_t0``), ``slid`` (ran to start.max_hold_t0
   without rest: mode MEAN_LOAD_SLIDE), ``slip_d`` (net slip after the ramp [d]) and ``slip_rate`` (its mean / V*).
 """
 import numpy as np
 
-from analysis import dilation, failure, momentum
+from analysis import clocks, dilation, failure, momentum
 from analysis.thresholds import ramp_thresholds
-from physics.forcing import is_hold, is_periodic, is_ramp
+from physics.forcing import is_hold, is_periodic, is_ramp, is_velocity
 
 __all__ = ["summarize", "slip_rate", "failure_window"]
 
@@ -56,6 +57,10 @@ def summarize(attrs, s, prof):
                    vmax=failure.max_velocity(s["t"], s["vx_top"], vstar, ramp),
                    phi_f=dilation.failure_porosity(s["t"], s["phi"], t_fail), drift=float("nan"),
                    dh_max=float(np.max(dilation.thickness_change(s["h"]))))
+        return out
+    if is_velocity(c["forcing.kind"]):      # the clocks' runs (analysis/clocks.py): no failure to look for
+        out.update(mode="velocity", vmax=failure.max_velocity(s["t"], s["vx_top"], vstar, ramp),
+                   **clocks.velocity_run(attrs, s, prof))
         return out
     if is_hold(c["forcing.kind"]):
         slid, slip, rate = failure.hold_outcome(s["t"], s["x_top"], vstar, ramp, ramp + c["start.max_hold_t0"] * t0)

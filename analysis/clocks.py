@@ -1,0 +1,180 @@
+"""The layer's own clocks from velocity-driven runs (docs/clocks.md): lambda from steady sliding, zeta_v from
+the relaxation after a velocity step. Pure numpy/scipy; times in t0 where the name says so.
+
+Steady sliding (``steady_friction``): the wall moves at V, the layer's shear rate is gamma_dot = V / h. The
+steady window starts where the start's dilation is over (``steady_start``): the first time the running
+mean of h over ``RUNNING_STRAIN`` of shear strain has made ``DILATED`` of the way from h at the start to the
+mean of h over the run's last half, or comes within one standard deviation of that mean. Over the window, mu = <tau>/<sigma'_n> from the wall's contact reactions (the
+contact force carries the effective stress; the fluid's pressure on an impermeable wall is not a contact),
+with a standard error from ``BLOCKS`` block means (the window's autocorrelation is shorter than a block).
+
+lambda (``fit_lambda``): mu = mu_k + lambda gamma_dot (paper Eq. 16's rheology, Table 1 lambda ~ 232.5 t0),
+weighted least squares with 95 % intervals (Student t).
+
+zeta_v (``relaxation``): after a step V1 -> V2 the velocity profile u(s, t) (s = height above the bottom
+wall's line) relaxes to its new steady profile u_inf (the mean over the last ``LATE_FRACTION`` of the run
+after the step). With u = 0 at the bottom wall and u = V2 at the driven top wall, the momentum equation
+rho_s (1 - phi) u_t = sigma'_n lambda u_ss makes the projection a1(t) = (2/h) int (u - u_inf) sin(pi s/h) ds
+decay as exp(-t/tau1), tau1 = h^2 / (pi^2 D), D = sigma'_n lambda / (rho_s (1 - phi)). The paper's zeta_v
+(Eq. 16, 4 rho_s (1 - phi) h^2 / (pi^2 sigma'_n lambda)) is the slowest time of the same equation with a
+stress-imposed top (sin(pi s / 2h)), so zeta_v = 4 tau1: measured from the data, not through lambda.
+"""
+import numpy as np
+from scipy import optimize, stats
+
+__all__ = ["RUNNING_STRAIN", "DILATED", "BLOCKS", "LATE_FRACTION", "steady_start", "steady_friction", "fit_lambda",
+           "zeta_v_eq16", "first_mode", "relaxation", "power_law"]
+
+RUNNING_STRAIN = 0.1   # shear strain of the running mean of h that decides the steady window's start
+DILATED = 0.95         # share of the start's dilation after which the window may start (3 e-folds of it)
+BLOCKS = 10            # block means over the steady window for the friction's standard error
+LATE_FRACTION = 0.5    # the post-step steady profile: the mean over this last fraction of the run after the step
+
+
+def _running_mean(x, n):
+    n = max(int(n), 1)
+    c = np.cumsum(np.insert(np.asarray(x, float), 0, 0.0))
+    out = np.full(len(x), np.nan)
+    out[n - 1:] = (c[n:] - c[:-n]) / n
+    return out
+
+
+def steady_start(t, x, h):
+    """Index of the steady window's first sample (module docstring) in series t [s], x_top [m], h [m];
+    None if the running mean never gets there."""
+    t, x, h = (np.asarray(a, float) for a in (t, x, h))
+    strain = (x - x[0]) / np.mean(h)
+    if strain[-1] <= 2 * RUNNING_STRAIN:
+        return None
+    per_strain = len(t) / strain[-1]
+    late = h[len(h) // 2:]
+    run = _running_mean(h, RUNNING_STRAIN * per_strain)
+    target = min(late.mean() - late.std(), h[0] + DILATED * (late.mean() - h[0]))
+    hit = np.flatnonzero(run >= target)
+    return int(hit[0]) if len(hit) else None
+
+
+def steady_friction(t, x, h, tau, sigma, phi, t0, d):
+    """Steady sliding of one run: {start_t0, strain (of the window), gamma_dot_t0 (1/t0), mu, mu_se, phi,
+    sigma (mean sigma'_n [Pa]), n} over the steady window of series t [s], x_top [m], h [m], tau and sigma
+    (the wall's contact reactions [Pa]), phi; None without a steady window."""
+    i0 = steady_start(t, x, h)
+    if i0 is None:
+        return None
+    t, x, h, tau, sigma, phi = (np.asarray(a, float)[i0:] for a in (t, x, h, tau, sigma, phi))
+    n = len(t)
+    if n < 2 * BLOCKS:
+        return None
+    edges = np.linspace(0, n, BLOCKS + 1).astype(int)
+    blocks = np.array([tau[a:b].mean() / sigma[a:b].mean() for a, b in zip(edges[:-1], edges[1:])])
+    rate = (x[-1] - x[0]) / (t[-1] - t[0]) / h.mean()
+    return dict(start_t0=float(t[0] / t0), strain=float((x[-1] - x[0]) / h.mean()), gamma_dot_t0=float(rate * t0),
+                mu=float(tau.mean() / sigma.mean()), mu_se=float(blocks.std(ddof=1) / np.sqrt(BLOCKS)),
+                phi=float(phi.mean()), sigma=float(sigma.mean()), h_over_d=float(h.mean() / d), n=int(n))
+
+
+def fit_lambda(rate_t0, mu, mu_se=None, level=0.95):
+    """mu = mu_k + lambda gamma_dot fitted to shear rates rate_t0 [1/t0] (weights 1/se^2 when given):
+    {mu_k, lambda_t0, lambda_lo, lambda_hi, mu_k_lo, mu_k_hi, n, r2} with ``level`` intervals (Student t,
+    n - 2 degrees of freedom, the residuals' scatter when it exceeds the weights')."""
+    x, y = np.asarray(rate_t0, float), np.asarray(mu, float)
+    w = np.ones_like(x) if mu_se is None else 1.0 / np.maximum(np.asarray(mu_se, float), 1e-12) ** 2
+    A = np.vstack([np.ones_like(x), x]).T
+    W = np.diag(w)
+    cov = np.linalg.inv(A.T @ W @ A)
+    beta = cov @ A.T @ W @ y
+    res = y - A @ beta
+    dof = max(len(x) - 2, 1)
+    chi2 = float(res @ W @ res) / dof
+    cov = cov * max(chi2, 1.0) if mu_se is not None else cov * float(res @ res) / dof
+    q = stats.t.ppf(0.5 + level / 2, dof)
+    se = np.sqrt(np.diag(cov))
+    ss = float(np.sum((y - y.mean()) ** 2))
+    return dict(mu_k=float(beta[0]), lambda_t0=float(beta[1]), mu_k_lo=float(beta[0] - q * se[0]),
+                mu_k_hi=float(beta[0] + q * se[0]), lambda_lo=float(beta[1] - q * se[1]),
+                lambda_hi=float(beta[1] + q * se[1]), n=int(len(x)), r2=float(1 - res @ res / ss) if ss > 0 else float("nan"))
+
+
+def zeta_v_eq16(h, phi, sigma_eff, lam, rho_s):
+    """Paper Eq. 16: zeta_v = 4 rho_s (1 - phi) h^2 / (pi^2 sigma'_n lambda) [s], for h [m], sigma'_n [Pa],
+    lambda [s], rho_s [kg/m3]."""
+    return 4.0 * rho_s * (1.0 - phi) * h ** 2 / (np.pi ** 2 * sigma_eff * lam)
+
+
+def first_mode(y, u, y0, h):
+    """(2/h) int_0^h u sin(pi s/h) ds of profiles u [..., slabs] at slab centres y [m] (s = y - y0),
+    by the midpoint rule over the slabs (trapezoid weights of equal slabs)."""
+    s = (np.asarray(y, float) - y0) / h
+    ds = np.gradient(s, axis=-1)
+    return 2.0 * np.sum(np.asarray(u, float) * np.sin(np.pi * s) * ds, axis=-1)
+
+
+def relaxation(t, y, vx, y0, h, t_step, t0):
+    """The first-mode relaxation after a velocity step (module docstring) of profiles vx [m/s] (rows at
+    times t [s], slab centres y [m], bottom wall line y0, layer h [m]) after t_step [s]:
+    {tau1_t0, tau1_lo, tau1_hi (95 %), zeta_v_t0 (= 4 tau1), a0 (the fitted amplitude / the profile's
+    V scale), n, t (t0 after the step) and a1 (/ a0) of the fitted rows}; None if too few rows follow."""
+    t, vx = np.asarray(t, float), np.asarray(vx, float)
+    y = np.asarray(y, float)
+    after = t > t_step
+    if after.sum() < 8:
+        return None
+    ta, ua, ya = t[after], vx[after], y[after]
+    late = ta >= ta[0] + (1 - LATE_FRACTION) * (ta[-1] - ta[0])
+    u_inf = ua[late].mean(axis=0)
+    a1 = first_mode(ya, ua - u_inf, y0, h)
+    tt = (ta - t_step) / t0
+    early = ~late
+    a_start = a1[0]
+    if not np.isfinite(a_start) or a_start == 0:
+        return None
+    below = np.flatnonzero(a1[early] / a_start < 1 / np.e)          # the first e-fold, as the fit's start
+    guess = max(float(tt[early][below[0]]) if len(below) else float(tt[early][-1]), 1.0)
+    f = (lambda tt, a, tau: a * np.exp(-tt / tau))
+    try:
+        popt, pcov = optimize.curve_fit(f, tt[early], a1[early], p0=(a_start, guess), maxfev=20000)
+    except (RuntimeError, ValueError):
+        return None
+    se = np.sqrt(np.diag(pcov))
+    q = stats.t.ppf(0.975, max(early.sum() - 2, 1))
+    tau1 = float(popt[1])
+    return dict(tau1_t0=tau1, tau1_lo=tau1 - q * float(se[1]), tau1_hi=tau1 + q * float(se[1]),
+                zeta_v_t0=4 * tau1, a0=float(popt[0]), n=int(early.sum()),
+                t=tt[early].tolist(), a1=(a1[early] / popt[0]).tolist())
+
+
+def power_law(x, y, level=0.95):
+    """y = c x^b by least squares in logs: {b, b_lo, b_hi, c, n} with ``level`` intervals (Student t)."""
+    lx, ly = np.log(np.asarray(x, float)), np.log(np.asarray(y, float))
+    fit = stats.linregress(lx, ly)
+    q = stats.t.ppf(0.5 + level / 2, max(len(lx) - 2, 1))
+    return dict(b=float(fit.slope), b_lo=float(fit.slope - q * fit.stderr), b_hi=float(fit.slope + q * fit.stderr),
+                c=float(np.exp(fit.intercept)), n=int(len(lx)))
+
+
+MAX_KEPT = 300    # rows of a relaxation's a1(t) kept in a run's summary (every k-th): the record's fit input
+
+
+def velocity_run(attrs, s, prof):
+    """The summary of a velocity-driven run (analysis.study.summarize): ``steady`` (steady_friction over the
+    run, or before the step of a stepped run) and, for a stepped run, ``relaxation`` (the first-mode fit
+    after the step, its a1(t) thinned to MAX_KEPT rows) with the layer's h/d after the step."""
+    c = attrs["config"]
+    t0, ramp = attrs["t0"], attrs["ramp_time"]
+    t = np.asarray(s["t"], float)
+    t_step = ramp + c.get("forcing.velocity_step_t0", 0.0) * t0 if c.get("forcing.velocity_step_t0", 0.0) > 0 else None
+    keep = t <= t_step if t_step is not None else np.ones(t.size, bool)
+    keep &= t >= ramp
+    out = dict(velocity_over_vstar=c["forcing.velocity_over_vstar"], t_step_t0=c.get("forcing.velocity_step_t0", 0.0),
+               steady=steady_friction(t[keep], s["x_top"][keep], s["h"][keep], s["reaction_t"][keep],
+                                      s["reaction_n"][keep], s["phi"][keep], t0, c["grains.d"]))
+    if t_step is not None and prof and "vx" in prof:
+        h = float(np.mean(np.asarray(s["h"], float)[t > t_step]))
+        r = relaxation(prof["t"], prof["y_centre"], prof["vx"], attrs["y_bottom"], h, t_step, t0)
+        if r is not None:
+            k = max(1, int(np.ceil(len(r["t"]) / MAX_KEPT)))
+            r["t"], r["a1"] = r["t"][::k], r["a1"][::k]
+            r["h_over_d"] = h / c["grains.d"]
+            r["velocity_after_over_vstar"] = c["forcing.velocity_after_over_vstar"]
+        out["relaxation"] = r
+    return out

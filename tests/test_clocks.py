@@ -1,0 +1,53 @@
+"""The layer's clocks from velocity-driven runs (analysis/clocks.py): known solutions recovered."""
+import numpy as np
+import pytest
+
+from analysis import clocks
+
+
+def test_lambda_is_recovered_with_an_interval_that_holds_it():
+    rng = np.random.default_rng(3)
+    rate = np.array([6e-6, 2e-5, 6e-5, 2e-4, 6e-4, 2e-3])        # 1/t0: I = 3e-4 .. 1e-1 at 48 d
+    se = np.full(rate.size, 2e-3)
+    mu = 0.30 + 232.5 * rate + rng.normal(0, 2e-3, rate.size)
+    fit = clocks.fit_lambda(rate, mu, se)
+    assert fit["lambda_lo"] < 232.5 < fit["lambda_hi"] and fit["mu_k_lo"] < 0.30 < fit["mu_k_hi"]
+    assert fit["lambda_t0"] == pytest.approx(232.5, rel=0.05)
+
+
+def _diffusion(s, t, D, h, v1, v2, modes=200):
+    """u(s, t) after the wall velocity steps v1 -> v2 at t = 0 from the linear profile (Dirichlet both ends)."""
+    n = np.arange(1, modes + 1)
+    b = 2 * (v1 - v2) * (-1.0) ** (n + 1) / (n * np.pi)
+    return v2 * s / h + np.sum(b[None, None, :] * np.exp(-(n * np.pi / h) ** 2 * D * t[:, None, None])
+                               * np.sin(n[None, None, :] * np.pi * s[None, :, None] / h), axis=-1)
+
+
+def test_the_relaxation_after_a_velocity_step_gives_eq16s_zeta_v():
+    h, D, t0 = 0.48, 2.94, 3.63e-6             # m, m2/s (Table 1's lambda at 0.75 sigma0), s
+    y0 = 0.1
+    slabs = np.linspace(0, h, 25)[1:-1]
+    t_step = 0.01
+    t = t_step + np.arange(-20, 3000) * 40 * t0
+    u = _diffusion(slabs, np.maximum(t - t_step, 0), D, h, 1.0, 3.0)
+    u[t <= t_step] = 1.0 * slabs / h
+    r = clocks.relaxation(t, np.broadcast_to(y0 + slabs, u.shape), u, y0, h, t_step, t0)
+    tau1 = h ** 2 / (np.pi ** 2 * D) / t0
+    assert r["tau1_t0"] == pytest.approx(tau1, rel=0.02) and r["tau1_lo"] < r["tau1_t0"] < r["tau1_hi"]
+    lam = D * 2640 * (1 - 0.185) / 0.75e7                     # s: the lambda of that diffusivity
+    assert r["zeta_v_t0"] == pytest.approx(clocks.zeta_v_eq16(h, 0.185, 0.75e7, lam, 2640) / t0, rel=0.02)
+
+
+def test_the_steady_window_starts_after_the_dilation_transient():
+    rng = np.random.default_rng(1)
+    t = np.linspace(0, 1.0, 4000)
+    strain = 1.5 * t
+    h = 0.48 * (1 + 0.01 * (1 - np.exp(-strain / 0.1))) + rng.normal(0, 2e-5, t.size)
+    i0 = clocks.steady_start(t, strain * 0.48, h)
+    assert 0.1 < strain[i0] < 0.6          # past one e-fold of the transient, well before the end
+
+
+def test_a_power_law_exponent_comes_back():
+    h = np.array([16, 24, 32, 48, 64.0])
+    fit = clocks.power_law(h, 3.0 * h ** 2 * np.exp(np.random.default_rng(0).normal(0, 0.02, h.size)))
+    assert fit["b_lo"] < 2.0 < fit["b_hi"] and fit["b"] == pytest.approx(2.0, abs=0.1)
