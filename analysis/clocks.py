@@ -17,13 +17,14 @@ after the step). With u = 0 at the bottom wall and u = V2 at the driven top wall
 rho_s (1 - phi) u_t = sigma'_n lambda u_ss makes the projection a1(t) = (2/h) int (u - u_inf) sin(pi s/h) ds
 decay as exp(-t/tau1), tau1 = h^2 / (pi^2 D), D = sigma'_n lambda / (rho_s (1 - phi)). The paper's zeta_v
 (Eq. 16, 4 rho_s (1 - phi) h^2 / (pi^2 sigma'_n lambda)) is the slowest time of the same equation with a
-stress-imposed top (sin(pi s / 2h)), so zeta_v = 4 tau1: measured from the data, not through lambda.
+stress-imposed top (sin(pi s / 2h)), so zeta_v = 4 tau1: measured from the data, not through lambda
+(analysis.timescales.zeta_v is Eq. 16 itself).
 """
 import numpy as np
 from scipy import optimize, stats
 
 __all__ = ["RUNNING_STRAIN", "DILATED", "BLOCKS", "LATE_FRACTION", "steady_start", "steady_friction", "fit_lambda",
-           "zeta_v_eq16", "first_mode", "relaxation", "power_law"]
+           "first_mode", "relaxation", "power_law"]
 
 RUNNING_STRAIN = 0.1   # shear strain of the running mean of h that decides the steady window's start
 DILATED = 0.95         # share of the start's dilation after which the window may start (3 e-folds of it)
@@ -95,12 +96,6 @@ def fit_lambda(rate_t0, mu, mu_se=None, level=0.95):
                 lambda_hi=float(beta[1] + q * se[1]), n=int(len(x)), r2=float(1 - res @ res / ss) if ss > 0 else float("nan"))
 
 
-def zeta_v_eq16(h, phi, sigma_eff, lam, rho_s):
-    """Paper Eq. 16: zeta_v = 4 rho_s (1 - phi) h^2 / (pi^2 sigma'_n lambda) [s], for h [m], sigma'_n [Pa],
-    lambda [s], rho_s [kg/m3]."""
-    return 4.0 * rho_s * (1.0 - phi) * h ** 2 / (np.pi ** 2 * sigma_eff * lam)
-
-
 def first_mode(y, u, y0, h):
     """(2/h) int_0^h u sin(pi s/h) ds of profiles u [..., slabs] at slab centres y [m] (s = y - y0),
     by the midpoint rule over the slabs (trapezoid weights of equal slabs)."""
@@ -156,7 +151,7 @@ MAX_KEPT = 300    # rows of a relaxation's a1(t) kept in a run's summary (every 
 
 
 def velocity_run(attrs, s, prof):
-    """The summary of a velocity-driven run (analysis.study.summarize): ``steady`` (steady_friction over the
+    """The summary of a velocity-driven run (analysis.summary.summarize): ``steady`` (steady_friction over the
     run, or before the step of a stepped run) and, for a stepped run, ``relaxation`` (the first-mode fit
     after the step, its a1(t) thinned to MAX_KEPT rows) with the layer's h/d after the step."""
     c = attrs["config"]

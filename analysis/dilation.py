@@ -57,3 +57,21 @@ def fit_chen_spiers(phi, mu, mu_sc):
     (H, phi_c), _ = curve_fit(lambda p, H, pc: chen_spiers_mu(p, mu_sc, H, pc), np.asarray(phi),
                               np.asarray(mu), p0=(1.0, float(np.max(phi)) + 0.01))
     return float(H), float(phi_c)
+
+
+def chen_spiers_points(points, mu_sc):
+    """Eq. 2 against failure points [(phi_f, mu_f = tau / sigma'_n at the onset)] of the failing sheared runs:
+    {n, phi (lo, hi), mu (lo, hi), correlation, H, phi_c, r2} (H, phi_c, r2 None when the fit fails), or None
+    with fewer than 3 points."""
+    if len(points) < 3:
+        return None
+    phi, mu = map(np.array, zip(*points))
+    out = dict(n=len(points), phi=(float(phi.min()), float(phi.max())), mu=(float(mu.min()), float(mu.max())),
+               correlation=float(np.corrcoef(phi, mu)[0, 1]), mu_sc=mu_sc, H=None, phi_c=None, r2=None)
+    try:
+        H, pc = fit_chen_spiers(phi, mu, mu_sc)
+    except RuntimeError:
+        return out
+    pred = chen_spiers_mu(phi, mu_sc, H, pc)
+    out.update(H=H, phi_c=pc, r2=float(1 - np.sum((mu - pred) ** 2) / np.sum((mu - mu.mean()) ** 2)))
+    return out

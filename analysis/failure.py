@@ -2,7 +2,7 @@
 
 Inputs are plain arrays: time t [s], slip velocity V [m/s] (top-wall vx), V* [m/s], forcing period T [s]
 and the forcing clock's zero t_ramp [s]. Criteria (docs/analysis.md), with v_th the failure threshold
-(config ``failure.velocity_over_vstar``, 1e-4). V is first averaged over a window W (``running_mean``:
+(config ``failure.velocity_over_vstar``, 1e-4). V is first averaged over a window W (``windowed_slip_rate``:
 the wall's net slip over W divided by W, W = min(T, ``failure.window_t0`` t0)), so that the elastic
 back-and-forth of the wall at the forcing frequency, which carries no net slip, is not taken for sliding:
 
@@ -26,7 +26,7 @@ import numpy as np
 
 from analysis.cycles import cycle_masks
 
-__all__ = ["windowed_slip_rate", "slip_onsets", "WindowRate", "OnsetTracker", "RestTest", "running_mean", "failure_onset", "cycle_extrema", "slip_history", "slides", "slide_at_end", "classify_mode", "hold_outcome", "MEAN_LOAD_SLIDE", "max_velocity", "slip_lag", "onset_phase", "wet_dry_delay", "MODES", "MODULATION",
+__all__ = ["windowed_slip_rate", "slip_onsets", "WindowRate", "OnsetTracker", "RestTest", "failure_onset", "cycle_extrema", "slip_history", "slides", "slide_at_end", "classify_mode", "hold_outcome", "MEAN_LOAD_SLIDE", "max_velocity", "slip_lag", "onset_phase", "wet_dry_delay", "MODES", "MODULATION",
            "ARREST_FRACTION"]
 
 MODES = ("non-failure", "I", "II", "III")
@@ -144,18 +144,6 @@ class RestTest:
         return self.since is not None
 
 
-def running_mean(t, v, window):
-    """Mean of v over the trailing window [s] at each sample (net displacement / window); v itself where
-    less than a window has elapsed or window <= 0."""
-    t, v = np.asarray(t, float), np.asarray(v, float)
-    if window <= 0:
-        return v
-    x = np.concatenate([[0.0], np.cumsum(0.5 * (v[1:] + v[:-1]) * np.diff(t))])   # displacement
-    back = np.interp(t - window, t, x)
-    out = (x - back) / window
-    return np.where(t - t[0] >= window, out, v)
-
-
 def failure_onset(t, v, vstar, v_th, t_ramp=0.0):
     """First time [s] after t_ramp with |V|/V* > v_th, or None (pass V already averaged if wanted)."""
     t, v = np.asarray(t), np.abs(np.asarray(v)) / vstar
@@ -210,10 +198,10 @@ def slide_at_end(t, rate, vstar, v_th, period, t_after=0.0):
     return start if (end is None or float(np.asarray(t)[-1]) - start < period) else None
 
 
-def classify_mode(t, v, vstar, v_th, period, t_ramp=0.0, window=0.0):
-    """(mode, t_fail) with mode one of MODES; cycles counted on the forcing clock from t_ramp; V averaged
-    over min(period, window) first (window = 0: no averaging)."""
-    v = running_mean(t, v, min(period, window)) if window > 0 else np.asarray(v)
+def classify_mode(t, v, vstar, v_th, period, t_ramp=0.0):
+    """(mode, t_fail) with mode one of MODES; cycles counted on the forcing clock from t_ramp; v: the
+    windowed net slip rate (analysis.summary.slip_rate), so that the elastic back-and-forth is no slip."""
+    v = np.asarray(v)
     t_fail = failure_onset(t, v, vstar, v_th, t_ramp)
     if t_fail is None:
         return "non-failure", None

@@ -157,3 +157,37 @@ def column_over_window(attrs, prof, t_start, t_end):
         return dict(profiles=n, ratio=float("nan"), c=float("nan"), Q=float("nan"), misfit=float("nan"))
     c, q, mis = column_fit(y - attrs["y_bottom"], amp, phase, attrs["h0"], 2.0 * np.pi / attrs["period"])
     return dict(profiles=n, ratio=float(amp[0] / amp[-1]), c=c, Q=q, misfit=mis)
+
+
+PRE_FAILURE_CYCLES = 3   # periods before a cyclic run's failure onset that Figs. 7-8 and the closure read; a
+#                          record keeps them at full profile density (catalog/records.py)
+
+
+def pre_failure_window(a, m, prof):
+    """Boolean mask of the profiles in the pre-failure window of a cyclic run (attrs a, summary m, profiles):
+    the PRE_FAILURE_CYCLES periods before the first slip (from the end of the ramp if it fails sooner), or before
+    the end of a run that does not fail; and its label."""
+    t = prof["t"]
+    failed = m["t_fail"] is not None
+    end = m["t_fail"] if failed else t[-1]
+    on = (t > max(a["ramp_time"], end - PRE_FAILURE_CYCLES * a["period"])) & (t <= end)
+    return on, ("pre-failure" if failed else "last %d periods, no failure" % PRE_FAILURE_CYCLES)
+
+
+TERMS = ("stress", "seepage", "inertia", "kinetic")     # Eq. 18's terms (momentum_terms)
+
+
+def closure(attrs, m, prof):
+    """How well Eq. 18 closes (docs/results.md, "The momentum balance"): {term: mean |term| / (E/d), 'residual':
+    mean |sum|, 'ratio': residual / largest term, 'profiles': n} over the pre-failure window of a run (attrs,
+    summary m, profiles), or None without stress profiles (or with fewer than 3 in the window)."""
+    if "sigma_yy" not in prof or prof["t"].size < 3:
+        return None
+    on, _ = pre_failure_window(attrs, m, prof)
+    if on.sum() < 3:
+        return None
+    c = attrs["config"]
+    mags = mean_magnitudes(momentum_terms(prof, c["grains.E"], c["grains.d"], attrs["y_bottom"]), on)
+    mags["ratio"] = mags["residual"] / max(mags[k] for k in TERMS)
+    mags["profiles"] = int(on.sum())
+    return mags

@@ -22,7 +22,8 @@ import numpy as np
 from analysis import failure
 from physics.forcing import KINDS
 
-__all__ = ["MEASURES", "effective_stress", "ladder", "net_slip", "cycle_window", "window", "rungs_in_window"]
+__all__ = ["MEASURES", "effective_stress", "ladder", "net_slip", "cycle_window", "window", "rungs_in_window", "rung_text",
+           "rungs_text", "ladder_lines"]
 
 MEASURES = ("base", "layer")
 
@@ -90,3 +91,20 @@ def rungs_in_window(rungs, trough, mean):
     """The rungs of a ladder whose slip begins at trough <= sigma' < mean: reached by the cycle, not by
     the start's hold at the mean."""
     return [r for r in rungs if trough <= r["sigma_start"] < mean]
+
+
+def rung_text(r):
+    """A rung as text: sigma'_n/sigma0 at its slide's start and end, its net slip [d] and max rate [V*]."""
+    return "%.3f-%.3f (%.2f d, %.1e V*)" % (r["sigma_start"], r["sigma_end"], r["slip"], r["max_rate"])
+
+
+def rungs_text(rungs):
+    return "; ".join(rung_text(r) for r in rungs) or "none"
+
+
+def ladder_lines(name, a, s):
+    """Lines of a ramp's ladder (attrs a, series s; a run in progress too): its status, the t [s] and
+    sigma'_n/sigma0 (imposed) it has reached, then its rungs by each measure of MEASURES."""
+    sig = effective_stress(a, s)
+    return ["%s: %s, t = %.4g s, sigma'_n/sigma0 = %.3f" % (name, a.get("status"), s["t"][-1], sig[-1])] + [
+        "- by the %s: %s" % (m, rungs_text(ladder(a, s, m))) for m in MEASURES]

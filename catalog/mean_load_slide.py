@@ -1,6 +1,6 @@
 """Did a cyclic run's start from rest slide at the cycle's mean load? Read from the hold's record or run file.
 
-A start from rest is a hold at the cycle's mean load (engines/start.py, configs/starts.py). A hold that runs
+A start from rest is a hold at the cycle's mean load (engines/start.py, configs/hold.py). A hold that runs
 to ``start.max_hold_t0`` without coming to rest is not an error of the run but an outcome of its draw: the
 layer slides before any cycle, at every frequency (analysis.failure.MEAN_LOAD_SLIDE; docs/analysis.md,
 "A start that slides at the mean load"). Its record, ``results/<preset>/<hold run name>.npz``, is written
@@ -23,14 +23,14 @@ def hold_files(p, root, results_dir=None):
     """(run file, record path) of the hold that makes cyclic Params p's start from rest, or (None, None)."""
     if not p.from_rest:
         return None, None
-    from configs.starts import hold_params
+    from configs.hold import hold_params
     hp = hold_params(p)
     return run_path(hp, root), records.record_path(results_dir or os.path.join(root, "results"), hp.preset, run_name(hp))
 
 
 def hold_summary(path):
-    """analysis.study.summarize of a hold's record or finished run file (RecordError / RunFileError if unreadable)."""
-    from analysis.study import summarize
+    """analysis.summary.summarize of a hold's record or finished run file (RecordError / RunFileError if unreadable)."""
+    from analysis.summary import summarize
     if path.endswith(".npz"):
         return records.verify_record(path)[0]["summary"]
     return summarize(*read_run(path))

@@ -1,6 +1,6 @@
 """Run names: what a run is, readable, plus a hash of every key that changes its physics.
 
-``run_name(p)`` = ``<kind>_<preset>_<prep>_s<seed>[_f<Hz>_m<mean>_a<amp>][_rate<r>][_tau0][_r<k>]_<hash>``
+``run_name(p)`` = ``<kind>_<preset>_<prep>_s<seed>[_f<Hz>_m<mean>_a<amp>][_rate<r>][_v<V/V*>[_to<V/V*>]][_tau0][_r<k>]_<hash>``
 (or ``output.name`` when set). The hash covers every resolved key but ``output.*`` and
 ``numerics.threads``, so two runs of different physics never share a file, and the same row of any
 table, on any machine, names the same run (a rerun finds and skips or resumes it).
@@ -9,35 +9,17 @@ import hashlib
 import json
 import os
 
-__all__ = ["physics_hash", "run_name", "run_path", "NON_PHYSICS"]
+from catalog.name_history import NON_PHYSICS, left_out
+from physics.forcing import is_wet
 
-NON_PHYSICS = ("output.", "numerics.threads")
-# pore-fluid keys added after the first study runs: they cannot change a dry run, and leaving them out of
-# dry runs' hashes keeps those runs' names (a wet run's name changes with them, as its physics does)
-LATE_FLUID_KEYS = ("fluid.wall_spreading", "fluid.phi_clip_min", "fluid.carman_kozeny_exponent")
-# keys added later still, at the value that reproduces the runs made before them: left out of every hash
-# while they hold it, so those runs keep their names
-LATE_DEFAULTS = {"fluid.carman_kozeny_exponent": 2.0, "grains.contact_law": "linear_viscoelastic",
-                 "forcing.velocity_over_vstar": 0.0, "forcing.velocity_step_t0": 0.0,
-                 "forcing.velocity_after_over_vstar": 0.0}
-
-
-def _irrelevant(flat):
-    """Keys that cannot change this run: where a replicate is perturbed means nothing without a replicate or
-    for a ramp start (perturbed before its ramp either way); "cycle" is how replicates were made before the
-    key existed, so those runs keep their names."""
-    if (not flat.get("start.replicate", 0) or flat.get("start.kind") == "ramp"
-            or flat.get("start.perturb", "cycle") == "cycle"):
-        return ("start.perturb",)
-    return ()
+__all__ = ["physics_hash", "run_name", "run_path", "NON_PHYSICS"]   # NON_PHYSICS: catalog/name_history.py
 
 
 def physics_hash(flat, n=8):
-    """Short sha1 of every key of a resolved flat config that changes the simulated physics."""
-    from physics.forcing import is_wet          # pure numpy
-    skip = (() if is_wet(flat["forcing.kind"]) else LATE_FLUID_KEYS) + _irrelevant(flat)
-    items = sorted((k, v) for k, v in flat.items() if not k.startswith(NON_PHYSICS) and k not in skip
-                   and not (k in LATE_DEFAULTS and v == LATE_DEFAULTS[k]))
+    """Short sha1 of every key of a resolved flat config that changes the simulated physics (the keys
+    catalog/name_history.py leaves out, to keep the names of runs made before them, aside)."""
+    out = left_out(flat, is_wet(flat["forcing.kind"]))
+    items = sorted((k, v) for k, v in flat.items() if k not in out)
     return hashlib.sha1(json.dumps(items).encode()).hexdigest()[:n]
 
 
@@ -51,6 +33,8 @@ def run_name(p):
         parts += ["f%g" % fc.frequency, "m%g_a%g" % (fc.mean_over_sigma0, fc.amplitude_over_sigma0)]
     elif p.ramp:
         parts.append("rate%g" % fc.rate_over_sigma0)
+    elif p.velocity_driven:
+        parts.append("v%g" % fc.velocity_over_vstar + ("_to%g" % fc.velocity_after_over_vstar if fc.velocity_step_t0 else ""))
     if p.load.tau_over_sigma0 == 0:
         parts.append("tau0")
     if p.start.replicate:

@@ -3,24 +3,26 @@
 A record is a compressed numpy archive (a fraction of the size HDF5's per-dataset metadata costs for
 ~30 small arrays) that :func:`read_record` returns as a run file's (attrs, series, profiles), so every
 reader of run files reads it too: the run's attributes (resolved config, provenance: git commit, YADE version, seed,
-wall time, packing, start state), ``summary`` (JSON of analysis.study.summarize on the full-resolution
+wall time, packing, start state), ``summary`` (JSON of analysis.summary.summarize on the full-resolution
 run), the series decimated to at most ``MAX_SERIES`` rows and the profiles to at most ``MAX_PROFILES``
 (every k-th row, the last kept; the row of the peak |vx_top| kept too), and ``sha256``, a checksum over
 every dataset and the summary, verified on each read. A record that fails the check, or whose config
 does not give its own name back, is refused with its path. What is in results/ is never run again.
 """
+import csv
 import hashlib
 import json
 import os
 
 import numpy as np
 
+from analysis.momentum import PRE_FAILURE_CYCLES   # periods before a cyclic run's onset kept at full profile density
+
 __all__ = ["RecordError", "MAX_SERIES", "MAX_PROFILES", "record_path", "write_record", "read_record",
-           "verify_record", "list_records"]
+           "verify_record", "list_records", "write_csv"]
 
 MAX_SERIES = 1200        # rows: 1200 x ~20 series x 4-8 bytes: ~0.1 MB a record (results/ <= 40 MB)
 MAX_PROFILES = 150       # rows of (slab) profiles over the whole run, plus every row of the window below
-PRE_FAILURE_CYCLES = 3   # periods before a cyclic run's failure onset kept at full profile density (Figs. 7-8)
 PRE_FAILURE_PER_PERIOD = 25   # at most this many profiles a period kept there (issue 10 asks >= 20; a run
 #                               sampled denser, e.g. by hand, would otherwise keep hundreds: ~1 kB each)
 DROPPED = ("t_forcing", "P_base_applied")   # t - ramp_time; the base pressure the fluid last applied (= P_base)
@@ -150,3 +152,15 @@ def list_records(results_dir, preset):
     if not os.path.isdir(folder):
         return []
     return sorted(os.path.join(folder, f) for f in os.listdir(folder) if f.endswith(".npz"))
+
+
+def write_csv(path, fields, rows):
+    """rows (dicts) into a CSV at path (a figure-ready table of results/), floats to 6 significant digits,
+    written beside it first (a killed write leaves the old file)."""
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path + ".part", "w", newline="") as f:
+        w = csv.DictWriter(f, fields)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("%.6g" % v if isinstance(v, float) else v) for k, v in r.items() if k in fields})
+    os.replace(path + ".part", path)

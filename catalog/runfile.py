@@ -19,7 +19,7 @@ import subprocess
 import h5py
 import numpy as np
 
-from bootstrap import ROOT as REPO
+from configs import ROOT as REPO
 
 __all__ = ["RunFile", "RunFileError", "git_commit", "machine", "read_attr", "read_run", "read_status"]
 

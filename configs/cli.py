@@ -13,8 +13,9 @@ do not run); ``pause_at=HH:MM`` (or seconds since the epoch; else $GOUGE_PAUSE_A
 import os
 import time
 
-from bootstrap import Option, OptionError, clock, flag, parse_options, positive
-from .params import ConfigError, load_params, parse_overrides, parse_value
+from .options import Option, OptionError, clock, flag, parse_options, positive
+from .params import ConfigError, load_params, parse_overrides
+from .tables import read_row, row_overrides
 
 __all__ = ["read_table_row", "resolve", "RUN_OPTIONS", "PAUSE_ENV", "PAUSE_MARGIN_S"]
 
@@ -40,7 +41,6 @@ def pause_deadline(o, environ):
 
 def read_table_row(table_file, line):
     """{column: value string} of the given (1-based, as in an editor) line of a yade-batch table."""
-    from catalog.study import read_row
     try:
         return read_row(table_file, line)
     except (OSError, ValueError) as e:
@@ -57,11 +57,8 @@ def resolve(argv, root, environ=os.environ):
     batch = environ.get("YADE_BATCH", "")
     if batch:
         table, line = batch.rsplit(":", 1)
-        row = read_table_row(table, int(line))
-        row.pop("description", None)
-        if "config" in row:
-            files = [f for f in row.pop("config").split(",") if f]
-        over.update({k: parse_value(v) for k, v in row.items()})
+        files, row = row_overrides(read_table_row(table, int(line)), root, files)
+        over.update(row)
     files = [f if os.path.isabs(f) else os.path.join(root, f) for f in files]
     flags = {"interactive": o.interactive, "pause_at": pause_deadline(o, environ)}
     p = load_params(files, over)

@@ -18,7 +18,7 @@ CONFIG_DIR = os.path.dirname(os.path.abspath(__file__))
 PRESETS = os.path.join(CONFIG_DIR, "presets.toml")
 BASE = os.path.join(CONFIG_DIR, "base.toml")
 
-from physics.forcing import KINDS as FORCING_KINDS, is_hold, is_periodic, is_ramp, is_velocity, is_wet  # noqa: E402
+from physics.forcing import KINDS as FORCING_KINDS, criterion_window, is_hold, is_periodic, is_ramp, is_velocity, is_wet  # noqa: E402
 from physics import contact, fluid as fluid_physics  # noqa: E402 (pure)
 
 START_KINDS = ("rest", "ramp")                  # engines/start.py; docs/choices.md "start from rest"
@@ -425,8 +425,7 @@ class Params:
     def slip_window(self):
         """The failure criterion's window W [s] (docs/analysis.md, "Slip rate"): failure.window_t0 t0, at most
         one period in a cyclic run."""
-        w = self.failure.window_t0 * self.t0
-        return min(w, self.period) if self.periodic else w
+        return criterion_window(self.forcing.kind, self.failure.window_t0, self.t0, self.period)
 
     @property
     def profile_samples(self):

@@ -41,6 +41,22 @@ __all__ = ["Checkpointer", "DiskFull", "latest", "remove_all", "MIN_FREE"]
 MIN_FREE = 50e6          # bytes of free space a checkpoint needs at least
 
 
+def save_scene_state(folder, session):
+    """Write the scene (``scene.yade.gz``) and, for a wet session, the pore-fluid field (``fluid.npz``) into
+    folder; returns (the file names written, the fluid's scalars or None). The one writer of a saved state:
+    a checkpoint and the start from rest (engines/start.py) both call it."""
+    O.save(os.path.join(folder, "scene.yade.gz"))
+    scalars = None
+    if session.fluid is not None:
+        arrays, scalars = session.fluid.state()
+        np.savez(os.path.join(folder, "fluid.npz"), **arrays)
+    return [n for n in ("scene.yade.gz", "fluid.npz") if os.path.exists(os.path.join(folder, n))], scalars
+
+
+# the PyRunners a resume puts back on the iterations they would have had without the kill (engines/runner.py)
+PERIODIC_LABELS = ("recorder", "pore_fluid", "drive")
+
+
 class DiskFull(OSError):
     """Not enough free space to write a checkpoint (names the folder)."""
 
@@ -147,15 +163,12 @@ class Checkpointer:
         if os.path.exists(full):
             shutil.rmtree(full)
         os.makedirs(full)
-        O.save(os.path.join(full, "scene.yade.gz"))
-        last = {e.label: e.iterLast for e in O.engines if e.label in ("recorder", "pore_fluid")}
+        files, scalars = save_scene_state(full, session)
+        last = {e.label: e.iterLast for e in O.engines if e.label in PERIODIC_LABELS}
         state = dict(k=self.k, iter=O.iter, time=O.time, t_start=session.t_start, rows=rf.rows(),
                      recorder=session.recorder.state(), iter_last=last)
-        if session.fluid is not None:
-            arrays, scalars = session.fluid.state()
-            np.savez(os.path.join(full, "fluid.npz"), **arrays)
+        if scalars is not None:
             state["fluid"] = scalars
-        files = [n for n in ("scene.yade.gz", "fluid.npz") if os.path.exists(os.path.join(full, n))]
         state["files"] = {n: _sha256(os.path.join(full, n)) for n in files}
         self._size = sum(os.path.getsize(os.path.join(full, n)) for n in files)
         with open(os.path.join(full, "state.json"), "w") as f:

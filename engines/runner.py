@@ -20,7 +20,7 @@ import types
 
 import numpy as np
 
-from bootstrap import ROOT as REPO
+from configs import ROOT as REPO
 
 from catalog import naming
 from catalog.naming import run_name
@@ -129,7 +129,7 @@ def _initial_state(p, root, log, path):
         log("resuming %s from checkpoint %d at t = %.4g s" % (os.path.basename(path), state["k"], state["time"]))
     else:
         if p.from_rest:
-            start_meta, start_fluid = start.ensure_start(p, root, log)
+            start_meta, start_fluid = start.ensure_start(p, root, run_session, log)
         start.perturb(p, layer)                  # replicates only (start.replicate > 0)
     return layer, meta, pack_path, folder, state, start_meta, start_fluid
 
@@ -186,7 +186,7 @@ def _build(p, root, log, path, lock, pause_at=None):
     # 4. a resumed run: the next sample and coupling on the iterations they would have had without the kill
     if state:
         for e in extra:             # nDone > 0, or PeriodicEngine's first call resets iterLast to now
-            e.iterLast, e.nDone = state["iter_last"][e.label], 1
+            e.iterLast, e.nDone = state["iter_last"].get(e.label, O.iter), 1
     _set_threads(p.numerics.threads)
     # 5. the run file (new, or reopened at the checkpoint's row count) and the recorder writing it
     if state:

@@ -30,10 +30,11 @@ import numpy as np
 from catalog.mean_load_slide import hold_files, slid_source
 from catalog.naming import run_path
 from catalog.status import run_status
-from configs.starts import hold_params, state_dir
+from configs.hold import hold_params, state_dir
+from engines.checkpoint import save_scene_state
 from engines.yade_env import O
 
-__all__ = ["StartSlides", "hold_params", "ensure_start", "perturb"]   # hold_params: configs/starts.py
+__all__ = ["StartSlides", "hold_params", "ensure_start", "perturb"]   # hold_params: configs/hold.py
 
 
 class StartSlides(RuntimeError):
@@ -51,13 +52,11 @@ def _save_state(folder, session, hold_path):
     tmp = folder + ".part"
     shutil.rmtree(tmp, ignore_errors=True)
     os.makedirs(tmp)
-    O.save(os.path.join(tmp, "scene.yade.gz"))
+    _, scalars = save_scene_state(tmp, session)
     meta = dict(time=O.time, iter=O.iter, hold_run=os.path.basename(hold_path),
                 wall_seconds=float(session.recorder.state()["wall"]),
                 at_rest_t0=float(session.recorder.rest.since - session.p.ramp_time) / session.p.t0)
-    if session.fluid is not None:
-        arrays, scalars = session.fluid.state()
-        np.savez(os.path.join(tmp, "fluid.npz"), **arrays)
+    if scalars is not None:
         meta["fluid"] = scalars
     with open(os.path.join(tmp, "state.json"), "w") as f:
         json.dump(meta, f)
@@ -65,13 +64,14 @@ def _save_state(folder, session, hold_path):
     os.replace(tmp, folder)
 
 
-def ensure_start(p, root, log=print):
-    """Load the start state of cyclic Params p into O, making it first if missing.
+def ensure_start(p, root, run_hold, log=print):
+    """Load the start state of cyclic Params p into O, making it first if missing by ``run_hold(hold Params,
+    root, log)`` (engines.runner.run_session, passed in: the runner builds a run's start, and a start is made
+    by a run of its own, so this module does not import the runner).
 
     Returns (meta, fluid arrays or None): meta holds ``time`` (O.time of the state), ``at_rest_t0`` (how long
     the hold took after its ramp) and, for wet runs, the fluid scalars. A lock serialises yade-batch jobs
     that share a start: one makes it, the others wait and load it."""
-    from engines import runner          # runner imports this module
     hp = hold_params(p)
     path = run_path(hp, root)
     folder = state_dir(path)
@@ -84,7 +84,7 @@ def ensure_start(p, root, log=print):
             if run_status(path) in ("complete", "failed"):   # killed before its state was saved, or cut short
                 os.remove(path)                              # by an error: hold again
             log("start from rest: ramp to the mean load, hold until at rest -> %s" % os.path.relpath(path, root))
-            session = runner.run_session(hp, root, log)
+            session = run_hold(hp, root, log)
             if run_status(path) != "complete":
                 raise StartSlides(path, p)
             _save_state(folder, session, path)

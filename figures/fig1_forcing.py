@@ -4,13 +4,13 @@ measured quasi-static failure thresholds dashed (never crossed). Panels A/B of t
 Usage: /usr/bin/python3 figures/fig1_forcing.py [preset=small]
 """
 
-from common import WET_PAIRS, find, load, plt, require, save, script
-
-
+from common import plt, save, script  # noqa: E402 (common puts the repository on sys.path)
+from catalog.draws import WET_PAIRS, find, load, require  # noqa: E402
+from physics.forcing import DRY_CYCLE, WET_CYCLE  # noqa: E402
 def main(preset):
-    runs = require({"dry 1 Hz": find("cyclic_sigma", preset, 1.0),
-                    "wet (i) 1 Hz": find("cyclic_pressure", preset, 1.0, WET_PAIRS["i"]),
-                    "wet (ii) 1 Hz": find("cyclic_pressure", preset, 1.0, WET_PAIRS["ii"])})
+    runs = require({"dry 1 Hz": find(DRY_CYCLE, preset, 1.0),
+                    "wet (i) 1 Hz": find(WET_CYCLE, preset, 1.0, WET_PAIRS["i"]),
+                    "wet (ii) 1 Hz": find(WET_CYCLE, preset, 1.0, WET_PAIRS["ii"])})
     fig, ax = plt.subplots(1, 2, figsize=(10, 3.6))
     a, s, _ = load(runs["dry 1 Hz"])
     E, s0 = a["config"]["grains.E"], a["config"]["load.sigma0"]

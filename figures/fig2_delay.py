@@ -2,7 +2,7 @@
 creeping run shows beside a sliding one, with the failure threshold, over P/E (red) and
 sigma_n/E (green); the delay (analysis.failure.wet_dry_delay) and both runs' modes are printed on each panel
 (a slip delay when both fail, timed on the cycles whose peak |V| exceeds v_th, so a layer that slips once is
-timed by its slip; else the lag between all the cycles' velocity peaks: title()).
+timed by its slip; else the lag between all the cycles' velocity peaks: delay_title()).
 
 One panel per 1 Hz pair of packing 1: the study's (its trough 0.02 sigma0 short of the packing's
 continuous-sliding threshold, docs/choices.md) and, once both of its rows are run, the pair at the paper's literal loads
@@ -14,43 +14,11 @@ Usage: /usr/bin/python3 figures/fig2_delay.py [preset=small]
 
 import numpy as np
 
-from common import WET_PAIRS, find, index, load, plt, require, save, script, summarize
+from common import delay_title, plt, save, script  # noqa: E402 (common puts the repository on sys.path)
+from catalog.draws import delay_pairs, load, summarize  # noqa: E402
 from analysis.failure import wet_dry_delay
 
-LITERAL = "_literal.table"
 V_FLOOR = 1e-3   # |V| drawn down to 1e-3 v_th: the sampled creep of a non-failing run (~1e-6 V*) stays in view
-
-
-def pairs(preset, runs=None, study=None):
-    """[(label, dry path, wet path)]: the paper's-loads pair if both of its 1 Hz rows are run, then the
-    study's pair (Missing if either of the study's is absent). runs: index(preset, replicates=True);
-    study: index(preset) (both read here if None)."""
-    runs = index(preset, replicates=True) if runs is None else runs
-    literal = [(p, c) for p, c in runs if any(t.endswith(LITERAL) for t in c["study_tables"])]
-    out = []
-    d, w = (find("cyclic_sigma", preset, 1.0, runs=literal),
-            find("cyclic_pressure", preset, 1.0, WET_PAIRS["i"], runs=literal))
-    if d and w:
-        out.append(("the paper's loads", d, w))
-    main_ = require({"dry": find("cyclic_sigma", preset, 1.0, runs=study),
-                     "wet": find("cyclic_pressure", preset, 1.0, WET_PAIRS["i"], runs=study)})
-    return out + [("the study's loads", main_["dry"], main_["wet"])]
-
-
-def title(label, means, modes, delay_t0, delay_T):
-    """A panel's title: its loads, both runs' modes, and the delay, called a slip delay only when both runs fail
-    (a negative one: the wet slip ahead of the dry; else it is the lag between the two runs' velocity peaks
-    in each cycle: creep bursts, not slips).
-    means: (dry sigma_n, wet P0) over sigma0; modes: (dry, wet) as analysis.failure classifies them."""
-    both_fail = "non-failure" not in modes
-    named = tuple(m if m == "non-failure" else "Mode " + m for m in modes)
-    if both_fail:   # a slip delay; a negative one is a lead, named so
-        what = "wet slip delayed by" if delay_t0 >= 0 else "wet slip ahead of dry by"
-        delay_t0, delay_T = abs(delay_t0), abs(delay_T)
-    else:
-        what = "wet - dry lag of the cycles' peak V:"
-    return ("1 Hz, %s (dry mean %.3g $\\sigma_0$, wet $P_0$ %.3g $\\sigma_0$)\ndry %s, wet %s; %s %.0f t0 (%.2f T)"
-            % ((label,) + tuple(means) + named + (what, delay_t0, delay_T)))
 
 
 def panel(ax, label, dry, wet):
@@ -74,13 +42,13 @@ def panel(ax, label, dry, wet):
     delay = wet_dry_delay((sd["t"], sd["vx_top"], sd["sigma_eff_target"], ad["ramp_time"]),
                           (sw["t"], sw["vx_top"], sw["sigma_eff_target"], aw["ramp_time"]), ad["period"],
                           v_min=v_th if "non-failure" not in modes else 0.0)
-    ax.set_title(title(label, (ad["config"]["forcing.mean_over_sigma0"], aw["config"]["forcing.mean_over_sigma0"]),
+    ax.set_title(delay_title(label, (ad["config"]["forcing.mean_over_sigma0"], aw["config"]["forcing.mean_over_sigma0"]),
                        modes, delay / ad["t0"], delay / ad["period"]), fontsize=9)
     ax.legend(loc="upper left")
 
 
 def main(preset):
-    found = pairs(preset)
+    found = delay_pairs(preset)
     fig, axes = plt.subplots(len(found), 1, figsize=(8, 3.8 * len(found)), squeeze=False)
     for ax, (label, dry, wet) in zip(axes[:, 0], found):
         panel(ax, label, dry, wet)

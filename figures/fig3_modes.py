@@ -4,9 +4,8 @@ onsets as black points, the mode of analysis.failure.classify_mode in each panel
 Usage: /usr/bin/python3 figures/fig3_modes.py [preset=small]
 """
 
-from common import dry_wet, load, plt, save, script
-from common import summarize
-
+from common import plt, save, script  # noqa: E402 (common puts the repository on sys.path)
+from catalog.draws import dry_wet, load, summarize  # noqa: E402
 FREQS = (1.0, 10.0, 100.0, 1000.0)
 
 

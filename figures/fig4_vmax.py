@@ -2,7 +2,7 @@
 the paper's non-failure window 30-200 Hz as a dashed box; the failure threshold dotted.
 
 The lines join the main packing's draw (replicate 0 of the lowest seed); the small markers are the other
-draws the regime map counts (figures/regimes.py map_rows: other packings and replicates perturbed before
+draws the regime map counts (analysis/regimes.py map_rows: other packings and replicates perturbed before
 their hold), so the spread between draws shows at the replicated frequencies. A marker is filled where its
 run failed (any mode), open where it did not: max |V| is the instantaneous top-wall velocity (the paper's
 ordinate), failure the windowed net slip rate above the threshold (docs/analysis.md), so an open marker
@@ -13,14 +13,17 @@ Usage: /usr/bin/python3 figures/fig4_vmax.py [preset=small]
 
 import os
 
-from common import ROOT, USED, WET_PAIRS, index, load, Missing, per_frequency, plt, save, script
-from common import summarize
+from common import ROOT, plt, save, script  # noqa: E402 (common puts the repository on sys.path)
+from catalog.draws import Missing, USED, WET_PAIRS, index, load, per_frequency, summarize  # noqa: E402
 from configs import load_params
+from physics.forcing import DRY_CYCLE, WET_CYCLE
 from physics.paper import NON_FAILURE_WINDOW_HZ
-from regimes import MEAN_LOAD_SLIDE, map_rows, rows
+from analysis.failure import MEAN_LOAD_SLIDE
+from analysis.regimes import map_rows
+from catalog.draws import regime_rows
 
-FORCINGS = {"wet (i)": ("b", "cyclic_pressure", "wet", "i"), "wet (ii)": ("r", "cyclic_pressure", "wet", "ii"),
-            "dry": ("g", "cyclic_sigma", "dry", "")}      # label: colour, forcing.kind, regimes protocol, pair
+FORCINGS = {"wet (i)": ("b", WET_CYCLE, "wet", "i"), "wet (ii)": ("r", WET_CYCLE, "wet", "ii"),
+            "dry": ("g", DRY_CYCLE, "dry", "")}      # label: colour, forcing.kind, regimes protocol, pair
 SIDE = {"i": 1.08, "ii": 0.93, "": 1.0}       # display only: a pair's draws set beside the dry ones (x factor)
 
 
@@ -41,7 +44,7 @@ def main(preset):
         raise Missing("missing runs: any cyclic sweep of preset %s" % preset)
     on_line = {os.path.relpath(p, ROOT) for _, pts in curves.values() for *_, p in pts}
     read = len(USED)
-    draws = [r for r in map_rows(rows(preset)) if not r["tau0"] and r["record"] not in on_line]
+    draws = [r for r in map_rows(regime_rows(preset)) if not r["tau0"] and r["record"] not in on_line]
     del USED[read:]                                  # rows() read every record of the study: list those drawn
     USED.extend(os.path.join(ROOT, r["record"]) for r in draws)
     fig, ax = plt.subplots(figsize=(7.5, 4.6))

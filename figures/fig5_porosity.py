@@ -6,15 +6,14 @@ Usage: /usr/bin/python3 figures/fig5_porosity.py [preset=small]
 
 import numpy as np
 
-from common import INJECTION_RATE, WET_PAIRS, find, load, plt, require, save, script
-from common import summarize
-
-
+from common import plt, save, script  # noqa: E402 (common puts the repository on sys.path)
+from catalog.draws import INJECTION_RATE, WET_PAIRS, find, load, require, summarize  # noqa: E402
+from physics.forcing import WET_CYCLE, WET_RAMP  # noqa: E402
 def main(preset):
-    r = require({"1 Hz": find("cyclic_pressure", preset, 1.0, WET_PAIRS["i"]),
-                 "100 Hz": find("cyclic_pressure", preset, 100.0, WET_PAIRS["i"]),
-                 "1000 Hz": find("cyclic_pressure", preset, 1000.0, WET_PAIRS["i"]),
-                 "injection": find("ramp_pressure", preset, rate=INJECTION_RATE)})
+    r = require({"1 Hz": find(WET_CYCLE, preset, 1.0, WET_PAIRS["i"]),
+                 "100 Hz": find(WET_CYCLE, preset, 100.0, WET_PAIRS["i"]),
+                 "1000 Hz": find(WET_CYCLE, preset, 1000.0, WET_PAIRS["i"]),
+                 "injection": find(WET_RAMP, preset, rate=INJECTION_RATE)})
     fig, ax = plt.subplots(figsize=(7, 4))
     for (label, path), col in zip(r.items(), ("r", "b", "m", "g")):
         a, s, p = load(path)

@@ -4,16 +4,15 @@
 Usage: /usr/bin/python3 figures/fig6_phase_space.py [preset=small]
 """
 
-from common import INJECTION_RATE, WET_PAIRS, find, load, plt, require, save, script
+from common import plt, save, script  # noqa: E402 (common puts the repository on sys.path)
+from catalog.draws import INJECTION_RATE, WET_PAIRS, find, load, require, summarize  # noqa: E402
 from analysis.dilation import phase_space
-from common import summarize
-
-
+from physics.forcing import WET_CYCLE, WET_RAMP
 def main(preset):
-    r = require({"injection": find("ramp_pressure", preset, rate=INJECTION_RATE),
-                 "1 Hz": find("cyclic_pressure", preset, 1.0, WET_PAIRS["i"]),
-                 "100 Hz": find("cyclic_pressure", preset, 100.0, WET_PAIRS["i"]),
-                 "1000 Hz": find("cyclic_pressure", preset, 1000.0, WET_PAIRS["i"])})
+    r = require({"injection": find(WET_RAMP, preset, rate=INJECTION_RATE),
+                 "1 Hz": find(WET_CYCLE, preset, 1.0, WET_PAIRS["i"]),
+                 "100 Hz": find(WET_CYCLE, preset, 100.0, WET_PAIRS["i"]),
+                 "1000 Hz": find(WET_CYCLE, preset, 1000.0, WET_PAIRS["i"])})
     fig, axes = plt.subplots(2, 2, figsize=(10, 7))
     for ax, (label, path), lab in zip(axes.flat, r.items(), "ABCD"):
         a, s, p = load(path)

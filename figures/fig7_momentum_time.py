@@ -12,39 +12,12 @@ period, the twins at 20).
 Usage: /usr/bin/python3 figures/fig7_momentum_time.py [preset=small]
 """
 
-from common import USED, dry_wet, index, load, Missing, plt, save, script
-from analysis.momentum import momentum_terms
-from catalog.records import PRE_FAILURE_CYCLES
-from common import summarize
-
+from common import TERM_COLOURS as COLOURS, plt, save, script  # noqa: E402 (common puts the repository on sys.path)
+from catalog.draws import Missing, USED, dry_wet, index, load, summarize  # noqa: E402
+from analysis.summary import same_trajectory
+from catalog.draws import twins
+from analysis.momentum import momentum_terms, pre_failure_window
 FREQS = (1.0, 100.0, 10000.0)
-COLOURS = dict(stress="g", kinetic="r", inertia="k", seepage="b")
-TWIN_KEYS = ("forcing.kind", "forcing.frequency", "forcing.mean_over_sigma0", "forcing.amplitude_over_sigma0",
-             "layer.seed", "start.replicate", "load.tau_over_sigma0", "numerics.dt_over_tcrit")
-
-
-def window(a, m, prof):
-    """Boolean mask of the profiles in the figure's window (module docstring), and its label."""
-    t = prof["t"]
-    failed = m["t_fail"] is not None
-    end = m["t_fail"] if failed else t[-1]
-    on = (t > max(a["ramp_time"], end - PRE_FAILURE_CYCLES * a["period"])) & (t <= end)
-    return on, ("pre-failure" if failed else "last %d periods, no failure" % PRE_FAILURE_CYCLES)
-
-
-def twins(path, runs):
-    """The study's run at ``path`` and the shakedown table's runs with the same physics up to the stop rule."""
-    c = dict(runs)[path]
-    return [path] + [q for q, d in runs if q != path and any(t.endswith("_shakedown.table") for t in d["study_tables"])
-                     and all(d.get(k) == c.get(k) for k in TWIN_KEYS)]
-
-
-def same_trajectory(m1, m2):
-    """Two runs' summaries show the same trajectory up to the onset: the same hold to rest, onset and
-    first-cycle max rate (a start re-made by other code is another draw: docs/results.md, session 5)."""
-    def same(x, y):
-        return (x is None and y is None) or (x is not None and y is not None and abs(x - y) <= 1e-9 * max(abs(x), abs(y), 1e-300))
-    return all(same(m1.get(k), m2.get(k)) for k in ("hold_t0", "t_fail", "first_cycle_vmax"))
 
 
 def best_run(path, runs):
@@ -56,7 +29,7 @@ def best_run(path, runs):
         if "sigma_yy" not in prof:
             raise Missing("run %s has no stress profiles (output.stress_profiles)" % q)
         m = summarize(a, s, prof)
-        on, label = window(a, m, prof)
+        on, label = pre_failure_window(a, m, prof)
         if best is not None and not same_trajectory(best[3], m):
             continue
         if best is None or on.sum() > best[4].sum():

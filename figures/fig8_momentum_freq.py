@@ -4,17 +4,18 @@
 Usage: /usr/bin/python3 figures/fig8_momentum_freq.py [preset=small]
 """
 
-from common import WET_PAIRS, index, load, Missing, per_frequency, plt, save, script
-from common import summarize
-from fig7_momentum_time import COLOURS
+from common import plt, save, script  # noqa: E402 (common puts the repository on sys.path)
+from catalog.draws import Missing, WET_PAIRS, index, load, per_frequency, summarize  # noqa: E402
+from physics.forcing import DRY_CYCLE, WET_CYCLE  # noqa: E402
+from common import TERM_COLOURS as COLOURS
 
 
 def main(preset):
     runs = index(preset)
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
     any_found = False
-    for ax, (kind, amp, lab) in zip(axes, (("cyclic_sigma", None, "(A) dry"),
-                                           ("cyclic_pressure", WET_PAIRS["i"], "(B) wet"))):
+    for ax, (kind, amp, lab) in zip(axes, ((DRY_CYCLE, None, "(A) dry"),
+                                           (WET_CYCLE, WET_PAIRS["i"], "(B) wet"))):
         pts = []
         for f, path in per_frequency(runs, kind, preset, amp).items():
             m = summarize(*load(path))
@@ -22,7 +23,7 @@ def main(preset):
                 pts.append((f, m["momentum"]))
         any_found |= bool(pts)
         for name, col in COLOURS.items():
-            if kind == "cyclic_sigma" and name == "seepage":
+            if kind == DRY_CYCLE and name == "seepage":
                 continue
             if pts:
                 ax.loglog([f for f, _ in pts], [mm[name] for _, mm in pts], "o-", color=col, label=name)

@@ -4,8 +4,10 @@ pair (i), at 1, 10, 100, 1000 Hz, against t/t0.
 Usage: /usr/bin/python3 figures/fig9_shear.py [preset=small]
 """
 
-from common import WET_PAIRS, find, load, plt, require, save, script
+from common import plt, save, script  # noqa: E402 (common puts the repository on sys.path)
+from catalog.draws import WET_PAIRS, find, load, require  # noqa: E402
 from analysis.dilation import thickness_change
+from physics.forcing import WET_CYCLE
 
 FREQS = (1.0, 10.0, 100.0, 1000.0)
 
@@ -13,8 +15,8 @@ FREQS = (1.0, 10.0, 100.0, 1000.0)
 def main(preset):
     found = {}
     for f in FREQS:
-        found["sheared %g Hz" % f] = find("cyclic_pressure", preset, f, WET_PAIRS["i"])
-        found["tau=0 %g Hz" % f] = find("cyclic_pressure", preset, f, WET_PAIRS["i"], tau0=True)
+        found["sheared %g Hz" % f] = find(WET_CYCLE, preset, f, WET_PAIRS["i"])
+        found["tau=0 %g Hz" % f] = find(WET_CYCLE, preset, f, WET_PAIRS["i"], tau0=True)
     require(found)
     fig, axes = plt.subplots(2, 2, figsize=(10, 6.5))
     for ax, f, lab in zip(axes.flat, FREQS, "ABCD"):

@@ -15,8 +15,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
-from bootstrap import Option, driver_options  # noqa: E402
-from common import write_png  # noqa: E402
+from bootstrap import Option  # noqa: E402
+from common import Missing, script, write_png  # noqa: E402
 
 OPTIONS = (Option("summary", str, "runs/accuracy/summary.json", "accuracy study summary (JSON)"),
            Option("out", str, "docs/img/accuracy.png", "PNG to write"))
@@ -24,7 +24,7 @@ OPTIONS = (Option("summary", str, "runs/accuracy/summary.json", "accuracy study 
 
 def main(summary, out):
     if not os.path.isfile(summary):
-        sys.exit("fig_accuracy: summary=%s: no such file (yade_scripts/accuracy_study.py writes it)" % summary)
+        raise Missing("summary=%s: no such file (yade_scripts/accuracy_study.py writes it)" % summary)
     with open(summary) as f:
         rows = json.load(f)
     fig, ax = plt.subplots(1, 2, figsize=(11, 4))
@@ -53,5 +53,4 @@ def main(summary, out):
 
 
 if __name__ == "__main__":
-    o = driver_options(sys.argv[1:], OPTIONS, "fig_accuracy.py")
-    main(o.summary, o.out)
+    script(main, "fig_accuracy.py", OPTIONS)

@@ -12,20 +12,23 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
-from bootstrap import Option, driver_options  # noqa: E402
-from common import write_png  # noqa: E402
+from bootstrap import Option  # noqa: E402
+from common import Missing, script, write_png  # noqa: E402
 from catalog.runfile import read_run  # noqa: E402
 
 OPTIONS = (Option("run", str, None, "run file to draw"), Option("out", str, None, "PNG to write"))
 
 
-def main(run_path, out_path):
-    if not os.path.isfile(run_path):
-        sys.exit("fig_demo: run=%s: no such file (make demo writes runs/demo_dry.h5)" % run_path)
+def main(run, out):
+    """Draw run file ``run`` into PNG ``out``."""
+    if not (run and out):
+        raise Missing("run= and out= are both needed (%s)" % __doc__.splitlines()[2].strip())
+    if not os.path.isfile(run):
+        raise Missing("run=%s: no such file (make demo writes runs/demo_dry.h5)" % run)
     try:
-        attrs, s, _ = read_run(run_path)
+        attrs, s, _ = read_run(run)
     except OSError as e:                 # RunFileError: truncated or failing its checksums
-        sys.exit("fig_demo: %s" % e)
+        raise Missing(str(e)) from None
     E = attrs["config"]["grains.E"]
     t = s["t"] / attrs["t0"]
     fig, ax = plt.subplots(figsize=(7, 3.5))
@@ -37,13 +40,10 @@ def main(run_path, out_path):
     if attrs["wet"]:
         ax2.plot(t, s["P_base"] / E, "r", lw=1)
     ax2.set_ylabel(r"$\sigma_n/E$ (green), $P/E$ (red)")
-    ax.set_title(os.path.basename(run_path))
+    ax.set_title(os.path.basename(run))
     fig.tight_layout()
-    write_png(fig, out_path, 120)
+    write_png(fig, out, 120)
 
 
 if __name__ == "__main__":
-    o = driver_options(sys.argv[1:], OPTIONS, "fig_demo.py")
-    if not (o.run and o.out):
-        sys.exit(__doc__)
-    main(o.run, o.out)
+    script(main, "fig_demo.py", OPTIONS)

@@ -8,12 +8,14 @@ Usage: /usr/bin/python3 figures/fig_loads.py [preset=paper]
 """
 import numpy as np
 
-from common import WET_PAIRS, Missing, index, load, plt, save, script, summarize, units_note
-from analysis.study import slip_rate
+from common import plt, save, script, units_note  # noqa: E402 (common puts the repository on sys.path)
+from catalog.draws import Missing, WET_PAIRS, index, load, summarize  # noqa: E402
+from analysis.summary import slip_rate
 from analysis.thresholds import thresholds_of
+from physics.forcing import DRY_CYCLE, DRY_RAMP, WET_CYCLE, WET_RAMP
 
 FREQUENCY = 1.0      # Hz: the paper's Mode I frequency (its Fig. 3A)
-PROTOCOLS = (("dry", "cyclic_sigma", "ramp_sigma"), ("wet (i)", "cyclic_pressure", "ramp_pressure"))
+PROTOCOLS = (("dry", DRY_CYCLE, DRY_RAMP), ("wet (i)", WET_CYCLE, WET_RAMP))
 
 
 def _runs(preset, kind):
@@ -22,7 +24,7 @@ def _runs(preset, kind):
     for path, c in index(preset, replicates=True):
         if c["forcing.kind"] != kind or c["layer.seed"] != 1 or c.get("start.replicate", 0) != 0 \
                 or c["load.tau_over_sigma0"] == 0 or abs(c["forcing.frequency"] - FREQUENCY) > 1e-9 \
-                or (kind == "cyclic_pressure" and abs(c["forcing.amplitude_over_sigma0"] - WET_PAIRS["i"]) > 1e-9):
+                or (kind == WET_CYCLE and abs(c["forcing.amplitude_over_sigma0"] - WET_PAIRS["i"]) > 1e-9):
             continue
         tables = c["study_tables"]
         if any(t.endswith("_literal.table") for t in tables):

@@ -10,10 +10,12 @@ Usage: /usr/bin/python3 figures/fig_shakedown.py [preset=paper]
 import csv
 import os
 
-from common import ROOT, USED, Missing, index, load, plt, save, script
+from common import ROOT, plt, save, script  # noqa: E402 (common puts the repository on sys.path)
+from catalog.draws import Missing, USED, index, load  # noqa: E402
 from analysis.failure import cycle_extrema
-from analysis.study import slip_rate
+from analysis.summary import slip_rate
 from configs import load_params
+from physics.forcing import DRY_CYCLE
 
 GRANFRIX = os.path.join(ROOT, "docs", "data", "granfrix_cycles.csv")
 MIN_SAMPLES_PER_PERIOD = 4   # a record decimated below this (the 10 kHz row: 1e5 t0 in <= MAX_SERIES rows)
@@ -31,7 +33,7 @@ def ours(preset):
             USED.remove(path)                    # a decimated record (10 kHz): its table row has the counts
             continue
         mx, _ = cycle_extrema(s["t"], slip_rate(a, s), a["vstar"], a["period"], a["ramp_time"])
-        proto = "dry" if c["forcing.kind"] == "cyclic_sigma" else "wet (i)"
+        proto = "dry" if c["forcing.kind"] == DRY_CYCLE else "wet (i)"
         out["%s, packing %d, %g Hz" % (proto, c["layer.seed"], c["forcing.frequency"])] = mx
     return out
 

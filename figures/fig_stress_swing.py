@@ -1,6 +1,6 @@
 """How far the cycle swings the load inside the layer (docs/results.md, "Mode III"): for the study's
 cyclic runs of the main packing at >= FMIN, the half-range of sigma'_yy in each slab over the
-``records.PRE_FAILURE_CYCLES`` periods before the onset (before the end if the layer does not fail),
+``analysis.momentum.PRE_FAILURE_CYCLES`` periods before the onset (before the end if the layer does not fail),
 over the imposed amplitude (dry: delta sigma_n; wet: delta P at the base), against height y/h (0: the
 fixed bottom wall). A layer in which the bottom swings more than the top (a standing wave) sees troughs
 deeper than the imposed one; a layer in which it swings less is shielded from the cycle.
@@ -17,64 +17,18 @@ table; draws=1: the fits for every dry draw at >= WAVE_FMIN too, over the pre-fa
 windows (steady_window); windows=1: the damped column over windows
 of the dry runs at >= WAVE_FMIN that ran more than LONG_CYCLES cycles, before and after they stop slipping)
 """
-import sys
 
 import numpy as np
 
-from common import WET_PAIRS, Missing, figure_options, index, load, per_frequency, plt, save, units_note
-from bootstrap import Option, flag  # noqa: E402 (common put the repository on sys.path)
-from analysis.momentum import column_fit, column_over_window, stress_swing, stress_wave
-from configs.params import Params
-from catalog.records import PRE_FAILURE_CYCLES
+from common import plt, save, script, units_note  # noqa: E402 (common puts the repository on sys.path)
+from catalog.draws import Missing, WET_PAIRS, index, load, per_frequency  # noqa: E402
+from bootstrap import PRESET, Option, flag  # noqa: E402
+from analysis.momentum import PRE_FAILURE_CYCLES, column_over_window, stress_wave
+from analysis.stress_swing import (FMIN, LONG_CYCLES, STEADY_SKIP_CYCLES, WAVE_FMIN, WINDOW_EDGES, damped_column,
+                                   steady_window, swing_profile, wave_fit)
+from physics.forcing import DRY_CYCLE, WET_CYCLE
 
-FMIN = 100.0       # Hz: up to 200 Hz the swing is the imposed one (docs/results.md, "Mode III"): below, quasi-static
-WAVE_FMIN = 1000.0  # Hz: from here the lag across the layer is > 1 rad (1.5-2 at 1 kHz, same table): its slope
-#                     gives the wave speed; below it the phase is flat to 0.1 rad
-PROTOCOLS = (("dry", "cyclic_sigma", None), ("wet (i)", "cyclic_pressure", WET_PAIRS["i"]))
-STEADY_SKIP_CYCLES = 2.0  # the steady window starts this many periods after the forcing does: a column with Q ~ 10
-#                           is still building up its resonance over the first ~Q/pi cycles, and a fit over the
-#                           first 1-3 cycles (the pre-failure window of a run that fails in its second cycle) reads
-#                           that transient as a low Q (docs/results.md, "What damps the wave")
-LONG_CYCLES = 1000    # windows=1: runs this long (the run-through 10 kHz row: 3718 cycles) have windows to compare
-WINDOW_EDGES = (0, 10, 50, 200, 500, 1000, 2000, 3000)   # cycles; the run's end closes the last window
-
-
-def window(attrs, prof):
-    """(start, end) [s] of the PRE_FAILURE_CYCLES periods before the onset, or before the end (no failure)."""
-    t_fail = attrs.get("t_fail")
-    t_end = float(t_fail) if t_fail is not None and np.isfinite(t_fail) else float(prof["t"][-1])
-    return t_end - PRE_FAILURE_CYCLES * attrs["period"], t_end
-
-
-def steady_window(attrs, prof):
-    """(start, end) [s] from STEADY_SKIP_CYCLES periods after the forcing starts (attrs ramp_time) to the
-    record's last profile, or None when the record ends before that start."""
-    t0, t1 = attrs["ramp_time"] + STEADY_SKIP_CYCLES * attrs["period"], float(prof["t"][-1])
-    return (t0, t1) if t1 > t0 else None
-
-
-def swing_profile(attrs, prof):
-    """(y/h from the bottom, swing / imposed amplitude, profiles in the window) per slab, over window()."""
-    c = attrs["config"]
-    t0, t1 = window(attrs, prof)
-    swing = stress_swing(prof["t"], prof["sigma_yy"], t0, t1)
-    imposed = c["forcing.amplitude_over_sigma0"] * c["load.sigma0"]
-    y = np.asarray(prof["y_centre"][-1], float)
-    y_rel = (y - y[0]) / (y[-1] - y[0])
-    return y_rel, swing / imposed, int(np.count_nonzero((prof["t"] >= t0) & (prof["t"] <= t1)))
-
-
-def wave_fit(attrs, prof):
-    """stress_wave over window(): (amplitude per slab, phase per slab [rad], wave speed [m/s])."""
-    return stress_wave(prof["t"], prof["sigma_yy"], prof["y_centre"][-1], attrs["period"], *window(attrs, prof))
-
-
-def damped_column(attrs, prof, amp, phase):
-    """(c [m/s], Q, rms misfit) of the damped column fitted to the profile, and the dashpot's Q = kn/(omega cn)."""
-    w = 2.0 * np.pi / attrs["period"]
-    s = np.asarray(prof["y_centre"][-1], float) - attrs["y_bottom"]      # above the fixed wall's centre line
-    p = Params({k: v for k, v in attrs["config"].items() if "." in k}, attrs.get("preset", ""), [])
-    return column_fit(s, amp, phase, attrs["h0"], w) + (p.kn / (w * p.cn),)
+PROTOCOLS = (("dry", DRY_CYCLE, None), ("wet (i)", WET_CYCLE, WET_PAIRS["i"]))
 
 
 def dry_wave_records(preset):
@@ -82,7 +36,7 @@ def dry_wave_records(preset):
     packings, replicates, steps and tau), by frequency, packing and replicate."""
     for path, c in sorted(index(preset, replicates=True), key=lambda r: (r[1]["forcing.frequency"], r[1]["layer.seed"],
                                                                        r[1].get("start.replicate", 0))):
-        if c["forcing.kind"] != "cyclic_sigma" or c["forcing.frequency"] < WAVE_FMIN:
+        if c["forcing.kind"] != DRY_CYCLE or c["forcing.frequency"] < WAVE_FMIN:
             continue
         attrs, s, prof = load(path)
         if prof and "sigma_yy" in prof:
@@ -168,11 +122,11 @@ def main(preset):
             ax.plot(r, y, "o-", ms=3, color=cmap(k / max(len(found) - 1, 1)), label="%g Hz (%d profiles)" % (f, n))
             fit, phase, c = wave_fit(attrs, prof)
             column = "| - | - | - |"                       # the column fits the dry layer only, where its phase runs
-            if kind == "cyclic_sigma" and f >= WAVE_FMIN:
+            if kind == DRY_CYCLE and f >= WAVE_FMIN:
                 column = "| %.0f | %.2f | %.1f |" % tuple(np.array(damped_column(attrs, prof, fit, phase))[[0, 1, 3]])
             print("| %s | %g | %d | %.2f | %.2f | %.2f | %.2f | %.2f | %.0f %s" % (
                 label, f, n, r[0], r[len(r) // 2], r[-1], fit[0] / fit[-1], phase[-1] - phase[0], c, column))
-            if kind == "cyclic_sigma" and f >= WAVE_FMIN and np.isfinite(c):
+            if kind == DRY_CYCLE and f >= WAVE_FMIN and np.isfinite(c):
                 speeds.append((c, attrs["h0"], attrs["f_sim"] / f))
             drawn += 1
         ax.axvline(1.0, color="0.5", lw=0.8, ls="--")
@@ -192,15 +146,16 @@ def main(preset):
     save(fig, "fig_stress_swing_%s" % preset)
 
 
+def entry(preset, draws=False, windows=False):
+    """The command line's: the fits of every dry draw (draws=1) and over windows (windows=1), then the figure."""
+    if draws:
+        every_draw(preset)
+    if windows:
+        over_windows(preset)
+    main(preset)
+
+
 if __name__ == "__main__":
-    o = figure_options(sys.argv[1:], "fig_stress_swing.py",
-                       (Option("draws", flag, False, "also the fit for every dry draw at >= WAVE_FMIN"),
-                        Option("windows", flag, False, "also the damped column over windows of the long dry runs")))
-    try:
-        if o.draws:
-            every_draw(o.preset)
-        if o.windows:
-            over_windows(o.preset)
-        main(o.preset)
-    except Missing as e:
-        sys.exit("fig_stress_swing.py: %s" % e)
+    script(entry, "fig_stress_swing.py",
+           (PRESET, Option("draws", flag, False, "also the fit for every dry draw at >= WAVE_FMIN"),
+            Option("windows", flag, False, "also the damped column over windows of the long dry runs")))

@@ -5,16 +5,17 @@ sigma'_fail ~ 0.67-0.70 sigma0 and phi0 ~ 0.185 shaded (Table 1, Sec. 2.2).
 Usage: /usr/bin/python3 figures/fig_thresholds.py [preset=small]
 """
 
-from common import Missing, plt, save, script
+from common import plt, save, script  # noqa: E402 (common puts the repository on sys.path)
+from catalog.draws import Missing  # noqa: E402
 from physics.paper import PHI0, SIGMA_FAIL_OVER_SIGMA0
-from thresholds_table import collect
+from catalog.draws import threshold_groups  # noqa: E402
 
 COLOURS = {"granfrix alternating coefficient": "C0", "granfrix uniform coefficient": "C1",
            "granfrix alternating rebound": "C2", "compaction uniform coefficient": "C3"}
 
 
 def main(preset):
-    groups, _ = collect(preset)
+    groups, _ = threshold_groups(preset)
     if not groups:
         raise Missing("missing runs: the threshold tables of preset %s" % preset)
     fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)

@@ -8,7 +8,8 @@ import importlib
 import os
 import sys
 
-from common import Missing, figure_options, out_dir  # noqa: E402
+from common import out_dir, script  # noqa: E402 (common puts the repository on sys.path)
+from catalog.draws import Missing  # noqa: E402
 
 FIGURES = ("fig1_forcing", "fig2_delay", "fig3_modes", "fig4_vmax", "fig5_porosity", "fig6_phase_space",
            "fig7_momentum_time", "fig8_momentum_freq", "fig9_shear")
@@ -28,4 +29,4 @@ def main(preset):
 
 
 if __name__ == "__main__":
-    sys.exit(1 if main(figure_options(sys.argv[1:], "make_all.py").preset) else 0)
+    sys.exit(1 if script(main, "make_all.py") else 0)

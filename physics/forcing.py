@@ -8,18 +8,18 @@ normal stress sigma'_n(t) [Pa], split into what carries it:
 
 Forcing kinds (``forcing.kind``) are declared once in :data:`KINDS` as (carrier, waveform); everything
 else reads the derived flags :func:`is_periodic`, :func:`is_wet`, :func:`is_ramp`, :func:`is_hold`.
-An unknown kind is refused by the config validation. Waveforms, tau = forcing clock, s0 = sigma0,
+An unknown kind is refused by the config validation. Waveforms, tc = forcing clock [s], s0 = sigma0,
 m = forcing.mean_over_sigma0, a = forcing.amplitude_over_sigma0:
 
-- "sine"   (Protocol 1, Eq. 9):   sigma_n = s0 (m + a sin(w tau + phase))
-- "cosine" (Protocol 2, Eq. 10):  P = s0 (m + a cos(w tau + phase))
-- "square" (sigma_n):             sigma_n = s0 (m + a sgn(sin(w tau + phase)))
+- "sine"   (Protocol 1, Eq. 9):   sigma_n = s0 (m + a sin(w tc + phase))
+- "cosine" (Protocol 2, Eq. 10):  P = s0 (m + a cos(w tc + phase))
+- "square" (sigma_n):             sigma_n = s0 (m + a sgn(sin(w tc + phase)))
 - "ramp":  sigma'_n falls at rate_sim from s0 to ramp_stop*s0, then stays (quasi-static thresholds)
 - "hold":  the mean load of a cyclic protocol, held (the start from rest, engines/start.py)
 - "steady": sigma'_n held at m (from s0 over the ramp), while the top wall is driven at an imposed velocity
 - "none":  sigma'_n = s0
 
-Shear (the third field of a kind): "stress" (the paper's protocols: tau imposed on the top wall) or
+Shear (the third field of a kind): "stress" (the paper's protocols: the shear stress imposed on the top wall) or
 "velocity" (the velocity-controlled kinds: the top wall moves in x at :func:`wall_velocity`, its x degree of
 freedom blocked, while sigma_n stays imposed in y; its shear resistance is what is measured: docs/clocks.md).
 The wall velocity is forcing.velocity_over_vstar V* from the run's start, and forcing.velocity_after_over_vstar
@@ -29,15 +29,15 @@ Entry into the cycle (docs/choices.md, "start from rest"): with ``start.kind = "
 begins from the state held at rest at its mean load, with phase 0 for the sine (sigma_n at its mean,
 rising) and pi/2 for the cosine (P at P0, falling): both enter at the mean effective stress, moving to
 the safe side first, with no jump and no hold at the critical load, and dry and wet runs are aligned in
-sigma'_n(tau). With ``start.kind = "ramp"`` (the first sweeps) a linear ramp of ``forcing.ramp_t0``
-brings the load from the prepared state to the forcing's value at tau = 0 (phase 0: the cosine starts
+sigma'_n(tc). With ``start.kind = "ramp"`` (the first sweeps) a linear ramp of ``forcing.ramp_t0``
+brings the load from the prepared state to the forcing's value at tc = 0 (phase 0: the cosine starts
 at its peak pressure), and the forcing clock starts after it.
 """
 from collections import namedtuple
 
 import numpy as np
 
-__all__ = ["Kind", "KINDS", "is_periodic", "is_wet", "is_ramp", "is_hold", "is_velocity", "wall_velocity", "entry_phase", "waveform_entry_phase", "trough_cycles", "effective_stress",
+__all__ = ["Kind", "KINDS", "DRY_CYCLE", "WET_CYCLE", "DRY_RAMP", "WET_RAMP", "is_periodic", "is_wet", "is_ramp", "is_hold", "is_velocity", "wall_velocity", "criterion_window", "entry_phase", "waveform_entry_phase", "trough_cycles", "effective_stress",
            "top_normal_stress", "base_pressure", "force_table", "forcing_clock", "hold_kind"]
 
 Kind = namedtuple("Kind", "carrier waveform shear", defaults=("stress",))
@@ -53,6 +53,9 @@ KINDS = {
     "velocity_sigma": Kind("wall", "steady", "velocity"),        # dry: sigma_n = m s0, wall driven at V
     "velocity_pressure": Kind("base", "steady", "velocity"),     # wet: P_base = m s0, sigma_n = s0, wall driven at V
 }
+# the protocols' kinds by name (the paper's Sec. 2.2): Protocol 1, dry cyclic sigma_n; Protocol 2, wet cyclic
+# base pressure; the quasi-static dry threshold ramp; the wet threshold ramp and the constant-rate injection
+DRY_CYCLE, WET_CYCLE, DRY_RAMP, WET_RAMP = "cyclic_sigma", "cyclic_pressure", "ramp_sigma", "ramp_pressure"
 PERIODIC = ("sine", "cosine", "square")
 JUMPS = ("square",)          # waveforms with discontinuities: the force table gets knots at the jumps
 
@@ -88,6 +91,14 @@ def wall_velocity(p, t):
     if fc.velocity_step_t0 > 0:
         v = np.where(forcing_clock(p, t) >= fc.velocity_step_t0 * p.t0, fc.velocity_after_over_vstar * p.vstar, v)
     return v
+
+
+def criterion_window(kind, window_t0, t0, period):
+    """The failure criterion's averaging window W [s] (docs/analysis.md, "Slip rate"): window_t0 t0 (config
+    failure.window_t0), at most one period of a cyclic kind (period [s]), so that the elastic back-and-forth
+    of the wall at the forcing frequency, which carries no net slip, is not taken for sliding."""
+    w = window_t0 * t0
+    return min(w, period) if is_periodic(kind) else w
 
 
 def hold_kind(kind):
@@ -131,12 +142,12 @@ def _base_level(p, x):
     return p.load.sigma0 * (1.0 - x)
 
 
-def _forcing_value(p, tau):
-    """Forcing-phase sigma'_n [Pa] at forcing clock tau >= 0."""
+def _forcing_value(p, tc):
+    """Forcing-phase sigma'_n [Pa] at forcing clock tc >= 0."""
     fc, s0 = p.forcing, p.load.sigma0
     kind = KINDS[fc.kind]
     level = _base_level if kind.carrier == "base" else _wall_level
-    arg = 2 * np.pi * p.f_sim * tau + entry_phase(p)
+    arg = 2 * np.pi * p.f_sim * tc + entry_phase(p)
     m, a = fc.mean_over_sigma0, fc.amplitude_over_sigma0
     if kind.waveform == "sine":
         return level(p, m + a * np.sin(arg))
@@ -145,22 +156,22 @@ def _forcing_value(p, tau):
     if kind.waveform == "square":
         return level(p, m + a * np.where(np.sin(arg) >= 0, 1.0, -1.0))
     if kind.waveform in ("hold", "steady"):
-        return level(p, m + 0 * tau)
+        return level(p, m + 0 * tc)
     if kind.waveform == "ramp":
-        return np.maximum(s0 - p.rate_sim * tau, fc.ramp_stop_over_sigma0 * s0)
-    return np.full_like(tau, s0)
+        return np.maximum(s0 - p.rate_sim * tc, fc.ramp_stop_over_sigma0 * s0)
+    return np.full_like(tc, s0)
 
 
 def effective_stress(p, t):
     """Target sigma'_n(t) [Pa] including the initial ramp."""
     t = np.asarray(t, dtype=float)
-    tau = forcing_clock(p, t)
-    target = _forcing_value(p, np.maximum(tau, 0.0))
+    tc = forcing_clock(p, t)
+    target = _forcing_value(p, np.maximum(tc, 0.0))
     if p.ramp_time > 0:
         start = _forcing_value(p, np.zeros(1))[0]
         s0 = p.load.sigma0
         ramp = s0 + (start - s0) * np.clip(t / p.ramp_time, 0.0, 1.0)
-        target = np.where(tau < 0, ramp, target)
+        target = np.where(tc < 0, ramp, target)
     return target
 
 

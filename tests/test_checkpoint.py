@@ -47,8 +47,9 @@ def test_kill_and_resume_matches_uninterrupted_run(work_dir, tiny_packing):
     proc = yade_run(work_dir, "killed", wait=False)
     pointer = os.path.join(work_dir, "ckruns", "killed.h5.ckpt.json")
     t0 = time.time()
-    while not os.path.exists(pointer) and time.time() - t0 < 120:
+    while not os.path.exists(pointer) and time.time() - t0 < 600 and proc.poll() is None:
         time.sleep(0.05)
+    assert os.path.exists(pointer), "no first checkpoint within %.0f s (a loaded machine?)" % (time.time() - t0)
     time.sleep(random.uniform(0.0, 1.0))           # a random moment after the first checkpoint
     proc.send_signal(signal.SIGKILL)
     proc.wait()

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from analysis import clocks
+from analysis import clocks, timescales
 
 
 def test_lambda_is_recovered_with_an_interval_that_holds_it():
@@ -35,7 +35,7 @@ def test_the_relaxation_after_a_velocity_step_gives_eq16s_zeta_v():
     tau1 = h ** 2 / (np.pi ** 2 * D) / t0
     assert r["tau1_t0"] == pytest.approx(tau1, rel=0.02) and r["tau1_lo"] < r["tau1_t0"] < r["tau1_hi"]
     lam = D * 2640 * (1 - 0.185) / 0.75e7                     # s: the lambda of that diffusivity
-    assert r["zeta_v_t0"] == pytest.approx(clocks.zeta_v_eq16(h, 0.185, 0.75e7, lam, 2640) / t0, rel=0.02)
+    assert r["zeta_v_t0"] == pytest.approx(timescales.zeta_v(2640, 0.185, h, 0.75e7, lam) / t0, rel=0.02)
 
 
 def test_the_steady_window_starts_after_the_dilation_transient():

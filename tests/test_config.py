@@ -172,3 +172,16 @@ def test_cyclic_samples_resolve_the_failure_window_without_adding_profiles():
         p = params(f, 0.3)
         per_period = p.period / (p.sample_steps * p.dt) / p.profile_samples
         assert 20 <= per_period <= 25
+
+
+def test_a_clock_time_means_its_next_occurrence():
+    """bootstrap.clock: an HH:MM already passed today is the same time tomorrow (a session crossing
+    midnight names its end), one still ahead is today's; an epoch time in the past is refused."""
+    import time
+    from bootstrap import clock
+    earlier = time.localtime(time.time() - 120)
+    ahead = clock("%02d:%02d" % (earlier.tm_hour, earlier.tm_min)) - time.time()
+    soon = clock("%02d:%02d" % time.localtime(time.time() + 180)[3:5]) - time.time()
+    assert 23 * 3600 < ahead < 24 * 3600 and 0 < soon < 240
+    with pytest.raises(ValueError, match="lies in the past"):
+        clock("1000")

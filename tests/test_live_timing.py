@@ -1,4 +1,4 @@
-"""benchmarks/live_timing.py times a running yade process through its prompt and leaves it as it was."""
+"""catalog/live_timing.py (benchmarks/live_timing.py) times a running yade process through its prompt and leaves it as it was."""
 import os
 import re
 import subprocess
@@ -9,8 +9,7 @@ import pytest
 
 from tests.conftest import ROOT
 
-sys.path.insert(0, os.path.join(ROOT, "benchmarks"))
-import live_timing  # noqa: E402
+from catalog import live_timing
 
 SPIN = """
 O.bodies.append([sphere((0, 0, 0), 1e-3), sphere((2.1e-3, 0, 0), 1e-3)])

@@ -80,20 +80,16 @@ def test_arrested_slips_counts_the_slides_that_stop():
 
 
 def test_slip_ladder_table_reads_one_run_file_in_progress(tmp_path, monkeypatch):
-    """figures/slip_ladder_table.py run=: a ramp's run file still running (only its flushed rows, up to
+    """analysis/slip_ladder.py ladder_lines (yade_scripts/slip_ladder_table.py run=): a ramp's run file still running (only its flushed rows, up to
     sigma' 0.76: the arrested slip and no slide yet) prints its status, its reach and that one rung."""
-    import os
-    from catalog.runfile import RunFile
-    from tests.conftest import ROOT
-    monkeypatch.syspath_prepend(os.path.join(ROOT, "figures"))
-    import slip_ladder_table
+    from catalog.runfile import RunFile, read_run
     attrs, s = ramp()
     rf = RunFile(str(tmp_path / "ramp.h5"), attrs, flush_rows=10)
     for i in range(600):                                 # t < 60 s: sigma' down to 0.76, the slide at 75 s not reached
         rf.append("series", {k: v[i] for k, v in s.items()})
     rf.flush()
-    head, base, layer = slip_ladder_table.run_ladder(rf.path)
+    head, base, layer = slip_ladder.ladder_lines(rf.path, *read_run(rf.path)[:2])
     assert head.endswith(": running, t = 59.9 s, sigma'_n/sigma0 = 0.760")
     first = slip_ladder.ladder(*ramp())[0]               # the whole ramp's first rung, read in memory
-    assert base == "- by the base: " + slip_ladder_table._rung(first) and first["arrested"]
+    assert base == "- by the base: " + slip_ladder.rung_text(first) and first["arrested"]
     assert layer.replace("layer", "base") == base                 # dry: one measure

@@ -60,7 +60,7 @@ def test_cycle_keys_do_not_name_the_start():
     """Frequency, duration and the cycle's stop rule do not act on the hold: runs differing only in them
     share one start (a row run through without the stop rule loads the study's start)."""
     from catalog.naming import run_path
-    from configs.starts import hold_params
+    from configs.hold import hold_params
     base = tiny_params(["dry_cyclic.toml"], forcing__mean_over_sigma0=0.86)
     other = tiny_params(["dry_cyclic.toml"], forcing__mean_over_sigma0=0.86, forcing__frequency=7.0,
                         forcing__cycles=20.0, failure__stop_cycles=0.0)

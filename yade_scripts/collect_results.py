@@ -2,12 +2,12 @@
 
 Usage: /usr/bin/python3 yade_scripts/collect_results.py configs/sweeps/paper_dry.table [...]
        /usr/bin/python3 yade_scripts/collect_results.py preset=paper [again=1]
-again=1 rewrites the records whose run file is still here (after a change of analysis/study.py). A record
+again=1 rewrites the records whose run file is still here (after a change of analysis/summary.py). A record
 that was under-sampled (catalog/study.py) is replaced by its row's new run, keeping the old run's wall
-time as ``superseded_seconds`` and its start's making as ``superseded_makings`` (figures/regimes.py counts
+time as ``superseded_seconds`` and its start's making as ``superseded_makings`` (yade_scripts/regime_map.py counts
 both in the row's cost); collected again, a record keeps them.
 Each record (catalog/records.py) holds the run's attributes and provenance, its summary
-(analysis.study.summarize on the full-resolution run) and its decimated series and profiles, with a
+(analysis.summary.summarize on the full-resolution run) and its decimated series and profiles, with a
 checksum. A row whose start from rest slid at the mean load (status "mean-load slide") has no run of its
 own: the hold's run file is recorded instead, once for every row on it (catalog/mean_load_slide.py).
 Commit results/ after it: what is recorded is never run again. No YADE is started.
@@ -18,36 +18,11 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import ROOT, Option, flag, driver_options, preset  # noqa: E402
 
-from analysis.study import summarize  # noqa: E402
-from catalog import records  # noqa: E402
+from catalog.collect import collect  # noqa: E402
 from catalog.study import MEAN_LOAD_SLIDE, entries, tables_of  # noqa: E402
-from catalog.runfile import read_run  # noqa: E402
-from catalog.status import undersampled  # noqa: E402
 
 OPTIONS = (Option("preset", preset, None, "every table of this preset's study (repeatable)", repeat=True),
            Option("again", flag, False, "rewrite the records whose run file is still here"))
-
-
-SUPERSEDED = ("superseded_seconds", "superseded_makings")   # what a record keeps of the runs it replaced
-
-
-def collect(entry, run_file=None, record=None, description=None):
-    """Write the record of one complete run (or of the hold its start slid in); returns its size [bytes]."""
-    attrs, s, prof = read_run(run_file or entry.run_file)
-    summary = summarize(attrs, s, prof)
-    path = record or entry.record
-    if os.path.exists(path):                                        # an under-sampled record, replaced:
-        old = records.read_record(path)[0]                          # its cost stays counted (regimes.py)
-        if undersampled(old.get("sample_dt"), entry.p) and old.get("wall_seconds") == old.get("wall_seconds"):
-            attrs["superseded_seconds"] = old.get("superseded_seconds", 0.0) + float(old["wall_seconds"])
-            attrs["superseded_makings"] = old.get("superseded_makings", []) + (        # its start's making too
-                [[old["start_state"], old.get("hold_seconds", float("nan"))]] if old.get("start_state") else [])
-        else:                                                       # the same run collected again (again=1)
-            attrs.update({k: old[k] for k in SUPERSEDED if k in old})
-    attrs["study_table"] = os.path.relpath(entry.table, ROOT)
-    attrs["study_line"] = entry.line
-    attrs["description"] = description or entry.description
-    return records.write_record(path, attrs, s, prof, summary)
 
 
 def main(argv):

@@ -15,11 +15,12 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import ROOT, Option, driver_options  # noqa: E402
 
-from analysis import clock_tables as ct, sweeps  # noqa: E402
+from catalog import clock_tables as ct, sweeps  # noqa: E402
 from analysis.thresholds import thresholds_of  # noqa: E402
 from catalog import records  # noqa: E402
 from catalog.runfile import read_run  # noqa: E402
-from catalog.study import entries, write_table  # noqa: E402
+from catalog.study import entries  # noqa: E402
+from configs.tables import write_table  # noqa: E402
 from configs import load_params  # noqa: E402
 from physics.paper import PAIRS  # noqa: E402
 

@@ -70,5 +70,6 @@ def main():
         json.dump(rows, f, indent=1)
 
 
-main()
+if __name__ == "__main__":
+    main()
 sys.exit(0)

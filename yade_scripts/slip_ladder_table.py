@@ -4,26 +4,30 @@
 Prints, from the records: the slip episodes of each packing's threshold ramp (the <preset>_thresholds
 table) and of perturbed replicates' own (<preset>_ladder_ramps), and of the slower ramps of the rate check
 (<preset>_ramprate), then every map draw of the study (start
-from rest, loads from continuous sliding, under the stop rule, sheared; figures/regimes.py) with the
+from rest, loads from continuous sliding, under the stop rule, sheared; analysis/regimes.py) with the
 ladder it is scored by (its own where measured, else its packing's), its window [trough, mean) of
 sigma'_n/sigma0, the rungs inside it, what the ladder predicts (a rung inside: it fails; none: it does
 not), the net slip and the slides of the draw's own start where its run file is on this machine
 (packings/starts/, not in git), and the mode the run found; then the agreement by frequency.
 Under-sampled records (run again, docs/results.md) are marked and not counted.
 
-Usage: /usr/bin/python3 figures/slip_ladder_table.py [preset=paper]
-       /usr/bin/python3 figures/slip_ladder_table.py run=runs/<ramp>.h5
+Usage: /usr/bin/python3 yade_scripts/slip_ladder_table.py [preset=paper]
+       /usr/bin/python3 yade_scripts/slip_ladder_table.py run=runs/<ramp>.h5
 ``run=`` prints one run file's ladder instead, read-only, also while it runs or once paused (a piece):
 where it has reached, and its rungs by each measure.
 """
 import os
 import sys
 
-from common import ROOT, figure_options, index, load  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import PRESET, ROOT, driver_options  # noqa: E402
+from catalog.draws import index, load  # noqa: E402
 from bootstrap import Option  # noqa: E402
-import regimes  # noqa: E402
-from analysis.slip_ladder import MEASURES, effective_stress, ladder, net_slip, rungs_in_window, window  # noqa: E402
+from analysis import regimes  # noqa: E402
+from catalog.draws import regime_rows  # noqa: E402
+from analysis.slip_ladder import MEASURES, ladder, ladder_lines, net_slip, rungs_in_window, rungs_text, window  # noqa: E402
 from catalog.runfile import read_run  # noqa: E402
+from physics.forcing import WET_RAMP, is_ramp  # noqa: E402
 
 
 RAMP_TABLES = ("_thresholds", "_ladder_ramps")    # the packings' ladders, and the replicates' own
@@ -36,10 +40,10 @@ def ladders(preset, tables=RAMP_TABLES, runs=None):
     (<preset>_ladder_ramps). runs: the study's index (figures/common.py), read here if not given."""
     out = {}
     for path, c in (index(preset, replicates=True) if runs is None else runs):
-        if not c["forcing.kind"].startswith("ramp_") or not any(n in t for t in c["study_tables"] for n in tables):
+        if not is_ramp(c["forcing.kind"]) or not any(n in t for t in c["study_tables"] for n in tables):
             continue
         a, s, _ = load(path)
-        key = ("wet" if c["forcing.kind"] == "ramp_pressure" else "dry", c["prep.kind"], c["layer.walls"],
+        key = ("wet" if c["forcing.kind"] == WET_RAMP else "dry", c["prep.kind"], c["layer.walls"],
                c["layer.seed"], c.get("start.replicate", 0))
         out[key] = {m: ladder(a, s, m) for m in MEASURES}
     return out
@@ -53,21 +57,11 @@ def ladder_of(lad, key, replicate):
     return (lad[key + (0,)], "packing's") if key + (0,) in lad else (None, None)
 
 
-def _rung(r):
-    return "%.3f-%.3f (%.2f d, %.1e V*)" % (r["sigma_start"], r["sigma_end"], r["slip"], r["max_rate"])
-
-
-def _rungs(rungs):
-    return "; ".join(_rung(r) for r in rungs) or "none"
-
-
 def run_ladder(path):
-    """Lines of one run file's ladder (read-only: a run in progress or paused too): its status, the t [s]
-    and sigma'_n/sigma0 (imposed) it has reached, then its rungs by each measure."""
+    """Lines of one run file's ladder (read-only: a run in progress or paused too): analysis.slip_ladder
+    ladder_lines of its series."""
     a, s, _ = read_run(path)
-    sig = effective_stress(a, s)
-    return ["%s: %s, t = %.4g s, sigma'_n/sigma0 = %.3f" % (path, a.get("status"), s["t"][-1], sig[-1])] + [
-        "- by the %s: %s" % (m, _rungs(ladder(a, s, m))) for m in MEASURES]
+    return ladder_lines(path, a, s)
 
 
 def _cell(rungs, trough, mean):
@@ -96,13 +90,13 @@ def main(preset):
             print("slip ladders of %s, sigma'_n by the %s (sigma'_n/sigma0 where the criterion first-last held; "
                   "net slip; max windowed rate; the last rung slides on):\n" % (which, m))
             for key in sorted(found):
-                print("- %s %s %s s%d r%d: %s" % (key + (_rungs(found[key][m]),)))
+                print("- %s %s %s s%d r%d: %s" % (key + (rungs_text(found[key][m]),)))
             print()
     print("| protocol | pair | f [Hz] | packing | replicate | ladder | " + " | ".join(
         "%s window | rungs inside | predicted" % m for m in MEASURES) + " | start's slip | mode | max V/V* |")
     print("|---|---|---|---|---|---|" + "---|---|---|" * len(MEASURES) + "---|---|---|")
     tally = {}
-    for r in regimes._map_draws(regimes.rows(preset)):
+    for r in regimes.study_draws(regime_rows(preset)):
         if r["tau0"] or r["mode"] == regimes.MEAN_LOAD_SLIDE:
             continue
         a, s, _ = load(os.path.join(ROOT, r["record"]))
@@ -129,8 +123,9 @@ def main(preset):
 
 
 if __name__ == "__main__":
-    opts = figure_options(sys.argv[1:], "slip_ladder_table.py",
-                          (Option("run", str, None, "one run file: print its ladder only (a run in progress too)"),))
+    opts = driver_options(sys.argv[1:], (PRESET,) +
+                          (Option("run", str, None, "one run file: print its ladder only (a run in progress too)"),),
+                          "slip_ladder_table.py")
     if opts.run is None:
         main(opts.preset)
     elif not os.path.isfile(opts.run):

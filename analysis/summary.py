@@ -20,16 +20,17 @@ import numpy as np
 
 from analysis import clocks, dilation, failure, momentum
 from analysis.thresholds import ramp_thresholds
-from physics.forcing import is_hold, is_periodic, is_ramp, is_velocity
+from configs.params import base_value
+from physics.forcing import criterion_window, is_hold, is_periodic, is_ramp, is_velocity
 
-__all__ = ["summarize", "slip_rate", "failure_window"]
+__all__ = ["summarize", "slip_rate", "failure_window", "same_trajectory"]
 
 
 def failure_window(attrs):
     """The failure criterion's window W [s]: failure.window_t0 t0, at most one period for a cyclic run."""
     c = attrs["config"]
-    w = c.get("failure.window_t0", 1000.0) * attrs["t0"]
-    return min(w, attrs["period"]) if is_periodic(c["forcing.kind"]) else w
+    window_t0 = c.get("failure.window_t0", base_value("failure.window_t0"))   # records made before the key: its value
+    return criterion_window(c["forcing.kind"], window_t0, attrs["t0"], attrs["period"])
 
 
 def slip_rate(attrs, s):
@@ -100,3 +101,12 @@ def summarize(attrs, s, prof):
         mask = (prof["t"] > ramp) & (prof["t"] < end)
         out["momentum"] = momentum.mean_magnitudes(terms, mask if mask.any() else None)
     return out
+
+
+def same_trajectory(m1, m2):
+    """Two runs' summaries show the same trajectory up to the onset: the same hold to rest, onset and
+    first-cycle max rate (a start re-made by other code is another draw: docs/choices.md, "Where a run is
+    reproducible")."""
+    def same(x, y):
+        return (x is None and y is None) or (x is not None and y is not None and abs(x - y) <= 1e-9 * max(abs(x), abs(y), 1e-300))
+    return all(same(m1.get(k), m2.get(k)) for k in ("hold_t0", "t_fail", "first_cycle_vmax"))

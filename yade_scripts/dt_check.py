@@ -8,55 +8,20 @@ smallest one when every mode's Wilson 95 % interval overlaps the smallest dt's a
 max rate and phi_f lie within the smallest dt's mean ± 2 standard errors of the pair (at least one draw
 each; with one draw, the spread of the other). The verdict is the largest matching dt.
 
-Usage: /usr/bin/python3 figures/dt_check.py [preset=paper]
+Usage: /usr/bin/python3 yade_scripts/dt_check.py [preset=paper]
 """
-import math
+import os
 import sys
 
-from common import figure_options
-from regimes import MODES, rows, wilson
-
-QUANTITIES = (("onset_t0", "onset [t0]"), ("vmax_rate", "max rate [V*]"), ("phi_f", "phi_f"))
-
-
-def _stats(values):
-    v = [x for x in values if x is not None and x == x]
-    if not v:
-        return float("nan"), float("nan"), 0
-    m = sum(v) / len(v)
-    sd = math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1)) if len(v) > 1 else float("nan")
-    return m, sd, len(v)
-
-
-def matches(ref, other):
-    """(True/False, reasons) of group `other` against the smallest-dt group `ref` (lists of regime rows);
-    with one draw in each group only the modes are compared (reasons then says so, and True stays True)."""
-    reasons, compared = [], 0
-    for mode in MODES:
-        a = wilson(sum(r["mode"] == mode for r in ref), len(ref))
-        b = wilson(sum(r["mode"] == mode for r in other), len(other))
-        if a[1] < b[0] or b[1] < a[0]:
-            reasons.append("P(%s) intervals apart" % mode)
-    for key, label in QUANTITIES:
-        (ma, sa, na), (mb, sb, nb) = _stats([r[key] for r in ref]), _stats([r[key] for r in other])
-        if not (na and nb):
-            continue
-        spread = [s for s in (sa, sb) if s == s]
-        if not spread:
-            continue
-        compared += 1
-        se = math.sqrt(sum(s * s for s in spread) / len(spread)) * math.sqrt(1.0 / na + 1.0 / nb)
-        if abs(ma - mb) > 2 * se:
-            reasons.append("%s %.3g vs %.3g (2 s.e. %.2g)" % (label, mb, ma, 2 * se))
-    ok = not reasons
-    if not compared:
-        reasons.append("modes only: one draw each")
-    return ok, reasons
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import PRESET, driver_options  # noqa: E402
+from analysis.regimes import DT_QUANTITIES, MODES, mean_sd_n, dt_matches  # noqa: E402
+from catalog.draws import regime_rows  # noqa: E402
 
 
 def main(preset):
     groups = {}
-    for r in rows(preset):
+    for r in regime_rows(preset):
         if r["start"] == "rest" and r["loads"] == "sliding" and r["perturb"] != "cycle":
             key = (r["protocol"], r["pair"], r["tau0"], r["frequency"], r["packing"])    # draws of one packing
             groups.setdefault(key, {}).setdefault(r["dt"], []).append(r)
@@ -68,18 +33,18 @@ def main(preset):
         found = True
         print("\n%s%s, f = %g Hz%s, packing %d" % (key[0], " (%s)" % key[1] if key[1] else "", key[3],
                                                  ", tau = 0" if key[2] else "", key[4]))
-        print("| dt/t_crit | draws | modes | " + " | ".join(label for _, label in QUANTITIES) + " | matches the smallest |")
-        print("|---|---|---|" + "---|" * len(QUANTITIES) + "---|")
+        print("| dt/t_crit | draws | modes | " + " | ".join(label for _, label in DT_QUANTITIES) + " | matches the smallest |")
+        print("|---|---|---|" + "---|" * len(DT_QUANTITIES) + "---|")
         dts = sorted(by_dt)
         ref, verdict = by_dt[dts[0]], dts[0]
         for dt in dts:
             g = by_dt[dt]
             modes = ", ".join("%s %d" % (m, sum(r["mode"] == m for r in g)) for m in MODES if any(r["mode"] == m for r in g))
             cells = []
-            for q, _ in QUANTITIES:
-                m, sd, n = _stats([r[q] for r in g])
+            for q, _ in DT_QUANTITIES:
+                m, sd, n = mean_sd_n([r[q] for r in g])
                 cells.append("-" if not n else ("%.4g" % m if n == 1 else "%.4g ± %.2g" % (m, sd)))
-            ok, why = matches(ref, g) if dt != dts[0] else (True, [])
+            ok, why = dt_matches(ref, g) if dt != dts[0] else (True, [])
             if ok and dt > verdict:
                 verdict = dt
             print("| %g | %d | %s | %s | %s |" % (dt, len(g), modes, " | ".join(cells),
@@ -91,4 +56,4 @@ def main(preset):
 
 
 if __name__ == "__main__":
-    main(figure_options(sys.argv[1:], "dt_check.py").preset)
+    main(driver_options(sys.argv[1:], (PRESET,), "dt_check.py").preset)

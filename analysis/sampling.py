@@ -1,24 +1,13 @@
 """How far the failure criterion's max net slip rate falls when a run's samples are thinned (docs/analysis.md,
-"Slip rate"; the measurement behind ``output.max_sample_over_window``).
-
-Usage: /usr/bin/python3 figures/sampling_resolution.py run=<densely sampled run file> [until=<s>]
-The run's top-wall series is taken every k-th sample, for the sample intervals of INTERVALS_T0 and for
-every offset of that sub-grid, and the max |net slip rate| over W = min(T, failure.window_t0) (the
-criterion's, analysis/failure.py) is printed against the full series': min, median and max over the
-offsets (where the grid falls on a slip matters). ``until`` cuts the series there [s of run time]. A
-markdown table; no figure.
-"""
-import os
-import sys
-
+"Slip rate"; the measurement behind ``output.max_sample_over_window``). Pure."""
 import numpy as np
 
-from common import figure_options  # noqa: E402 (puts the repository on sys.path)
-from bootstrap import Option, positive  # noqa: E402
-from analysis.failure import windowed_slip_rate  # noqa: E402
-from catalog.runfile import RunFileError, read_run  # noqa: E402
+from analysis.failure import windowed_slip_rate
+
 
 INTERVALS_T0 = (50, 100, 150, 250, 270, 400, 540, 1000, 2690, 5380)   # t0: 0.3 W, the study's 10/5/1/0.5 Hz ones
+
+
 MAX_OFFSETS = 12                                                       # sub-grid offsets tried per interval
 
 
@@ -31,7 +20,7 @@ def thinned_max_rates(t, x, window, step):
     return out
 
 
-def table(attrs, s, until=None):
+def resolution_lines(attrs, s, until=None):
     """Markdown lines of the measurement on one run file's (attrs, series)."""
     t, x = np.asarray(s["t"]), np.asarray(s["x_top"])
     if until:
@@ -54,21 +43,3 @@ def table(attrs, s, until=None):
             step * dt_sample / t0, step * dt_sample / window, np.nanmin(v), np.nanmedian(v), np.nanmax(v),
             100 * np.nanmin(v) * vstar / full, 100 * np.nanmax(v) * vstar / full))
     return out
-
-
-def main(argv):
-    o = figure_options(argv, "sampling_resolution.py", (Option("run", str, None, "a densely sampled run file"),
-                                                        Option("until", positive, None, "cut the series here [s]")))
-    if not o.run:
-        raise SystemExit("sampling_resolution.py: run= is required (a run file, e.g. one sampled every ~30 t0)")
-    if not os.path.exists(o.run):
-        raise SystemExit("sampling_resolution.py: run = %s: no such file" % o.run)
-    try:
-        attrs, s, _ = read_run(o.run)
-    except (RunFileError, OSError) as e:
-        raise SystemExit("sampling_resolution.py: run = %s: %s" % (o.run, e))
-    print("\n".join(table(attrs, s, o.until)))
-
-
-if __name__ == "__main__":
-    main(sys.argv[1:])

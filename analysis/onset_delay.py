@@ -1,46 +1,35 @@
-"""The wet-dry delay over the draws: when, in its cycle, each failing draw first slips, dry against wet.
+"""The wet-dry delay over the draws (docs/results.md, "The wet-dry delay"): when, in its cycle, each failing
+draw first slips, dry against wet. The paper (Sec. 3.2): "in all sliding modes, slip onset in the saturated
+layers is delayed relative to the dry case", by dilatant hardening.
 
-The paper (Sec. 3.2): "in all sliding modes, slip onset in the saturated layers is delayed relative to the dry
-case", by dilatant hardening; Fig. 2 shows one pair. Here every failing draw of the map (figures/regimes.py
-map_rows: start from rest, loads from continuous sliding, stop rule; and, apart, the pairs at the paper's
-literal loads) gives its onset phase: cycles from the nearest trough of the imposed sigma'_n to its onset
-(analysis/failure.py onset_phase; the trough from physics/forcing.py trough_cycles, 0.75 for every start from
-rest: dry and wet are aligned in sigma'_n). A wet draw's onset is also counted from the troughs of its
-layer's own sigma'_n, sigma0 - P, by its mean pore pressure (P_mean) and under its top wall (P_top): the
-base's trough delayed by the lag of that pressure behind the base at the forcing frequency
-(analysis/cycles.py harmonic over the record's whole cycles; docs/results.md, "The pressure lag is
-the skeleton's storage"). What is left of the delay once a lag is taken off is what the layer adds beyond
-the pressure's diffusion.
-
-Prints per loads, wet pair and frequency: the dry and wet draws' onset phases (mean, sd), the delay wet - dry
-[periods and ms] with a Welch 95 % interval where both sides have two draws or more; for each layer
-reference its lag and the share of the base's swing it holds, and the delay left; the median max windowed
-rates (the paper: the wet peak rate "reduced by fluid drag"). A second table times each draw by its burst,
-the peak |V| in the failure window that crossed the threshold (the onset, read off a trailing window,
-lags the slip by up to W, more for a slower slip). Writes results/<preset>/onset_phase.csv (one
-row a draw, with sigma'_n at the onset over sigma0: imposed, sigma_base; by each layer reference's mean and
-forcing-frequency oscillation, sigma_mean and sigma_top) and figures/out/onset_delay_<preset>.png (onset phase against frequency).
-
-Usage: /usr/bin/python3 figures/onset_delay.py [preset=paper]
+Each failing draw of the map (analysis/regimes.py map_rows; and, apart, the pairs at the paper's literal loads)
+gives its onset phase: cycles from the nearest trough of the imposed sigma'_n to its onset
+(analysis/failure.py onset_phase; the trough from physics/forcing.py trough_cycles). A wet draw's onset is also
+counted from the troughs of its layer's own sigma'_n, sigma0 - P, by its mean pore pressure (P_mean) and under
+its top wall (P_top): the base's trough delayed by the lag of that pressure behind the base at the forcing
+frequency (analysis/cycles.py harmonic). What is left of the delay once a lag is taken off is what the layer
+adds beyond the pressure's diffusion. Pure: rows and (attrs, series) in, numbers and markdown lines out.
 """
 import cmath
 import math
-import os
-import sys
 
 import numpy as np
 from scipy import stats
 
-from common import ROOT, USED, figure_options, load, plt, save, units_note  # noqa: E402
-from pressure_lag import MIN_SAMPLES_PER_PERIOD  # noqa: E402 (a record resolves the forcing frequency)
-from regimes import map_rows, rows, write_csv  # noqa: E402
-from analysis.cycles import harmonic  # noqa: E402
-from analysis.failure import onset_phase  # noqa: E402
-from analysis.study import failure_window  # noqa: E402
-from physics.forcing import trough_cycles  # noqa: E402
+from analysis.cycles import harmonic
+from analysis.failure import onset_phase
+from analysis.pressure_lag import MIN_SAMPLES_PER_PERIOD   # a record resolves the forcing frequency
+from analysis.regimes import map_rows
+from analysis.summary import failure_window
+from physics.forcing import trough_cycles
+
 
 FAILING = ("I", "II", "III")
+
+
 LAYER = (("mean", "P_mean"), ("top", "P_top"))   # the wet layer's own sigma'_n: by its mean, under the top wall
+
+
 FIELDS = ("loads", "protocol", "pair", "frequency", "packing", "replicate", "dt", "mode", "onset_cycles",
           "phase_base", "phase_peak", "window", "sigma_base", "lag_mean", "swing_mean", "phase_mean", "sigma_mean", "lag_top", "swing_top",
           "phase_top", "sigma_top", "vmax_rate", "record")
@@ -69,11 +58,10 @@ def layer_response(attrs, s, key, t):
     return -cmath.phase(ratio) / (2 * math.pi), abs(ratio), float(sigma)
 
 
-def phases(r):
-    """r with phase_base (onset from the imposed sigma'_n trough [cycles]) and, for a wet draw and each
-    layer reference of LAYER, lag_<ref>, swing_<ref> and phase_<ref> (onset from the trough of sigma0 - P
-    there [cycles]); nan for a dry draw."""
-    attrs, s, _ = load(os.path.join(ROOT, r["record"]))
+def phases(r, attrs, s):
+    """Regime row r (analysis/regimes.py) with phase_base (onset from the imposed sigma'_n trough [cycles]) and,
+    for a wet draw and each layer reference of LAYER, lag_<ref>, swing_<ref> and phase_<ref> (onset from the
+    trough of sigma0 - P there [cycles]; nan for a dry draw); attrs and series s of its record."""
     c = attrs["config"]
     trough = trough_cycles(c["forcing.kind"], c.get("start.kind", "rest"))
     s0, t_on = c["load.sigma0"], attrs["ramp_time"] + r["onset_cycles"] * attrs["period"]
@@ -92,7 +80,7 @@ def phases(r):
 def burst_peak(attrs, s, t_on):
     """Forcing-clock time [cycles] of the peak |V| in the failure window that ends at the onset t_on [s]: the
     burst that crossed the threshold (nan if no sample falls in it). The onset itself comes up to a window W after the slip begins
-    (the trailing window of analysis/study.py failure_window), later for a slower slip."""
+    (the trailing window of analysis/summary.py failure_window), later for a slower slip."""
     t, v = np.asarray(s["t"]), np.abs(np.asarray(s["vx_top"]))
     m = (t >= t_on - failure_window(attrs)) & (t <= t_on)
     if not m.any():                                  # a record sampled sparser than W (>= 5 kHz): not resolved
@@ -124,17 +112,18 @@ def about(xs, centre):
     return [centre + onset_phase(x, centre) for x in xs]
 
 
-def _ms(x):
+def mean_sd(x):
     """Mean (wrapped into [-0.5, 0.5)) and sd of phases already moved about one centre."""
     m = onset_phase(np.mean(x), 0.0)
     return "%.3f ± %.3f" % (m, np.std(x, ddof=1)) if len(x) > 1 else "%.3f" % m
 
 
-def _delay(d, h):
+def delay_cell(d, h):
+    """A delay [periods] and its 95 % interval as a table cell."""
     return "%+.3f" % d + ("" if np.isnan(h) else " [%+.3f, %+.3f]" % (d - h, d + h))
 
 
-def _left(dry_phases, wet, ref):
+def delay_left(dry_phases, wet, ref):
     """(the layer's lag and swing, the delay left once the wet onsets are counted from that trough) cells."""
     lag = [p["lag_" + ref] for p in wet]
     if np.isnan(lag).any():
@@ -142,7 +131,7 @@ def _left(dry_phases, wet, ref):
     left = [p["phase_" + ref] for p in wet]
     centre = circular_mean(dry_phases + left)
     return ("%.3f, %.2f" % (np.mean(lag), np.mean([p["swing_" + ref] for p in wet])),
-            _delay(*welch(about(dry_phases, centre), about(left, centre))))
+            delay_cell(*welch(about(dry_phases, centre), about(left, centre))))
 
 
 def table(ps):
@@ -157,9 +146,9 @@ def table(ps):
         centre = circular_mean(a + b)
         a, b = about(a, centre), about(b, centre)
         d, h = welch(a, b)
-        cells = _left(a, wet, "mean") + _left(a, wet, "top")
+        cells = delay_left(a, wet, "mean") + delay_left(a, wet, "top")
         out.append("| %s | %s | %g | %d, %s | %d, %s | %s | %+.1f | %s | %s | %s | %s | %.2e, %.2e |" % (
-            (loads, pair, f, len(a), _ms(a), len(b), _ms(b), _delay(d, h), 1e3 * d / f) + cells
+            (loads, pair, f, len(a), mean_sd(a), len(b), mean_sd(b), delay_cell(d, h), 1e3 * d / f) + cells
             + (np.median([p["vmax_rate"] for p in dry]), np.median([p["vmax_rate"] for p in wet]))))
     return out
 
@@ -177,7 +166,7 @@ def peak_table(ps):
         for key in ("phase_base", "phase_peak"):
             a, b = [p[key] for p in dry], [p[key] for p in wet]
             centre = circular_mean(a + b)
-            cells.append(_delay(*welch(about(a, centre), about(b, centre))))
+            cells.append(delay_cell(*welch(about(a, centre), about(b, centre))))
         out.append("| %s | %s | %g | %.2f | %s | %s |" % (loads, pair, f, dry[0]["window"], *cells))
     return out
 
@@ -192,47 +181,3 @@ def groups(ps):
                        and p["frequency"] == f]
                 if dry and wet:
                     yield loads, pair, f, dry, wet
-
-
-def figure(ps, preset):
-    """Onset phase against frequency: dry, wet from the base's trough, wet from the trough under its top wall."""
-    sliding = [p for p in ps if p["loads"] == "sliding"]
-    if not sliding:
-        return
-    fig, ax = plt.subplots(figsize=(7, 4))
-    jitter = {"dry": 0.94, "wet": 1.06}
-    for protocol, pair, style, label in (("dry", "", "ko", "dry"), ("wet", "i", "b^", "wet (i), from the base's trough"),
-                                         ("wet", "ii", "gs", "wet (ii), from the base's trough")):
-        sel = [p for p in sliding if p["protocol"] == protocol and p["pair"] == pair]
-        ax.semilogx([p["frequency"] * jitter[protocol] for p in sel], [p["phase_base"] for p in sel], style,
-                    ms=5, alpha=0.8, label=label)
-    wet = [p for p in sliding if p["protocol"] == "wet" and not np.isnan(p["phase_top"])]
-    ax.semilogx([p["frequency"] * 1.12 for p in wet], [p["phase_top"] for p in wet], "^", mfc="none", mec="r",
-                ms=5, label="wet, from the trough under its top wall (σ0 − P_top)")
-    ax.axhline(0, color="0.5", lw=0.6, ls="--")
-    ax.set(xlabel="f [Hz]", ylabel="onset − nearest σ'n trough [periods]", ylim=(-0.5, 0.5),
-           title="When each failing draw first slips (study loads; >0: after the trough)")
-    ax.legend(fontsize=7, loc="upper left")
-    fig.tight_layout()
-    units_note(fig, load(os.path.join(ROOT, sliding[0]["record"]))[0])
-    del USED[:]                                      # list the draws drawn (the literal ones are in the table only)
-    USED.extend(os.path.join(ROOT, p["record"]) for p in sliding)
-    save(fig, "onset_delay_" + preset)
-
-
-def main(preset):
-    read = len(USED)
-    found = draws(rows(preset))
-    del USED[read:]                                  # rows() read every record of the study: list those drawn
-    ps = [phases(r) for r in found]
-    if not ps:
-        sys.exit("onset_delay.py: no failing draw among the %s study's records" % preset)
-    write_csv(os.path.join(ROOT, "results", preset, "onset_phase.csv"), FIELDS, ps)
-    print("\n".join(table(ps)))
-    print("\nthe same delays timed by each draw's burst (its peak |V| in the window that crossed the threshold):\n")
-    print("\n".join(peak_table(ps)))
-    figure(ps, preset)
-
-
-if __name__ == "__main__":
-    main(figure_options(sys.argv[1:], "onset_delay.py").preset)

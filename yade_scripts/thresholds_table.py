@@ -3,41 +3,24 @@ per preparation choice (prep.kind, layer.walls, grains.restitution_match) and pr
 slip and the onset of continuous sliding (sigma'_n/sigma0, analysis/thresholds.py), the porosity at
 sliding, and the slips that arrested before it, as mean +- std over packings, then one row per packing.
 
-Usage: /usr/bin/python3 figures/thresholds_table.py [preset=small]   (reads the study's threshold tables:
+Usage: /usr/bin/python3 yade_scripts/thresholds_table.py [preset=small]   (reads the study's threshold tables:
 configs/sweeps/<preset>_thresholds.table and <preset>_prepcompare.table, records first, else run files)
 """
 import os
 import sys
 
-from common import ROOT, figure_options, load  # noqa: E402
-from analysis.thresholds import thresholds_of, spread  # noqa: E402
-from catalog.study import entries  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import PRESET, driver_options  # noqa: E402
+from catalog.draws import threshold_groups  # noqa: E402
+from analysis.thresholds import spread  # noqa: E402
 
 
 def fmt(m, s, n, f="%.3f"):
     return "-" if n == 0 else (f % m) + ("" if n < 2 else (" ± " + f % s)) + " (%d)" % n
 
 
-def collect(preset):
-    tables = [os.path.join(ROOT, "configs", "sweeps", "%s_%s.table" % (preset, n)) for n in ("thresholds", "prepcompare")]
-    groups, missing = {}, 0
-    for e in entries([t for t in tables if os.path.exists(t)], ROOT):
-        src = e.source()
-        if src is None:
-            missing += 1
-            continue
-        a, s, _ = load(src)
-        c = a["config"]
-        key = (c["prep.kind"], c["layer.walls"], c.get("grains.restitution_match", "coefficient"),
-               "dry" if c["forcing.kind"] == "ramp_sigma" else "wet")
-        r = thresholds_of(a, s)
-        r["seed"] = c["layer.seed"]
-        groups.setdefault(key, []).append(r)
-    return groups, missing
-
-
 def main(preset):
-    groups, missing = collect(preset)
+    groups, missing = threshold_groups(preset)
     print("| preparation | walls | damping | protocol | packings | phi0 | first slip | continuous sliding | phi at sliding | arrested slips |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for key in sorted(groups):
@@ -55,4 +38,4 @@ def main(preset):
 
 
 if __name__ == "__main__":
-    main(figure_options(sys.argv[1:], "thresholds_table.py").preset)
+    main(driver_options(sys.argv[1:], (PRESET,), "thresholds_table.py").preset)

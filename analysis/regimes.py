@@ -1,30 +1,18 @@
-"""The regime map as probabilities: one row per cyclic run of a study, and P(mode | protocol, frequency).
+"""The regime map as probabilities (docs/results.md, "The regime map"): one row per cyclic draw of a study, and
+P(mode | forcing, frequency) with 95 % Wilson intervals, beside the paper's map (physics/paper.py
+MODE_BANDS_HZ). Pure: rows are built from a run's config, summary and attributes (catalog.draws reads them;
+yade_scripts/regime_map.py writes results/<preset>/regimes.csv and regime_map.csv and prints the tables).
 
-Writes results/<preset>/regimes.csv (protocol, pair, loads: the threshold the loads are set from, continuous
-sliding or first slip (the _loadcriterion table), mean load, frequency, packing, replicate, start, mode, onset
-[t0], onset [cycles], max V/V*, first-cycle max rate/V*, phi0, phi_f, cycles run, record) from the
-records (or complete run files) of every table of the study, replicates included, and prints per
-protocol and frequency the number of draws and the probability of each mode with a 95 % Wilson interval,
-then the map beside the paper's (paper_map: the study's draws per frequency, every step pooled, against
-physics/paper.py MODE_BANDS_HZ; as rows of counts and probabilities in results/<preset>/regime_map.csv).
 A draw whose start slid at the mean load, before any cycle, is a row of mode "mean-load slide" (its record:
 the hold's; catalog/mean_load_slide.py), counted among the draws.
-
-Usage: /usr/bin/python3 figures/regimes.py [preset=paper] [out=results/<preset>/regimes.csv]
 """
-import csv
 import math
-import os
-import sys
 
-from common import ROOT, WET_PAIRS, figure_options, index, load, summarize  # noqa: E402
-from bootstrap import Option  # noqa: E402 (common put the repository on sys.path)
-from analysis.failure import MEAN_LOAD_SLIDE  # noqa: E402
-from physics.paper import paper_mode  # noqa: E402
-from catalog.mean_load_slide import hold_summary  # noqa: E402
+from analysis.failure import MEAN_LOAD_SLIDE
+from physics.forcing import DRY_CYCLE, WET_CYCLE, is_periodic
+from physics.paper import PAIRS as WET_PAIRS, paper_mode
 
 MODES = ("non-failure", "I", "II", "III", MEAN_LOAD_SLIDE)   # the last: its start slid before any cycle
-CYCLIC = ("cyclic_sigma", "cyclic_pressure", "square_sigma")
 FIELDS = ("protocol", "pair", "loads", "mean", "frequency", "dt", "packing", "replicate", "perturb", "start", "tau0",
           "mode", "onset_t0",
           "onset_cycles", "vmax", "vmax_rate", "first_cycle_vmax", "slip_cycles", "last_slip_cycle", "quiet_cycles",
@@ -44,11 +32,12 @@ def wilson(k, n, z=1.96):
     return max(0.0, c - h), min(1.0, c + h)
 
 
-def _row(c, m, path, a):
-    """One regime-table row from a run's config c, summary m, source path and attributes a."""
+def row(c, m, record, a):
+    """One regime-table row from a run's config c, summary m, record path (relative to the repository) and
+    attributes a."""
     kind, amp = c["forcing.kind"], c["forcing.amplitude_over_sigma0"]
-    pair = "" if kind != "cyclic_pressure" else next((k for k, v in WET_PAIRS.items() if abs(v - amp) < 1e-9), "%g" % amp)
-    return dict(protocol="dry" if kind == "cyclic_sigma" else ("wet" if kind == "cyclic_pressure" else kind),
+    pair = "" if kind != WET_CYCLE else next((k for k, v in WET_PAIRS.items() if abs(v - amp) < 1e-9), "%g" % amp)
+    return dict(protocol="dry" if kind == DRY_CYCLE else ("wet" if kind == WET_CYCLE else kind),
                 pair=pair, mean=c["forcing.mean_over_sigma0"],
                 loads=_loads(c), frequency=c["forcing.frequency"], packing=c["layer.seed"],
                 replicate=c.get("start.replicate", 0), start=c.get("start.kind", "rest"),
@@ -60,7 +49,7 @@ def _row(c, m, path, a):
                 quiet_cycles=m.get("quiet_cycles"), slide_at_stop=m.get("slide_at_stop", False),
                 late_slide_cycles=m.get("late_slide_cycles"), stop_rule=c["failure.stop_cycles"] > 0,
                 phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"), undersampled=bool(c.get("undersampled")),
-                record=os.path.relpath(path, ROOT), seconds=_cost(m.get("seconds"), a), tables=c.get("study_tables", []),
+                record=record, seconds=_cost(m.get("seconds"), a), tables=c.get("study_tables", []),
                 makings=_makings(a))
 
 
@@ -77,21 +66,15 @@ def _cost(seconds, a):
     return None if seconds is None else seconds + a.get("superseded_seconds", 0.0)
 
 
-def rows(preset):
-    """Regime-table rows of the study's cyclic runs, and of its rows whose start slid at the mean load
-    (mode MEAN_LOAD_SLIDE: no cycle, no run cost; the hold's wall time counts as its start's)."""
-    out = []
-    for path, c in index(preset, replicates=True):
-        if c["forcing.kind"] not in CYCLIC:
-            continue
-        a, s, prof = load(path)
-        out.append(_row(c, summarize(a, s, prof), path, a))
-    for path, c in index(preset, replicates=True, slid=True):
-        m = hold_summary(path)
-        out.append(_row(c, dict(m, cycles=0.0, seconds=0.0, vmax_rate=m["slip_rate"]), path,
-                        dict(start_state=os.path.relpath(path, ROOT), hold_seconds=m["seconds"])))
-    return sorted(out, key=lambda r: (r["protocol"], r["pair"], r["tau0"], r["start"], r["frequency"], r["dt"],
-                                      r["packing"], r["replicate"]))
+def is_cyclic(c):
+    """True for a config whose run is a draw of the map (a periodic forcing: physics.forcing)."""
+    return is_periodic(c["forcing.kind"])
+
+
+def sorted_rows(rs):
+    """rs in the map's order: protocol, pair, tau = 0, start, frequency, step, packing, replicate."""
+    return sorted(rs, key=lambda r: (r["protocol"], r["pair"], r["tau0"], r["start"], r["frequency"], r["dt"],
+                                     r["packing"], r["replicate"]))
 
 
 def part_of(table):
@@ -102,15 +85,16 @@ def part_of(table):
     return "study" if table.endswith(STUDY_TABLES) else "comparison"
 
 
-def cost_by_table(preset, rs):
+def cost_by_table(rs, other_runs):
     """{table: [runs, run seconds, starts made, their seconds]}: every recorded run of the study's tables (the
-    cyclic rows rs, and the thresholds and injection runs, read here) under the first table naming it, each
+    cyclic rows rs, and other_runs: [(first table naming it, wall seconds)] of the thresholds and injection runs)
+    under the first table naming it, each
     making of a shared start (start_makings) under the table of the first row (rs order) that used it;
     costs as the runs recorded them."""
     out = {}
 
     def add(table, i, seconds):
-        cell = out.setdefault(os.path.basename(table), [0, 0.0, 0, 0.0])
+        cell = out.setdefault(table.rsplit("/", 1)[-1], [0, 0.0, 0, 0.0])
         cell[i] += 1
         cell[i + 1] += seconds if seconds == seconds else 0.0        # NaN: no recorded cost
 
@@ -123,9 +107,8 @@ def cost_by_table(preset, rs):
             if m in made:
                 made.discard(m)
                 add(table, 2, m[1])
-    for path, c in index(preset, replicates=True):
-        if c["forcing.kind"] not in CYCLIC:
-            add(c["study_tables"][0], 0, load(path)[0].get("wall_seconds", float("nan")))
+    for table, seconds in other_runs:
+        add(table, 0, seconds)
     return out
 
 
@@ -139,26 +122,28 @@ def start_makings(rs):
     return out
 
 
-def print_cost(costs):
-    """Markdown table of cost_by_table, closed by the study's, the replicates', the comparisons' and all
+def cost_lines(costs):
+    """Markdown lines of cost_by_table, closed by the study's, the replicates', the comparisons' and all
     rows' totals (packings are not counted: they record no cost of their own in results/)."""
-    print("cost by table (each run once, under the first table naming it; each making of a shared start under its "
+    out = []
+    out.append("cost by table (each run once, under the first table naming it; each making of a shared start under its "
           "first run's; packings, 5-8 min each, not counted):\n")
-    print("| table | part | runs | CPU-h | starts made | CPU-h | total CPU-h |")
-    print("|---|---|---|---|---|---|---|")
+    out.append("| table | part | runs | CPU-h | starts made | CPU-h | total CPU-h |")
+    out.append("|---|---|---|---|---|---|---|")
     parts = {}
     for table in sorted(costs, key=lambda t: (part_of(t) != "study", part_of(t), t)):
         n, sec, k, hold = costs[table]
         tot = parts.setdefault(part_of(table), [0, 0.0, 0, 0.0])
         for i, v in enumerate((n, sec, k, hold)):
             tot[i] += v
-        print("| %s | %s | %d | %.2f | %d | %.2f | %.2f |" % (table, part_of(table), n, sec / 3600, k, hold / 3600,
+        out.append("| %s | %s | %d | %.2f | %d | %.2f | %.2f |" % (table, part_of(table), n, sec / 3600, k, hold / 3600,
                                                              (sec + hold) / 3600))
     everything = [sum(v[i] for v in parts.values()) for i in range(4)]
     for label, (n, sec, k, hold) in [(p, parts[p]) for p in ("study", "replicates", "comparison") if p in parts] + \
             [("all", everything)]:
-        print("| **%s** | | %d | %.2f | %d | %.2f | %.2f |" % (label, n, sec / 3600, k, hold / 3600, (sec + hold) / 3600))
-    print()
+        out.append("| **%s** | | %d | %.2f | %d | %.2f | %.2f |" % (label, n, sec / 3600, k, hold / 3600, (sec + hold) / 3600))
+    out.append("")
+    return out
 
 
 def _loads(c):
@@ -178,29 +163,18 @@ def _perturbed_at(c):
     return "before ramp" if c.get("start.kind") == "ramp" else c.get("start.perturb", "cycle")
 
 
-def main(preset, out=None):
-    rs = rows(preset)
-    out = out or os.path.join(ROOT, "results", preset, "regimes.csv")
-    write_csv(out, FIELDS, rs)
-    cells = os.path.join(os.path.dirname(out), "regime_map.csv")
-    write_csv(cells, MAP_FIELDS, map_cells(rs))
-    print("wrote %s (%d runs) and %s (the map beside the paper's)\n" % (os.path.relpath(out, ROOT), len(rs),
-                                                                      os.path.relpath(cells, ROOT)))
-    runs_s = sum(r["seconds"] for r in rs if r["seconds"] == r["seconds"])
-    made = start_makings(rs)
-    holds_s = sum(v for _, v in made if v == v)
-    print("cost: %.2f CPU-hours in %d cyclic runs (their own wall time) + %.2f in %d makings of %d shared starts (%d "
-          "without a recorded cost)\n" % (runs_s / 3600, len(rs), holds_s / 3600, len(made), len({k for k, _ in made}),
-                                           sum(v != v for _, v in made)))
-    print_cost(cost_by_table(preset, rs))
+def probability_lines(rs):
+    """Markdown lines: per protocol, pair, tau = 0, start, frequency, loads and step of the rows under the stop
+    rule (a row run through repeats a stopped row's draw), the draws and P(mode) [95 % Wilson] of MODES."""
+    out = []
     groups = {}
     for r in (r for r in rs if r["stop_rule"]):       # a row run through repeats a stopped row's draw
         draw = "cycle" if r["perturb"] == "cycle" else "hold"     # "cycle" replicates barely decorrelate
         groups.setdefault((r["protocol"], r["pair"], r["tau0"], r["start"], r["frequency"], r["loads"], r["dt"], draw),
                           []).append(r["mode"])
-    print("| protocol | pair | tau = 0 | start | f [Hz] | loads from | dt/t_crit | draws | "
+    out.append("| protocol | pair | tau = 0 | start | f [Hz] | loads from | dt/t_crit | draws | "
           + " | ".join("P(%s) [95 %% CI]" % m for m in MODES) + " |")
-    print("|---|---|---|---|---|---|---|---|" + "---|" * len(MODES))
+    out.append("|---|---|---|---|---|---|---|---|" + "---|" * len(MODES))
     for key in sorted(groups):
         modes = groups[key]
         n = len(modes)
@@ -210,9 +184,9 @@ def main(preset, out=None):
             lo, hi = wilson(k, n)
             cells.append("%.2f [%.2f, %.2f]" % (k / n, lo, hi) if k else "0 [0, %.2f]" % hi)
         start = key[3] + (" (replicates on the shared start)" if key[7] == "cycle" else "")
-        print("| %s | %s | %s | %s | %g | %s | %g | %d | %s |" % (key[0], key[1] or "-", "yes" if key[2] else "no", start,
+        out.append("| %s | %s | %s | %s | %g | %s | %g | %d | %s |" % (key[0], key[1] or "-", "yes" if key[2] else "no", start,
                                                                 key[4], key[5], key[6], n, " | ".join(cells)))
-    return rs
+    return out
 
 
 def map_rows(rs):
@@ -220,10 +194,10 @@ def map_rows(rs):
     sliding, under the stop rule, replicates perturbed before their hold (not on the shared start, which
     barely decorrelates); every step pooled (docs/results.md, "The time step": 0.075-0.3 t_crit give the
     same outcome statistics); not the under-sampled ones (their criterion missed short slips: run again)."""
-    return [r for r in _map_draws(rs) if not r["undersampled"]]
+    return [r for r in study_draws(rs) if not r["undersampled"]]
 
 
-def _map_draws(rs):
+def study_draws(rs):
     return [r for r in rs if r["start"] == "rest" and r["loads"] == "sliding" and r["stop_rule"]
             and r["perturb"] != "cycle"]
 
@@ -258,7 +232,7 @@ def _undersampled_row(rs, keys):
     """[The map's row of the draws it leaves out as under-sampled: per forcing of keys, their modes by
     frequency], or [] if there are none."""
     by = {}
-    for r in _map_draws(rs):
+    for r in study_draws(rs):
         if r["undersampled"]:
             by.setdefault((r["protocol"], r["pair"], r["tau0"]), {}).setdefault(r["frequency"], []).append(r["mode"])
     if not by:
@@ -323,35 +297,26 @@ def paper_map(rs):
     return out
 
 
-def write_csv(path, fields, rows):
-    """rows (dicts) into a CSV at path, written beside it first (a killed write leaves the old file)."""
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with open(path + ".part", "w", newline="") as f:
-        w = csv.DictWriter(f, fields)
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: ("%.6g" % v if isinstance(v, float) else v) for k, v in r.items() if k in fields})
-    os.replace(path + ".part", path)
-
-
 def threshold_sensitivity(rs):
     """Per protocol and frequency: the fraction of draws whose windowed slip rate ever exceeds the failure
     threshold times each THRESHOLD_FACTORS (failure = the windowed net slip rate above it, docs/analysis.md)."""
+    out = []
     groups = {}
     for r in rs:
         if r["start"] == "rest" and r["perturb"] != "cycle" and r["loads"] == "sliding" and r["stop_rule"]:
             groups.setdefault((r["protocol"], r["pair"], r["tau0"], r["frequency"], r["dt"]), []).append(r)
-    print("\nfailure against the velocity threshold, start from rest, loads from continuous sliding (draws failing;"
+    out.append("\nfailure against the velocity threshold, start from rest, loads from continuous sliding (draws failing;"
           " range of the max windowed net slip rate / V*):\n")
-    print("| protocol | pair | tau = 0 | f [Hz] | dt/t_crit | draws | " + " | ".join("x%g" % k for k in THRESHOLD_FACTORS)
+    out.append("| protocol | pair | tau = 0 | f [Hz] | dt/t_crit | draws | " + " | ".join("x%g" % k for k in THRESHOLD_FACTORS)
           + " | max rate / V* |")
-    print("|---|---|---|---|---|---|" + "---|" * len(THRESHOLD_FACTORS) + "---|")
+    out.append("|---|---|---|---|---|---|" + "---|" * len(THRESHOLD_FACTORS) + "---|")
     for key in sorted(groups):
         g = groups[key]
         rates = [r["vmax_rate"] for r in g]
         cells = ["%d/%d" % (sum(v > k * r["v_th"] for v, r in zip(rates, g)), len(g)) for k in THRESHOLD_FACTORS]
-        print("| %s | %s | %s | %g | %g | %d | %s | %.2g-%.2g |" % (key[0], key[1] or "-", "yes" if key[2] else "no",
+        out.append("| %s | %s | %s | %g | %g | %d | %s | %.2g-%.2g |" % (key[0], key[1] or "-", "yes" if key[2] else "no",
               key[3], key[4], len(g), " | ".join(cells), min(rates), max(rates)))
+    return out
 
 
 SAME_ONSET_CYCLES = 1e-3    # a run-through repeats a stopped row's trajectory: the same onset, to the sample
@@ -387,11 +352,12 @@ def stopped_in_slide(rs):
     provisional, their last slide's arrest not seen (docs/analysis.md, "Stop rule"), with the mode of the same
     draw run through without the stop rule where the shakedown table has it (run_through). (A Mode II or III
     stopped in a slide is its mode.)"""
+    out = []
     cut = [r for r in rs if r["slide_at_stop"] and r["mode"] == "I"]
-    print("\nMode I stopped by the stop rule less than a period after a slide began (provisional)\n")
-    print("| protocol | pair | f [Hz] | packing | replicate | onset [cycles] | last slide from [cycles] | cycles run "
+    out.append("\nMode I stopped by the stop rule less than a period after a slide began (provisional)\n")
+    out.append("| protocol | pair | f [Hz] | packing | replicate | onset [cycles] | last slide from [cycles] | cycles run "
           "| run through: mode, cycles slipping / run | record |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    out.append("|---|---|---|---|---|---|---|---|---|---|")
     for r in cut:
         o, other = run_through(rs, r), other_draw_through(rs, r)
         seen = "%s, %s / %.0f" % (o["mode"], o["slip_cycles"], o["cycles"]) if o else "not run"
@@ -399,34 +365,66 @@ def stopped_in_slide(rs):
             seen += "; another draw (onset %s) run through: %s" % (
                 "-" if other["onset_cycles"] is None else "%.3f" % other["onset_cycles"],
                 "%s, %s / %.0f" % (other["mode"], other["slip_cycles"], other["cycles"]))
-        print("| %s | %s | %g | %d | %d | %.2f | %.2f | %.2f | %s | %s |" % (
+        out.append("| %s | %s | %g | %d | %d | %.2f | %.2f | %.2f | %s | %s |" % (
             r["protocol"], r["pair"] or "-", r["frequency"], r["packing"], r["replicate"], r["onset_cycles"],
-            r["late_slide_cycles"], r["cycles"], seen, os.path.basename(r["record"])))
+            r["late_slide_cycles"], r["cycles"], seen, r["record"].rsplit("/", 1)[-1]))
     if not cut:
-        print("(none)")
+        out.append("(none)")
+    return out
 
 
 def shakedown(rs):
     """The runs made without the stop rule (configs/sweeps/<preset>_shakedown.table): which cycles slip."""
+    out = []
     through = [r for r in rs if not r["stop_rule"]]
     if not through:
-        return
-    print("\nrun through without the stop rule: cycles whose max windowed net slip rate exceeds the threshold\n")
-    print("| protocol | pair | f [Hz] | packing | cycles run | mode (classifier) | cycles slipping | last slipping cycle "
+        return out
+    out.append("\nrun through without the stop rule: cycles whose max windowed net slip rate exceeds the threshold\n")
+    out.append("| protocol | pair | f [Hz] | packing | cycles run | mode (classifier) | cycles slipping | last slipping cycle "
           "| quiet cycles at the end | max rate / V* |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    out.append("|---|---|---|---|---|---|---|---|---|---|")
     for r in through:
-        print("| %s | %s | %g | %d | %.1f | %s | %s | %s | %s | %.2e |" % (
+        out.append("| %s | %s | %g | %d | %.1f | %s | %s | %s | %s | %.2e |" % (
             r["protocol"], r["pair"] or "-", r["frequency"], r["packing"], r["cycles"], r["mode"], r["slip_cycles"],
             r["last_slip_cycle"], r["quiet_cycles"], r["vmax_rate"]))
+    return out
 
 
-if __name__ == "__main__":
-    o = figure_options(sys.argv[1:], "regimes.py", [Option("out", str, None, "CSV path (default results/<preset>/regimes.csv)")])
-    rs = main(o.preset, o.out)
-    print("\nthe map beside the paper's (draws: packings and replicates perturbed before their hold; nf: non-failure;"
-          " P: of the paper's mode):\n")
-    print("\n".join(paper_map(rs)))
-    threshold_sensitivity(rs)
-    stopped_in_slide(rs)
-    shakedown(rs)
+DT_QUANTITIES = (("onset_t0", "onset [t0]"), ("vmax_rate", "max rate [V*]"), ("phi_f", "phi_f"))
+
+
+def mean_sd_n(values):
+    """(mean, sample standard deviation, count) of the finite values (None and NaN left out)."""
+    v = [x for x in values if x is not None and x == x]
+    if not v:
+        return float("nan"), float("nan"), 0
+    m = sum(v) / len(v)
+    sd = math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1)) if len(v) > 1 else float("nan")
+    return m, sd, len(v)
+
+
+def dt_matches(ref, other):
+    """The time-step check (yade_scripts/dt_check.py): (True/False, reasons) of group `other` against the
+    smallest-dt group `ref` (lists of regime rows);
+    with one draw in each group only the modes are compared (reasons then says so, and True stays True)."""
+    reasons, compared = [], 0
+    for mode in MODES:
+        a = wilson(sum(r["mode"] == mode for r in ref), len(ref))
+        b = wilson(sum(r["mode"] == mode for r in other), len(other))
+        if a[1] < b[0] or b[1] < a[0]:
+            reasons.append("P(%s) intervals apart" % mode)
+    for key, label in DT_QUANTITIES:
+        (ma, sa, na), (mb, sb, nb) = mean_sd_n([r[key] for r in ref]), mean_sd_n([r[key] for r in other])
+        if not (na and nb):
+            continue
+        spread = [s for s in (sa, sb) if s == s]
+        if not spread:
+            continue
+        compared += 1
+        se = math.sqrt(sum(s * s for s in spread) / len(spread)) * math.sqrt(1.0 / na + 1.0 / nb)
+        if abs(ma - mb) > 2 * se:
+            reasons.append("%s %.3g vs %.3g (2 s.e. %.2g)" % (label, mb, ma, 2 * se))
+    ok = not reasons
+    if not compared:
+        reasons.append("modes only: one draw each")
+    return ok, reasons

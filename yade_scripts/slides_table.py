@@ -8,40 +8,26 @@ arrest, the cycle's peak σ'n (forcing mean + amplitude, in σ'n), the margin pe
 rising load the arrest needed: a layer that needs more than the swing gives no arrest, Mode II), the
 duration over T and the largest rate.
 
-Usage: /usr/bin/python3 figures/slides_table.py preset=paper [fmax=100]   (the study's dry, wet and
+Usage: /usr/bin/python3 yade_scripts/slides_table.py preset=paper [fmax=100]   (the study's dry, wet and
 literal-load and replicate tables: records first, else run files)
 """
+import os
 import sys
 
-import numpy as np
 
-from common import WET_PAIRS, figure_options, index, load, summarize  # noqa: E402
-from bootstrap import Option  # noqa: E402 (common put the repository on sys.path)
-from analysis import failure  # noqa: E402
-from analysis.study import slip_rate  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import PRESET, driver_options  # noqa: E402
+from catalog.draws import WET_PAIRS, index, load, summarize  # noqa: E402
+from bootstrap import Option  # noqa: E402
+from analysis.slides import slide_rows  # noqa: E402
+from physics.forcing import WET_CYCLE, is_periodic  # noqa: E402
 
 TABLES = ("_dry.table", "_wet_i.table", "_wet_ii.table", "_literal.table", "_replicates.table")
 
 
-def slide_rows(attrs, s):
-    """[(start [cycles], sigma'_n at start, at arrest or None, duration [T] or None, max rate [V*])] [σ0]."""
-    c = attrs["config"]
-    sigma0, vstar, period, ramp = c["load.sigma0"], attrs["vstar"], attrs["period"], attrs["ramp_time"]
-    rate = slip_rate(attrs, s)
-    sig = np.asarray(s["sigma_eff_target"]) / sigma0
-    t = np.asarray(s["t"])
-    rows = []
-    for start, end in failure.slides(t, rate, vstar, c["failure.velocity_over_vstar"], ramp):
-        m = (t >= start) & (t <= (end if end is not None else t[-1]))
-        rows.append(((start - ramp) / period, float(np.interp(start, t, sig)),
-                     None if end is None else float(np.interp(end, t, sig)),
-                     None if end is None else (end - start) / period, float(np.max(np.abs(rate[m])) / vstar)))
-    return rows
-
-
 def main(preset, fmax):
     runs = [(p, c) for p, c in index(preset, replicates=True)
-            if any(t.endswith(TABLES) for t in c["study_tables"]) and c["forcing.kind"].startswith("cyclic")
+            if any(t.endswith(TABLES) for t in c["study_tables"]) and is_periodic(c["forcing.kind"])
             and c["forcing.frequency"] <= fmax]
     print("| protocol | loads | f [Hz] | packing | slide | start [cycles] | σ'n start | σ'n arrest | peak σ'n "
           "| peak − arrest | duration [T] | max rate [V*] |")
@@ -51,7 +37,7 @@ def main(preset, fmax):
         attrs, s, prof = load(path)
         if summarize(attrs, s, prof)["mode"] == "non-failure":
             continue
-        wet = c["forcing.kind"] == "cyclic_pressure"
+        wet = c["forcing.kind"] == WET_CYCLE
         mean, amp = c["forcing.mean_over_sigma0"], c["forcing.amplitude_over_sigma0"]
         peak = (1.0 - mean + amp) if wet else mean + amp      # σ'n peak: wet σ0 - (P0 - ΔP), dry σn mean + Δσn
         pair = next((k for k, a in WET_PAIRS.items() if abs(amp - a) < 1e-9), "?")
@@ -65,5 +51,5 @@ def main(preset, fmax):
 
 
 if __name__ == "__main__":
-    o = figure_options(sys.argv[1:], "slides_table.py", (Option("fmax", float, 100.0, "Hz: the highest frequency"),))
+    o = driver_options(sys.argv[1:], (PRESET, Option("fmax", float, 100.0, "Hz: the highest frequency")), "slides_table.py")
     main(o.preset, o.fmax)

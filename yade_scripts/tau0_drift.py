@@ -11,22 +11,21 @@ kinetic energy per BLOCK_CYCLES periods (more where the run is long).
 Each row reads the run file when it is on this machine and complete (full resolution), else the results
 record (series decimated: its samples per period are printed; a window below ~2 samples is not resolved).
 
-Usage: /usr/bin/python3 figures/tau0_drift.py preset=paper
+Usage: /usr/bin/python3 yade_scripts/tau0_drift.py preset=paper
 """
 import os
 import sys
 
 import numpy as np
 
-from common import ROOT, figure_options, index, load, summarize, tables  # noqa: E402
-from analysis import failure  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import PRESET, ROOT, driver_options  # noqa: E402
+from catalog.draws import index, load, summarize, tables  # noqa: E402
+from analysis.drift import BLOCK_CYCLES, MAX_BLOCKS, WINDOWS_T, blocks, drift_row  # noqa: E402
 from catalog.runfile import read_run  # noqa: E402
 from catalog.status import run_status  # noqa: E402
 from catalog.study import entries  # noqa: E402
-
-WINDOWS_T = (1, 3, 10, 30, 100)   # windows [forcing periods] the table reads the net slip rate over
-BLOCK_CYCLES = 6                  # periods per row of the failing runs' block table (at least; <= MAX_BLOCKS rows)
-MAX_BLOCKS = 30
+from physics.forcing import WET_CYCLE, is_periodic  # noqa: E402
 
 
 def full_resolution(preset):
@@ -35,48 +34,11 @@ def full_resolution(preset):
             if e.p.load.tau_over_sigma0 == 0 and run_status(e.run_file) == "complete"}
 
 
-def drift_row(attrs, s, windows=WINDOWS_T):
-    """(net drift over the forcing [d], samples per period, [max |windowed rate|/V* at W = k T for k in
-    windows, None where W is longer than the forcing], [cycle of that max]): attrs and s of a cyclic run."""
-    t, x = np.asarray(s["t"], float), np.asarray(s["x_top"], float)
-    period, vstar, ramp = attrs["period"], attrs["vstar"], attrs["ramp_time"]
-    d = vstar * attrs["t0"]                                   # V* = d / t0 (Table 1)
-    after = t >= ramp
-    drift = (x[after][-1] - x[after][0]) / d
-    per_period = period / float(np.median(np.diff(t)))
-    peaks, at = [], []
-    for k in windows:
-        if k * period > t[-1] - ramp:
-            peaks.append(None)
-            at.append(None)
-            continue
-        r = np.nan_to_num(np.abs(failure.windowed_slip_rate(t, x, k * period)) / vstar) * after
-        i = int(np.argmax(r))
-        peaks.append(float(r[i]))
-        at.append((t[i] - ramp) / period)
-    return drift, per_period, peaks, at
-
-
-def blocks(attrs, s, cycles=BLOCK_CYCLES):
-    """[(first cycle, drift [d], mean porosity, mean contacts, mean kinetic energy [J])] per block of
-    ``cycles`` forcing periods after the ramp: does the layer compact, and its contact network change,
-    while it slips?"""
-    t, x = np.asarray(s["t"], float), np.asarray(s["x_top"], float)
-    period, ramp, d = attrs["period"], attrs["ramp_time"], attrs["vstar"] * attrs["t0"]
-    out = []
-    for c0 in np.arange(0.0, (t[-1] - ramp) / period, cycles):
-        m = (t >= ramp + c0 * period) & (t < ramp + (c0 + cycles) * period)
-        if m.sum() > 1:
-            out.append((c0, (x[m][-1] - x[m][0]) / d, float(np.mean(s["phi"][m])), float(np.mean(s["n_contacts"][m])),
-                        float(np.mean(s["e_kin"][m]))))
-    return out
-
-
 def main(preset):
     full = full_resolution(preset)
     failing = []
     runs = [(p, c) for p, c in index(preset) if c["load.tau_over_sigma0"] == 0
-            and c["forcing.kind"].startswith("cyclic")]
+            and is_periodic(c["forcing.kind"])]
     print("| protocol | f [Hz] | packing | mode | cycles | drift [d] | samples a period | "
           + " | ".join("W = %d T" % k for k in WINDOWS_T) + " | read from |")
     print("|" + "---|" * (8 + len(WINDOWS_T)))
@@ -89,7 +51,7 @@ def main(preset):
         if summ["mode"] != "non-failure":
             failing.append((src, c, attrs, s))
         print("| %s | %g | %d | %s | %.0f | %+.2e | %.1f | %s | %s |" % (
-            "wet (i)" if c["forcing.kind"] == "cyclic_pressure" else "dry", c["forcing.frequency"],
+            "wet (i)" if c["forcing.kind"] == WET_CYCLE else "dry", c["forcing.frequency"],
             c["layer.seed"], summ["mode"], summ["cycles"], drift, per_period,
             " | ".join("-" if v is None else "%.1e (cycle %.0f)" % (v, k) for v, k in zip(peaks, at)),
             "run file" if src != path else "record"))
@@ -104,4 +66,4 @@ def main(preset):
 
 
 if __name__ == "__main__":
-    main(figure_options(sys.argv[1:], "tau0_drift").preset)
+    main(driver_options(sys.argv[1:], (PRESET,), "tau0_drift").preset)

@@ -1,0 +1,213 @@
+"""The draws of a study that figures and reports read: the jobs of its tables, each from its results record
+(results/<preset>/, committed) or else its complete run file (catalog/study.py), never "the newest file in
+runs/", so the demo and ad-hoc runs never enter a study's figure or table.
+
+A preset's tables are ``configs/sweeps/<preset>_*.table`` (or those of $GOUGE_TABLES, colon-separated; records
+under $GOUGE_RESULTS instead of results/); the replicate and comparison tables (``EXCLUDED``) enter only where
+asked (``replicates=True``: the regime map, the probability statements). ``load`` remembers what it read
+(``USED``), so a figure can list the files it drew. No YADE, no plotting.
+"""
+import os
+
+from analysis.summary import summarize as _summarize
+from catalog import records
+from catalog.runfile import read_run
+from catalog.study import entries, study_tables
+from configs import ROOT, load_params
+from physics.forcing import DRY_CYCLE, DRY_RAMP, WET_CYCLE, is_hold, is_ramp
+from physics.paper import PAIRS as WET_PAIRS   # Delta P / sigma0 of the two pairs
+
+__all__ = ["INJECTION_RATE", "EXCLUDED", "USED", "UNDERSAMPLED", "Missing", "tables", "index", "find", "regime_rows", "threshold_groups", "delay_pairs", "twins",
+           "other_run_costs",
+           "per_frequency", "load", "summarize", "require", "dry_wet"]
+
+# the constant-injection run's rate (the thresholds ramp at 2): read from its protocol file
+INJECTION_RATE = load_params([os.path.join(ROOT, "configs", "wet_injection.toml")]).forcing.rate_over_sigma0
+EXCLUDED = ("_replicates.table", "_startcompare.table", "_loadcriterion.table", "_dtcheck.table",
+            "_shakedown.table", "_literal.table", "_ladder.table",
+            "_ladder_ramps.table", "_ramprate.table")  # draws, comparisons:
+#                                              the regime map (analysis/regimes.py) reads them, the figures do not
+USED = []                                    # files drawn since the last save()
+UNDERSAMPLED = set()                         # records index() found sampled sparser than their rows ask now
+
+
+class Missing(Exception):
+    """A figure or table lacks runs; the message lists them."""
+
+
+def tables(preset, replicates=False):
+    """The study's tables for preset ($GOUGE_TABLES overrides)."""
+    env = os.environ.get("GOUGE_TABLES")
+    found = env.split(":") if env else study_tables(ROOT, preset)
+    return [t for t in found if replicates or not t.endswith(EXCLUDED)]
+
+
+def index(preset, replicates=False, slid=False):
+    """[(path, config)] of every job of the study with a record or a complete run file (config: the
+    resolved keys, ``preset``, ``study_tables``: the tables that name the run, and ``undersampled``: its
+    record samples sparser than its row asks now, catalog/study.py, to be run again); unreadable records
+    raise Missing naming the path. With ``slid``: instead, the jobs whose start slid at the mean load, each
+    with its hold's record or run file (catalog/mean_load_slide.py; no cycle of theirs to draw)."""
+    out, by_src = [], {}
+    for e in entries(tables(preset, replicates), ROOT, os.environ.get("GOUGE_RESULTS")):
+        if e.status == "damaged record":
+            raise Missing("unreadable: " + e.error)
+        src = e.slid_source if slid else e.source()
+        if src is None:
+            continue
+        key = e.name if slid else src                    # the rows on one slid start are draws of their own
+        if key not in by_src:                            # a run named by two tables counts once
+            sparse = not slid and e.sparse_source()
+            by_src[key] = dict(e.p.flat, preset=e.p.preset, study_tables=[], undersampled=sparse)
+            out.append((src, by_src[key]))
+            if sparse:
+                UNDERSAMPLED.add(src)
+        by_src[key]["study_tables"].append(os.path.basename(e.table))
+    return out
+
+
+def _match(c, kind, preset, frequency, amplitude, tau0, rate):
+    if c["forcing.kind"] != kind or c["preset"] != preset or (c["load.tau_over_sigma0"] == 0) != tau0:
+        return False
+    if rate is not None and abs(c["forcing.rate_over_sigma0"] - rate) > 1e-9:
+        return False
+    if frequency is not None and not (is_ramp(kind) or is_hold(kind)) and \
+            abs(c["forcing.frequency"] - frequency) > 1e-9 * frequency:
+        return False
+    return amplitude is None or abs(c["forcing.amplitude_over_sigma0"] - amplitude) <= 1e-9
+
+
+def find(kind, preset, frequency=None, amplitude=None, tau0=False, runs=None, rate=None):
+    """Path of the study's run matching (the main packing's, replicate 0), or None."""
+    hits = [(c["layer.seed"], c.get("start.replicate", 0), path) for path, c in (runs if runs is not None else index(preset))
+            if _match(c, kind, preset, frequency, amplitude, tau0, rate)]
+    return min(hits)[2] if hits else None
+
+
+def per_frequency(runs, kind, preset, amplitude=None, tau0=False):
+    """{frequency: path} of the study's cyclic run per frequency (main packing, replicate 0)."""
+    best = {}
+    for path, c in runs:
+        if _match(c, kind, preset, None, amplitude, tau0, None):
+            key = (c["layer.seed"], c.get("start.replicate", 0))
+            f = c["forcing.frequency"]
+            if f not in best or key < best[f][0]:
+                best[f] = (key, path)
+    return {f: v[1] for f, v in sorted(best.items())}
+
+
+
+
+def load(path):
+    """(attrs, series, profiles) of a record (checksum verified) or a run file; remembered for save()."""
+    USED.append(path)
+    try:
+        if os.path.abspath(path).startswith(os.path.join(os.environ.get("GOUGE_RESULTS", os.path.join(ROOT, "results")), "")):
+            return records.read_record(path)
+        return read_run(path)
+    except (OSError, records.RecordError) as e:
+        raise Missing("unreadable: %s (%s)" % (path, e)) from None
+
+
+def summarize(attrs, s, prof):
+    """The run's summary: the one stored in its record (made on the full-resolution run), else computed;
+    keys added to the summary after a record was made are computed from the record's series."""
+    if "summary" not in attrs:
+        return _summarize(attrs, s, prof)
+    return dict(_summarize(attrs, s, prof), **attrs["summary"])
+
+
+def require(found):
+    """found: {label: path or None}; raise Missing naming the absent ones."""
+    missing = [k for k, v in found.items() if v is None]
+    if missing:
+        raise Missing("missing runs: " + ", ".join(missing))
+    return found
+
+
+def dry_wet(preset, freqs, runs=None):
+    """{"dry f Hz": path, "wet f Hz": path (pair i)} for each frequency; raises Missing if any is absent."""
+    runs = runs if runs is not None else index(preset)
+    found = {}
+    for f in freqs:
+        found["dry %g Hz" % f] = find(DRY_CYCLE, preset, f, runs=runs)
+        found["wet %g Hz" % f] = find(WET_CYCLE, preset, f, WET_PAIRS["i"], runs=runs)
+    return require(found)
+
+
+def regime_rows(preset):
+    """analysis.regimes rows of every cyclic draw of a preset's study (replicates and comparisons included), and
+    of its rows whose start slid at the mean load (mode MEAN_LOAD_SLIDE: no cycle, no run cost; the hold's wall
+    time counts as its start's), in the map's order."""
+    from analysis import regimes
+    from catalog.mean_load_slide import hold_summary
+    out = []
+    for path, c in index(preset, replicates=True):
+        if not regimes.is_cyclic(c):
+            continue
+        a, s, prof = load(path)
+        out.append(regimes.row(c, summarize(a, s, prof), os.path.relpath(path, ROOT), a))
+    for path, c in index(preset, replicates=True, slid=True):
+        m = hold_summary(path)
+        out.append(regimes.row(c, dict(m, cycles=0.0, seconds=0.0, vmax_rate=m["slip_rate"]), os.path.relpath(path, ROOT),
+                               dict(start_state=os.path.relpath(path, ROOT), hold_seconds=m["seconds"])))
+    return regimes.sorted_rows(out)
+
+
+def other_run_costs(preset):
+    """[(first table naming it, wall seconds)] of the study's recorded runs that are not draws of the map (the
+    thresholds, the injection): analysis.regimes.cost_by_table counts them."""
+    from analysis import regimes
+    return [(c["study_tables"][0], load(path)[0].get("wall_seconds", float("nan")))
+            for path, c in index(preset, replicates=True) if not regimes.is_cyclic(c)]
+
+
+TWIN_KEYS = ("forcing.kind", "forcing.frequency", "forcing.mean_over_sigma0", "forcing.amplitude_over_sigma0",
+             "layer.seed", "start.replicate", "load.tau_over_sigma0", "numerics.dt_over_tcrit")
+
+
+def twins(path, runs):
+    """The study's run at ``path`` and the shakedown table's runs with the same physics up to the stop rule."""
+    c = dict(runs)[path]
+    return [path] + [q for q, d in runs if q != path and any(t.endswith("_shakedown.table") for t in d["study_tables"])
+                     and all(d.get(k) == c.get(k) for k in TWIN_KEYS)]
+
+
+LITERAL = "_literal.table"     # the table of the paper's literal loads (catalog/sweeps.py literal_rows)
+
+
+def delay_pairs(preset, runs=None, study=None):
+    """Fig. 2's runs: [(label, dry path, wet path)]: the paper's-loads pair if both of its 1 Hz rows are run, then the
+    study's pair (Missing if either of the study's is absent). runs: index(preset, replicates=True);
+    study: index(preset) (both read here if None)."""
+    runs = index(preset, replicates=True) if runs is None else runs
+    literal = [(p, c) for p, c in runs if any(t.endswith(LITERAL) for t in c["study_tables"])]
+    out = []
+    d, w = (find(DRY_CYCLE, preset, 1.0, runs=literal),
+            find(WET_CYCLE, preset, 1.0, WET_PAIRS["i"], runs=literal))
+    if d and w:
+        out.append(("the paper's loads", d, w))
+    main_ = require({"dry": find(DRY_CYCLE, preset, 1.0, runs=study),
+                     "wet": find(WET_CYCLE, preset, 1.0, WET_PAIRS["i"], runs=study)})
+    return out + [("the study's loads", main_["dry"], main_["wet"])]
+
+
+def threshold_groups(preset):
+    """({(prep.kind, layer.walls, grains.restitution_match, "dry" | "wet"): [thresholds_of a packing's ramp, with
+    its seed]}, the count of threshold rows not done yet) of a preset's thresholds and prepcompare tables."""
+    from analysis.thresholds import thresholds_of
+    tables = [os.path.join(ROOT, "configs", "sweeps", "%s_%s.table" % (preset, n)) for n in ("thresholds", "prepcompare")]
+    groups, missing = {}, 0
+    for e in entries([t for t in tables if os.path.exists(t)], ROOT):
+        src = e.source()
+        if src is None:
+            missing += 1
+            continue
+        a, s, _ = load(src)
+        c = a["config"]
+        key = (c["prep.kind"], c["layer.walls"], c.get("grains.restitution_match", "coefficient"),
+               "dry" if c["forcing.kind"] == DRY_RAMP else "wet")
+        r = thresholds_of(a, s)
+        r["seed"] = c["layer.seed"]
+        groups.setdefault(key, []).append(r)
+    return groups, missing

@@ -1,0 +1,28 @@
+"""Helpers of the study-tool tests: a tiny table of rows and a yade-batch-like run of one line."""
+import os
+import subprocess
+
+from tests.conftest import ROOT
+
+ENV = dict(os.environ, OMP_NUM_THREADS="1")
+
+
+def tiny_table(work_dir, name, rows):
+    """A dry tiny table under work_dir: rows [(description, cycles, frequency)]; returns its path."""
+    runs = os.path.join(work_dir, name + "_runs")
+    table = os.path.join(work_dir, name + ".table")
+    common = "tiny %s %s" % (runs, os.path.join(work_dir, "packings"))
+    with open(table, "w") as f:
+        f.write("description config preset output.dir output.packing_dir forcing.cycles forcing.frequency\n")
+        for desc, cycles, freq in rows:
+            f.write("%s configs/dry_cyclic.toml %s %g %g\n" % (desc, common, cycles, freq))
+    return table
+
+
+def run_line(table, line, wait=True):
+    """Run one line of a table as yade-batch does (the finished process, or the live one with wait=False)."""
+    env = dict(ENV, YADE_BATCH="%s:%d" % (table, line))
+    cmd = ["yade", "-n", "-x", "yade_scripts/run.py"]
+    if not wait:
+        return subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    return subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True)

@@ -1,0 +1,40 @@
+"""Markdown table of how well Eq. 18 closes on the study's profiles (docs/results.md, "The momentum
+balance"): per protocol and frequency (main packing, replicate 0, as Fig. 8), the time- and slab-averaged
+|term| / (E/d) of the stress gradient, seepage and inertia before failure, the same of their sum (the
+residual), and the residual over the largest term. A residual far below the terms says the recorded
+profiles (Love-Weber sigma'_yy, grid pressure, slab velocities) balance as Eq. 18 says they must.
+
+The window is Fig. 7's (analysis/momentum.py pre_failure_window): the PRE_FAILURE_CYCLES periods before
+the first slip, or before the end of a run that does not fail, where a record keeps every profile (it
+decimates the rest, catalog/records.py, and a time derivative across decimated rows aliases the cycle).
+
+Usage: /usr/bin/python3 yade_scripts/momentum_closure.py [preset=small]
+"""
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import PRESET, driver_options  # noqa: E402
+from catalog.draws import WET_PAIRS, index, load, per_frequency, summarize  # noqa: E402
+from analysis.momentum import closure  # noqa: E402
+from physics.forcing import DRY_CYCLE, WET_CYCLE  # noqa: E402
+
+
+def main(preset):
+    runs = index(preset)
+    print("| protocol | f [Hz] | profiles | stress | seepage | inertia | residual | residual / largest |")
+    print("|---|---|---|---|---|---|---|---|")
+    for kind, amp, label in ((DRY_CYCLE, None, "dry"), (WET_CYCLE, WET_PAIRS["i"], "wet (i)"),
+                             (WET_CYCLE, WET_PAIRS["ii"], "wet (ii)")):
+        for f, path in per_frequency(runs, kind, preset, amp).items():
+            attrs, s, prof = load(path)
+            m = closure(attrs, summarize(attrs, s, prof), prof)
+            if m is None:
+                continue
+            print("| %s | %g | %d | %.2g | %s | %.2g | %.2g | %.3f |" % (
+                label, f, m["profiles"], m["stress"], "-" if label == "dry" else "%.2g" % m["seepage"],
+                m["inertia"], m["residual"], m["ratio"]))
+
+
+if __name__ == "__main__":
+    main(driver_options(sys.argv[1:], (PRESET,), "momentum_closure.py").preset)
