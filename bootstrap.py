@@ -11,7 +11,7 @@ Command lines are ``key=value`` words, like config keys (configs/options.py, re-
 """
 from configs import ROOT  # noqa: F401  (the repository root, configs/__init__.py)
 from configs.options import (DEFAULT_PRESET, PRESET, Option, OptionError, clock, driver_options, flag,  # noqa: F401
-                             integers, parse_options, positive, preset, slurm_time)
+                             integers, parse_only_exit, parse_options, positive, preset, slurm_time)
 
 __all__ = ["ROOT", "Option", "OptionError", "parse_options", "driver_options", "preset", "integers", "flag",
-           "slurm_time", "clock", "positive", "DEFAULT_PRESET", "PRESET"]
+           "slurm_time", "clock", "positive", "DEFAULT_PRESET", "PRESET", "parse_only_exit"]

@@ -24,7 +24,7 @@ import numpy as np
 from scipy import optimize, stats
 
 __all__ = ["RUNNING_STRAIN", "DILATED", "BLOCKS", "LATE_FRACTION", "steady_start", "steady_friction", "fit_lambda",
-           "first_mode", "relaxation", "power_law"]
+           "first_mode", "steps_of", "relaxation", "power_law"]
 
 RUNNING_STRAIN = 0.1   # shear strain of the running mean of h that decides the steady window's start
 DILATED = 0.95         # share of the start's dilation after which the window may start (3 e-folds of it)
@@ -55,10 +55,11 @@ def steady_start(t, x, h):
     return int(hit[0]) if len(hit) else None
 
 
-def steady_friction(t, x, h, tau, sigma, phi, t0, d):
-    """Steady sliding of one run: {start_t0, strain (of the window), gamma_dot_t0 (1/t0), mu, mu_se, phi,
-    sigma (mean sigma'_n [Pa]), n} over the steady window of series t [s], x_top [m], h [m], tau and sigma
-    (the wall's contact reactions [Pa]), phi; None without a steady window."""
+def steady_friction(t, x, h, tau, sigma, phi, t0, d, rho_s):
+    """Steady sliding of one run: {start_t0, strain (of the window), gamma_dot_t0 (1/t0), inertial (I =
+    gamma_dot d / sqrt(sigma'_n / rho_s)), mu, mu_se, phi, sigma (mean sigma'_n [Pa]), n} over the steady window
+    of series t [s], x_top [m], h [m], tau and sigma (the wall's contact reactions [Pa]), phi; None without a
+    steady window. d [m], rho_s [kg/m3]."""
     i0 = steady_start(t, x, h)
     if i0 is None:
         return None
@@ -70,6 +71,7 @@ def steady_friction(t, x, h, tau, sigma, phi, t0, d):
     blocks = np.array([tau[a:b].mean() / sigma[a:b].mean() for a, b in zip(edges[:-1], edges[1:])])
     rate = (x[-1] - x[0]) / (t[-1] - t[0]) / h.mean()
     return dict(start_t0=float(t[0] / t0), strain=float((x[-1] - x[0]) / h.mean()), gamma_dot_t0=float(rate * t0),
+                inertial=float(rate * d / np.sqrt(sigma.mean() / rho_s)),
                 mu=float(tau.mean() / sigma.mean()), mu_se=float(blocks.std(ddof=1) / np.sqrt(BLOCKS)),
                 phi=float(phi.mean()), sigma=float(sigma.mean()), h_over_d=float(h.mean() / d), n=int(n))
 
@@ -104,38 +106,79 @@ def first_mode(y, u, y0, h):
     return 2.0 * np.sum(np.asarray(u, float) * np.sin(np.pi * s) * ds, axis=-1)
 
 
-def relaxation(t, y, vx, y0, h, t_step, t0):
-    """The first-mode relaxation after a velocity step (module docstring) of profiles vx [m/s] (rows at
-    times t [s], slab centres y [m], bottom wall line y0, layer h [m]) after t_step [s]:
-    {tau1_t0, tau1_lo, tau1_hi (95 %), zeta_v_t0 (= 4 tau1), a0 (the fitted amplitude / the profile's
-    V scale), n, t (t0 after the step) and a1 (/ a0) of the fitted rows}; None if too few rows follow."""
-    t, vx = np.asarray(t, float), np.asarray(vx, float)
-    y = np.asarray(y, float)
-    after = t > t_step
-    if after.sum() < 8:
-        return None
-    ta, ua, ya = t[after], vx[after], y[after]
-    late = ta >= ta[0] + (1 - LATE_FRACTION) * (ta[-1] - ta[0])
-    u_inf = ua[late].mean(axis=0)
-    a1 = first_mode(ya, ua - u_inf, y0, h)
-    tt = (ta - t_step) / t0
-    early = ~late
-    a_start = a1[0]
-    if not np.isfinite(a_start) or a_start == 0:
-        return None
-    below = np.flatnonzero(a1[early] / a_start < 1 / np.e)          # the first e-fold, as the fit's start
-    guess = max(float(tt[early][below[0]]) if len(below) else float(tt[early][-1]), 1.0)
-    f = (lambda tt, a, tau: a * np.exp(-tt / tau))
+def steps_of(c, t0, ramp, t_end):
+    """[(start, end [s], velocity before, after [m/s, / V*])] of a stepped velocity run's steps: one step at
+    forcing.velocity_step_t0, or with forcing.velocity_period_t0 > 0 a step at every half period, up and down."""
+    step = c.get("forcing.velocity_step_t0", 0.0)
+    if step <= 0:
+        return []
+    v1, v2 = c["forcing.velocity_over_vstar"], c["forcing.velocity_after_over_vstar"]
+    start, half = ramp + step * t0, 0.5 * c.get("forcing.velocity_period_t0", 0.0) * t0
+    if half <= 0:
+        return [(start, t_end, v1, v2)]
+    out, k = [], 0
+    while start + k * half < t_end - 0.5 * half:
+        before, after = (v1, v2) if k % 2 == 0 else (v2, v1)
+        out.append((start + k * half, min(start + (k + 1) * half, t_end), before, after))
+        k += 1
+    return out
+
+
+def _fit(tt, a1):
+    """(tau [t0], its standard error, amplitude) of a1 = A exp(-tt/tau) + C, or None. The offset C is what
+    taking u_inf as the late mean of a step of finite span leaves (a1's late mean is zero, its true limit is
+    not: -A <exp(-t/tau)> over the late part)."""
+    below = np.flatnonzero(a1 / a1[0] < 1 / np.e) if a1[0] else []
+    guess = max(float(tt[below[0]]) if len(below) else float(tt[-1]) / 3, 1.0)
     try:
-        popt, pcov = optimize.curve_fit(f, tt[early], a1[early], p0=(a_start, guess), maxfev=20000)
+        popt, pcov = optimize.curve_fit(lambda x, a, tau, c: a * np.exp(-x / tau) + c, tt, a1,
+                                        p0=(a1[0], guess, 0.0), maxfev=20000)
     except (RuntimeError, ValueError):
         return None
-    se = np.sqrt(np.diag(pcov))
-    q = stats.t.ppf(0.975, max(early.sum() - 2, 1))
-    tau1 = float(popt[1])
-    return dict(tau1_t0=tau1, tau1_lo=tau1 - q * float(se[1]), tau1_hi=tau1 + q * float(se[1]),
-                zeta_v_t0=4 * tau1, a0=float(popt[0]), n=int(early.sum()),
-                t=tt[early].tolist(), a1=(a1[early] / popt[0]).tolist())
+    return float(popt[1]), float(np.sqrt(pcov[1, 1])), float(popt[0])
+
+
+def relaxation(t, y, vx, y0, h, steps, t0):
+    """The first-mode relaxation after the velocity steps (module docstring) of profiles vx [m/s] (rows at times
+    t [s], slab centres y [m], bottom wall line y0, layer h [m]); steps: steps_of's [(start, end, V before,
+    after / V*)]. Each step's a1(t), with u_inf its profile's mean over its last LATE_FRACTION and over its
+    velocity jump (so that steps up and down add), is put on a common grid of the profile interval and
+    averaged over the steps, then fitted with A exp(-t/tau1) + C over the whole span (_fit). Returns {tau1_t0, tau1_lo, tau1_hi (95 %:
+    the fit's, widened to the jackknife over steps where there are >= 3), zeta_v_t0 (= 4 tau1), a0 (the
+    fitted amplitude, over the stacked curve's first points), steps, n, t (t0 after a step), a1 (stacked)};
+    None if too few rows follow."""
+    t, vx, y = np.asarray(t, float), np.asarray(vx, float), np.asarray(y, float)
+    dt_prof = float(np.median(np.diff(t))) if t.size > 1 else 0.0
+    pieces = []
+    for start, end, before, after in steps:
+        m = (t > start) & (t <= end)
+        if m.sum() < 8:
+            continue
+        ts, us, ys = t[m], vx[m], y[m]
+        late = ts >= ts[0] + (1 - LATE_FRACTION) * (ts[-1] - ts[0])
+        a1 = first_mode(ys, us - us[late].mean(axis=0), y0, h)
+        pieces.append(((ts - start) / t0, a1 / (before - after)))   # steps up and down add
+    if not pieces or dt_prof <= 0:
+        return None
+    span = min(p[0][-1] for p in pieces)
+    grid = np.arange(0.5, span / (dt_prof / t0), 1.0) * dt_prof / t0
+
+    def stack(ps):
+        return np.mean([np.interp(grid, tt, a) for tt, a in ps], axis=0)
+    a1 = stack(pieces)
+    vstar_scale = np.abs(a1[:3]).mean()          # the stacked curve's scale (m/s per V*): its first points
+    fit = _fit(grid, a1 / vstar_scale) if vstar_scale > 0 else None
+    if fit is None:
+        return None
+    tau1, se, amp = fit
+    if len(pieces) >= 3:                         # jackknife over the steps
+        loo = [f[0] for f in (_fit(grid, stack(pieces[:k] + pieces[k + 1:]) / vstar_scale) for k in range(len(pieces)))
+               if f is not None]
+        if len(loo) == len(pieces):
+            se = max(se, float(np.sqrt((len(loo) - 1) / len(loo) * np.sum((np.array(loo) - np.mean(loo)) ** 2))))
+    q = stats.t.ppf(0.975, max(len(pieces) - 1, 1) if len(pieces) >= 3 else max(grid.size - 2, 1))
+    return dict(tau1_t0=tau1, tau1_lo=tau1 - q * se, tau1_hi=tau1 + q * se, zeta_v_t0=4 * tau1, a0=amp,
+                steps=len(pieces), n=int(grid.size), t=grid.tolist(), a1=(a1 / vstar_scale).tolist())
 
 
 def power_law(x, y, level=0.95):
@@ -157,15 +200,16 @@ def velocity_run(attrs, s, prof):
     c = attrs["config"]
     t0, ramp = attrs["t0"], attrs["ramp_time"]
     t = np.asarray(s["t"], float)
-    t_step = ramp + c.get("forcing.velocity_step_t0", 0.0) * t0 if c.get("forcing.velocity_step_t0", 0.0) > 0 else None
+    steps = steps_of(c, t0, ramp, float(t[-1]))
+    t_step = steps[0][0] if steps else None
     keep = t <= t_step if t_step is not None else np.ones(t.size, bool)
     keep &= t >= ramp
     out = dict(velocity_over_vstar=c["forcing.velocity_over_vstar"], t_step_t0=c.get("forcing.velocity_step_t0", 0.0),
                steady=steady_friction(t[keep], s["x_top"][keep], s["h"][keep], s["reaction_t"][keep],
-                                      s["reaction_n"][keep], s["phi"][keep], t0, c["grains.d"]))
-    if t_step is not None and prof and "vx" in prof:
+                                      s["reaction_n"][keep], s["phi"][keep], t0, c["grains.d"], c["grains.rho_s"]))
+    if steps and prof and "vx" in prof:
         h = float(np.mean(np.asarray(s["h"], float)[t > t_step]))
-        r = relaxation(prof["t"], prof["y_centre"], prof["vx"], attrs["y_bottom"], h, t_step, t0)
+        r = relaxation(prof["t"], prof["y_centre"], prof["vx"], attrs["y_bottom"], h, steps, t0)
         if r is not None:
             k = max(1, int(np.ceil(len(r["t"]) / MAX_KEPT)))
             r["t"], r["a1"] = r["t"][::k], r["a1"][::k]

@@ -18,7 +18,7 @@ back-and-forth of the wall at the forcing frequency, which carries no net slip, 
 Two onsets of failure under a quasi-static ramp (docs/analysis.md, "first slip and continuous sliding"):
 the *first slip* is the first time the windowed slip rate exceeds v_th; the onset of *continuous
 sliding* is the first time t1 from which it stays above v_th for ``failure.sustain_t0`` (3000 t0, as
-measured on GranFrix in ../shared/DESIGN.md). A layer that slips and arrests before it slides has the
+as run on GranFrix here: docs/preparation.md). A layer that slips and arrests before it slides has the
 first well before the second. The same definitions run online in the recorder (:class:`OnsetTracker`)
 and offline on a run's series (:func:`slip_onsets`); tests check they agree.
 """

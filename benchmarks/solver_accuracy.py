@@ -19,7 +19,7 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
-from bootstrap import ROOT  # noqa: E402
+from bootstrap import ROOT, driver_options  # noqa: E402
 
 from physics import pore_fluid_ref  # noqa: E402
 from engines.native import porefluid_native as native  # noqa: E402
@@ -95,6 +95,7 @@ def periodic():
 
 
 def main():
+    driver_options(sys.argv[1:], (), "solver_accuracy.py")
     tr, t_end, dt_stable = transient()
     pe = periodic()
     out = dict(D=D, h=H, t_end=t_end, explicit_dt_limit=dt_stable, transient=tr, periodic=pe)

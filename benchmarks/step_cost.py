@@ -16,7 +16,7 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
-from bootstrap import ROOT, Option, OptionError, parse_options  # noqa: E402
+from bootstrap import ROOT, Option, OptionError, parse_only_exit, parse_options  # noqa: E402
 
 import numpy as np  # noqa: E402
 
@@ -76,6 +76,7 @@ def main(argv):
         o = parse_options(argv, OPTIONS, "step_cost.py", passthrough=True)
         _, over = parse_overrides(o.rest)
         p = load_params([], over)
+        parse_only_exit("step_cost.py")
     except (OptionError, ConfigError) as e:
         sys.exit(str(e))
     global now

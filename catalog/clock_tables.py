@@ -4,8 +4,9 @@
   paper scale, the shear rates ``LAMBDA_INERTIAL`` in inertial number I = gamma_dot d / sqrt(sigma'_n/rho_s), each
   run long enough for ``LAMBDA_STRAIN`` of shear strain: mu(gamma_dot) = tau/sigma'_n against mu_k + lambda
   gamma_dot (paper Eq. 16, Table 1).
-- ``zeta_rows``: the same sliding at ``STEP_INERTIAL[0]``, stepped to ``STEP_INERTIAL[1]`` after ``STEP_STRAIN``, at
-  every thickness of ``THICKNESSES``: the velocity profile's relaxation gives the momentum diffusivity, so zeta_v.
+- ``zeta_rows``: the same sliding at ``STEP_INERTIAL[0]``, then ``ZETA_HALVES`` steps between it and ``STEP_INERTIAL[1]``
+  after ``STEP_STRAIN``, at every thickness of ``THICKNESSES``: the stacked relaxation of the velocity profile
+  gives the momentum diffusion time zeta_v.
 - ``map_rows``: the thickness series of the map (dry Protocol 1, no frequency scaling),
   loads by the study's rule from each packing's own threshold (analysis.thresholds), ``MAP_FREQS`` at each h.
 
@@ -13,9 +14,16 @@ A wall velocity / V* for a shear rate is I sqrt(sigma'_n/rho_s) h / V*: the same
 rate, so the rate-dependent friction the relaxation probes is the same. Pure: no YADE.
 """
 import math
+import os
+
+from analysis.thresholds import thresholds_of
+from catalog import records
+from catalog.runfile import read_run
+from catalog.study import entries
+from configs import ROOT
 
 __all__ = ["THICKNESSES", "PRESET_OF_H", "LAMBDA_INERTIAL", "LAMBDA_STRAIN", "STEP_INERTIAL", "STEP_STRAIN",
-           "STEP_AFTER_T0", "MAP_FREQS", "velocity_over_vstar", "lambda_rows", "zeta_rows", "map_rows"]
+           "ZETA_HALVES", "zeta_half_t0", "MAP_FREQS", "velocity_over_vstar", "lambda_rows", "zeta_rows", "map_rows", "measured_thresholds"]
 
 THICKNESSES = (16, 24, 32, 48, 64)                         # h/d of the series (issue: 16, 24, 32, 48, 64 d)
 PRESET_OF_H = {16: "h16", 24: "h24", 32: "h32", 48: "paper", 64: "h64"}   # configs/presets.toml
@@ -26,7 +34,10 @@ SLOW_I, SLOW_DT = 3e-3, 0.3    # up to this I, dt = 0.3 t_crit (gentle contacts,
 #                                docs/choices.md "time step"); faster runs keep base.toml's 0.15, and one row checks it
 STEP_INERTIAL = (3e-3, 1e-2)   # I before and after the velocity step (the lambda range's middle)
 STEP_STRAIN = 1.0              # shear strain of steady sliding before the step
-STEP_AFTER_T0 = 5.0e4          # t0 run after the step: > 5 zeta_v of Eq. 16 at 64 d (1.8e4 t0 / 4 per Dirichlet mode)
+ZETA_HALVES = 6                # steps up and down after the steady sliding (forcing.velocity_period_t0), stacked
+ZETA_HALF_MIN_T0, ZETA_HALF_PER_D2 = 4000.0, 6.0   # each step lasts max(4000, 6 (h/d)^2) t0: >= 4-6 relaxation
+#   times if tau1 grows as h^2 from the 500-800 t0 a single step gave at 16-24 d (docs/clocks.md), and the fit's
+#   offset (analysis/clocks.py _fit) takes what a shorter span leaves
 ZETA_PACKINGS = (1, 2)
 ZETA_SAMPLE_T0 = 4.0           # a sample every 4 t0, a profile every 20 t0 after (and before) the step
 ZETA_PROFILE_EVERY = 5
@@ -39,6 +50,7 @@ MAP_FREQS = {16: (100, 500, 1000, 2000, 5000, 10000), 24: (100, 500, 1000, 2000,
 # frequencies, so that its records are those cells' draws
 MAP_PACKINGS = (1, 2, 3)
 PREP = "configs/prep/granfrix.toml"
+SWEEPS = os.path.join(ROOT, "configs", "sweeps")
 SIGMA_EFF = 0.75   # sigma'_n/sigma0 of the velocity runs: configs/dry_velocity.toml's mean, 1 - wet_velocity.toml's P0
 
 
@@ -74,21 +86,28 @@ def lambda_rows(p):
     return rows
 
 
+def zeta_half_t0(h):
+    """t0 each velocity step of the zeta_v runs lasts at h/d (ZETA_HALF_MIN_T0, ZETA_HALF_PER_D2)."""
+    return max(ZETA_HALF_MIN_T0, ZETA_HALF_PER_D2 * h ** 2)
+
+
 def zeta_rows(p):
     """Velocity steps at every THICKNESSES on ZETA_PACKINGS (dry): STEP_STRAIN at STEP_INERTIAL[0], then
-    STEP_AFTER_T0 at STEP_INERTIAL[1], densely profiled."""
+    ZETA_HALVES steps of zeta_half_t0 between the two rates, densely profiled."""
     rows = []
     for h in THICKNESSES:
         for seed in ZETA_PACKINGS:
             v1 = velocity_over_vstar(STEP_INERTIAL[0], h, SIGMA_EFF, p)
             v2 = velocity_over_vstar(STEP_INERTIAL[1], h, SIGMA_EFF, p)
             t_step = STEP_STRAIN * h / v1                                   # t0
+            half = zeta_half_t0(h)
             rows.append({"description": "zeta_h%d_s%d" % (h, seed), "config": "configs/dry_velocity.toml,%s" % PREP,
                          "preset": PRESET_OF_H[h], "layer.seed": seed,
                          "forcing.velocity_over_vstar": float("%.4g" % v1),
                          "forcing.velocity_after_over_vstar": float("%.4g" % v2),
                          "forcing.velocity_step_t0": float("%.5g" % t_step),
-                         "forcing.duration": float("%.4g" % ((t_step + STEP_AFTER_T0) * p.t0 + 1000 * p.t0)),
+                         "forcing.velocity_period_t0": 2 * half,
+                         "forcing.duration": float("%.4g" % ((t_step + ZETA_HALVES * half) * p.t0 + 1000 * p.t0)),
                          "output.min_sample_t0": ZETA_SAMPLE_T0, "output.profile_every": ZETA_PROFILE_EVERY,
                          "numerics.dt_over_tcrit": 0.15})
     return rows
@@ -112,3 +131,23 @@ def map_rows(thresholds, duration_keys, margin, amplitude):
                 row.update(duration_keys(preset, f))
                 rows.append(row)
     return rows
+
+
+def measured_thresholds():
+    """{(h/d, seed): continuous-sliding sigma'/sigma0} of the series' dry ramps and the paper study's, and the
+    rows still missing."""
+    out, missing = {}, []
+    for table in ("thickness_thresholds.table", "paper_thresholds.table"):
+        for e in entries([os.path.join(SWEEPS, table)], ROOT):
+            if e.p.wet or "granfrix" not in e.row.get("config", "") or e.p.layer.seed not in MAP_PACKINGS:
+                continue
+            src = e.source()
+            thr = None
+            if src is not None:
+                attrs, s, _ = records.read_record(src) if src == e.record else read_run(src)
+                thr = thresholds_of(attrs, s)["sliding"]
+            if thr is None:
+                missing.append("%s (%s)" % (e.description, e.status))
+            else:
+                out[(int(round(e.p.layer.h_over_d)), e.p.layer.seed)] = thr
+    return out, missing

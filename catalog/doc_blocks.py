@@ -1,45 +1,55 @@
-"""Generated tables inside the docs: find a table by its header line and put a script's fresh one in its place,
-prose around it untouched (yade_scripts/update_results_doc.py). No YADE."""
+"""Generated blocks inside README.md and docs/*.md: text a script writes from the records, never typed.
 
-__all__ = ["HEADERS", "DocError", "replace_tables"]
+A block is delimited by two HTML comments (invisible when the page is rendered)::
 
+    <!-- generated: <block id> -->
+    ...lines written by catalog/doc_tables.py GENERATORS[<block id>]...
+    <!-- end generated -->
 
-HEADERS = ("| protocol | pair | tau = 0 | start |",                 # P(mode | protocol, frequency)
-           "| f [Hz] | paper (Sec. 3.1) |",                         # the map beside the paper's
-           "| protocol | pair | tau = 0 | f [Hz] | dt/t_crit |",     # failure against the velocity threshold
-           "| protocol | pair | f [Hz] | packing | cycles run |",     # run through without the stop rule
-           "| table | part | runs |")                                # the cost by table
+``yade_scripts/update_docs.py`` rewrites every block from the committed records; tests/test_docs.py fails when a
+block differs from what its generator writes now (a record added, a default changed, a table typed over).
+No YADE.
+"""
+import re
+
+__all__ = ["BEGIN", "END", "DocError", "blocks", "fill"]
+
+BEGIN = re.compile(r"^<!-- generated: (?P<id>[\w.:-]+) -->$")
+END = "<!-- end generated -->"
 
 
 class DocError(ValueError):
-    """A block the document or regime_map.py's output lacks (named in the message)."""
+    """A block without its end, an unknown block id (named in the message)."""
 
 
-def _block(lines, head, where, first=False):
-    """(start, end) of the table whose header line starts with ``head`` (end: first line not a row): the
-    only one, or with ``first`` the first one."""
-    starts = [k for k, line in enumerate(lines) if line.startswith(head)]
-    if not starts or (len(starts) > 1 and not first):
-        raise DocError("%s: %d tables start with %r (need %s)" % (where, len(starts), head,
-                                                                  "one" if first else "exactly one"))
-    end = starts[0]
-    while end < len(lines) and lines[end].startswith("|"):
-        end += 1
-    return starts[0], end
+def blocks(lines, where="doc"):
+    """[(block id, first line of its body, line of its end marker)] of a page's lines."""
+    out, open_ = [], None
+    for k, line in enumerate(lines):
+        m = BEGIN.match(line.strip())
+        if m:
+            if open_ is not None:
+                raise DocError("%s:%d: block %r opens inside block %r" % (where, k + 1, m.group("id"), open_[0]))
+            open_ = (m.group("id"), k + 1)
+        elif line.strip() == END:
+            if open_ is None:
+                raise DocError("%s:%d: an end marker without its block" % (where, k + 1))
+            out.append(open_ + (k,))
+            open_ = None
+    if open_ is not None:
+        raise DocError("%s: block %r has no end marker (%s)" % (where, open_[0], END))
+    return out
 
 
-def replace_tables(doc, out, where="doc"):
-    """``doc`` (lines) with its cost line and HEADERS tables replaced by those of ``out`` (regime_map.py's lines)."""
-    doc = list(doc)
-    cost = [line for line in out if line.startswith("cost:")]
-    table = _block(doc, HEADERS[0], where, first=True)[0]
-    at = [k for k, line in enumerate(doc[:table]) if line.startswith("cost:")]
-    if len(cost) != 1 or not at:
-        raise DocError("%s: need a 'cost:' line above the P(mode) table and one in regime_map.py's output "
-                       "(found %d, %d)" % (where, len(at), len(cost)))
-    doc[at[-1]] = cost[0]
-    for head in HEADERS:
-        i, j = _block(doc, head, where, first=True)
-        oi, oj = _block(out, head, "regime_map.py output")
-        doc[i:j] = out[oi:oj]
-    return doc
+def fill(lines, generate, where="doc"):
+    """The page's lines with every block's body replaced by generate(block id) (a list of lines);
+    generate raises KeyError for an unknown id, reported as DocError naming the page."""
+    out, last = [], 0
+    for bid, start, end in blocks(lines, where):
+        try:
+            body = generate(bid)
+        except KeyError:
+            raise DocError("%s: unknown generated block %r" % (where, bid)) from None
+        out += lines[last:start] + list(body)
+        last = end
+    return out + lines[last:]

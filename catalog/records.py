@@ -71,11 +71,23 @@ def _pre_failure_rows(profiles, attrs, summary, m):
     return rows[_keep(len(rows), PRE_FAILURE_CYCLES * PRE_FAILURE_PER_PERIOD)]
 
 
-def write_record(path, attrs, series, profiles, summary):
-    """Write the record of one run atomically (temporary file, then rename); returns its size [bytes]."""
+MAX_BYTES = 150_000    # a record's size cap: a larger one is written again with its row caps halved
+
+
+def write_record(path, attrs, series, profiles, summary, caps=(MAX_SERIES, MAX_PROFILES)):
+    """Write the record of one run atomically (temporary file, then rename), within MAX_BYTES (its row caps
+    halved until it fits: a thick layer's profiles have more slabs); returns its size [bytes]."""
+    size = _write_record(path, attrs, series, profiles, summary, *caps)
+    while size > MAX_BYTES and caps[1] > 10:
+        caps = (caps[0] // 2 if size > 2 * MAX_BYTES else caps[0], caps[1] // 2)
+        size = _write_record(path, attrs, series, profiles, summary, *caps)
+    return size
+
+
+def _write_record(path, attrs, series, profiles, summary, max_series, max_profiles):
     n = min((len(v) for v in series.values()), default=0)
     peak = [int(np.argmax(np.abs(series["vx_top"][:n])))] if "vx_top" in series and n else []
-    rows = _keep(n, MAX_SERIES, peak)
+    rows = _keep(n, max_series, peak)
     data = {"series": {}, "profiles": {}}
     for k, v in series.items():
         if k in DROPPED:
@@ -83,7 +95,7 @@ def write_record(path, attrs, series, profiles, summary):
         v = np.asarray(v[:n])[rows]
         data["series"][k] = v if k in DOUBLE else v.astype(np.float32)
     m = min((len(v) for v in profiles.values()), default=0)
-    prows = _keep(m, MAX_PROFILES, _pre_failure_rows(profiles, attrs, summary, m))
+    prows = _keep(m, max_profiles, _pre_failure_rows(profiles, attrs, summary, m))
     for k, v in profiles.items():
         v = np.asarray(v[:m])[prows]
         if k in GRIDS:

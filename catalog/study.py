@@ -18,6 +18,7 @@ and ``preset``). Each table line resolves, without YADE, to its Params and so to
 Figures and tables draw a study's runs through :func:`entries`, never by searching runs/ for the newest
 file, so the demo and ad-hoc runs never enter a study's figure.
 """
+import contextlib
 import glob
 import os
 
@@ -29,7 +30,7 @@ from catalog.status import checkpoint_progress, file_undersampled, run_status, u
 from configs.params import ConfigError
 from configs.tables import row_params, table_lines
 
-__all__ = ["Entry", "MEAN_LOAD_SLIDE", "entries", "TODO", "study_tables", "tables_of",
+__all__ = ["Entry", "MEAN_LOAD_SLIDE", "entries", "records_only", "TODO", "study_tables", "tables_of",
            "STEP_MS", "WET_OVER_DRY", "step_ms", "PROFILE_MS", "profile_ms"]
 
 TODO = ("paused", "dead", "failed", "missing", "unreadable", "damaged record", "undersampled")   # (re)run these
@@ -39,7 +40,7 @@ STEP_MS = {"paper": 1.5, "small": 0.1, "tiny": 0.1}
 # the thickness series' presets (configs/presets.toml h16-h64; l = h, so N ~ h^2 and a step ~ N, docs/performance.md):
 # the paper's ms x (h/48)^2, an upper bound at h < 48 (small's measured 0.1 ms is 0.6 x that scaling)
 STEP_MS.update({"h%d" % h: round(STEP_MS["paper"] * (h / 48.0) ** 2, 3) for h in (16, 24, 32, 64)})
-# a wet step over a dry one (docs/performance.md, "Session 11": 1.39 with step_cost at paper scale, 1.38 in
+# a wet step over a dry one (docs/performance.md, "Wet against dry": 1.39 with step_cost at paper scale, 1.38 in
 # the study's own 1 Hz runs side by side, 1.40 at small): STEP_MS is a dry step's
 WET_OVER_DRY = 1.4
 # ms per y-profile with its stress profile (docs/performance.md, "Profiles": 12 at paper with two jobs
@@ -118,7 +119,10 @@ class Entry:
 
     def source(self):
         """Path the figures read: the record if there is one, else the complete run file, else None. An
-        under-sampled record stays what they read while its row runs again, until the new run is complete."""
+        under-sampled record stays what they read while its row runs again, until the new run is complete.
+        Under ``records_only()`` (the docs' generated blocks) only the committed record counts."""
+        if _RECORDS_ONLY:
+            return self.record if os.path.exists(self.record) else None
         if self.status == "recorded" or (self.sparse_record and self.status != "complete"):
             return self.record
         if self.status == "complete" or (self.status == "undersampled" and run_status(self.run_file) == "complete"):
@@ -184,6 +188,21 @@ class Entry:
         p = self.p
         ms = self.max_steps(starts_made) * step_ms(p.preset, p.wet) + self.max_profiles() * profile_ms(p.preset)
         return ms / 3.6e6
+
+
+_RECORDS_ONLY = False
+
+
+@contextlib.contextmanager
+def records_only():
+    """Within it, Entry.source() reads the committed records alone, never a run file of this machine: what the
+    docs quote is what results/ holds on any clone (catalog/doc_tables.py)."""
+    global _RECORDS_ONLY
+    old, _RECORDS_ONLY = _RECORDS_ONLY, True
+    try:
+        yield
+    finally:
+        _RECORDS_ONLY = old
 
 
 def entries(tables, root, results_dir=None):

@@ -13,7 +13,7 @@ do not run); ``pause_at=HH:MM`` (or seconds since the epoch; else $GOUGE_PAUSE_A
 import os
 import time
 
-from .options import Option, OptionError, clock, flag, parse_options, positive
+from .options import Option, OptionError, clock, flag, parse_only_exit, parse_options, positive
 from .params import ConfigError, load_params, parse_overrides
 from .tables import read_row, row_overrides
 
@@ -62,6 +62,7 @@ def resolve(argv, root, environ=os.environ):
     files = [f if os.path.isabs(f) else os.path.join(root, f) for f in files]
     flags = {"interactive": o.interactive, "pause_at": pause_deadline(o, environ)}
     p = load_params(files, over)
+    parse_only_exit("run")                   # $GOUGE_PARSE_ONLY: the command line and its config are valid
     if flags.get("interactive"):         # an interactive session never writes a study's run file
         p.flat["output.dir"] = os.path.join(p.output.dir, "interactive")
         p.flat["output.overwrite"] = True

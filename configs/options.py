@@ -13,7 +13,7 @@ import types
 
 from configs.params import DEFAULT_PRESET, PRESETS
 
-__all__ = ["Option", "OptionError", "parse_options", "driver_options", "preset", "integers", "flag",
+__all__ = ["Option", "OptionError", "parse_options", "driver_options", "PARSE_ONLY_ENV", "parse_only_exit", "preset", "integers", "flag",
            "slurm_time", "clock", "positive", "DEFAULT_PRESET", "PRESET"]
 
 
@@ -120,9 +120,23 @@ def parse_options(argv, options, script, tables=False, passthrough=False):
     return types.SimpleNamespace(tables=out_tables, rest=rest, **values)
 
 
+PARSE_ONLY_ENV = "GOUGE_PARSE_ONLY"   # set: a driver parses its command line, says so and exits 0 (tests/test_docs.py)
+
+
+def parse_only_exit(script):
+    """Exit 0 once the command line has parsed, when $GOUGE_PARSE_ONLY is set (the docs' commands are checked
+    that way, without running them)."""
+    if os.environ.get(PARSE_ONLY_ENV):
+        print("%s: the command line parses" % script)
+        raise SystemExit(0)
+
+
 def driver_options(argv, options, script, **kw):
     """:func:`parse_options`, or exit with its one-line message (status 1) before anything runs."""
     try:
-        return parse_options(argv, options, script, **kw)
+        o = parse_options(argv, options, script, **kw)
     except OptionError as e:
         raise SystemExit(str(e)) from None
+    if not o.rest:
+        parse_only_exit(script)
+    return o

@@ -118,6 +118,7 @@ RANGES = {
     "forcing.velocity_over_vstar": nonneg(),
     "forcing.velocity_step_t0": nonneg(),
     "forcing.velocity_after_over_vstar": nonneg(),
+    "forcing.velocity_period_t0": nonneg(),
     "start.kind": one_of(START_KINDS),
     "start.rest_rate_over_vstar": positive(),
     "start.window_t0": positive(),

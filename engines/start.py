@@ -18,7 +18,7 @@ creep of the non-failure window (~1e-5 V*). With ``start.perturb = "hold"`` (def
 packing before the ramp to the mean load, so it is amplified through the ramp's slip and the hold, and
 each replicate has a start of its own; ``"cycle"`` applies it to the shared start at the cycle's start,
 where a layer at rest barely amplifies it (docs/choices.md, "replicates"). Each replicate is a draw of
-the run's outcome (../shared/DESIGN.md, "the mode of one run is a random draw").
+the run's outcome (docs/results.md, "The regime map": the mode of one run is a random draw).
 """
 import fcntl
 import json

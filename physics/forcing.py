@@ -23,7 +23,9 @@ Shear (the third field of a kind): "stress" (the paper's protocols: the shear st
 "velocity" (the velocity-controlled kinds: the top wall moves in x at :func:`wall_velocity`, its x degree of
 freedom blocked, while sigma_n stays imposed in y; its shear resistance is what is measured: docs/clocks.md).
 The wall velocity is forcing.velocity_over_vstar V* from the run's start, and forcing.velocity_after_over_vstar
-V* from forcing-clock time forcing.velocity_step_t0 t0 on (a velocity step; 0 = none).
+V* from forcing-clock time forcing.velocity_step_t0 t0 on (a velocity step; 0 = none); with
+forcing.velocity_period_t0 > 0 it then alternates between the two every half period (a square wave of steps
+up and down, whose responses are stacked: analysis/clocks.py).
 
 Entry into the cycle (docs/choices.md, "start from rest"): with ``start.kind = "rest"`` a cyclic run
 begins from the state held at rest at its mean load, with phase 0 for the sine (sigma_n at its mean,
@@ -89,7 +91,11 @@ def wall_velocity(p, t):
         return np.zeros_like(t)
     v = np.full_like(t, fc.velocity_over_vstar * p.vstar)
     if fc.velocity_step_t0 > 0:
-        v = np.where(forcing_clock(p, t) >= fc.velocity_step_t0 * p.t0, fc.velocity_after_over_vstar * p.vstar, v)
+        since = forcing_clock(p, t) - fc.velocity_step_t0 * p.t0
+        after = since >= 0
+        if fc.velocity_period_t0 > 0:           # the steps' square wave: V2 in even half periods, V1 in odd
+            after &= np.floor(since / (0.5 * fc.velocity_period_t0 * p.t0)) % 2 == 0
+        v = np.where(after, fc.velocity_after_over_vstar * p.vstar, v)
     return v
 
 

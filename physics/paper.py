@@ -1,4 +1,6 @@
-"""Numbers quoted from the paper (../shared/paper/cyclic_gouge_paper.tex), each with where it is stated.
+"""Numbers quoted from the paper, each with where it is stated: P. Sarma, E. Aharonov, R. Toussaint, S. Parez,
+*How effective normal stress oscillations advance failure in fault gouge: frequency dependence, non-failure
+window, and the role of dilation* (data: https://doi.org/10.5281/zenodo.21031756).
 
 Only what the code compares against or builds a study from; the scene's own physics comes from the
 config (configs/base.toml, configs/presets.toml cite Table 1 for their values).

@@ -31,7 +31,7 @@ def test_the_relaxation_after_a_velocity_step_gives_eq16s_zeta_v():
     t = t_step + np.arange(-20, 3000) * 40 * t0
     u = _diffusion(slabs, np.maximum(t - t_step, 0), D, h, 1.0, 3.0)
     u[t <= t_step] = 1.0 * slabs / h
-    r = clocks.relaxation(t, np.broadcast_to(y0 + slabs, u.shape), u, y0, h, t_step, t0)
+    r = clocks.relaxation(t, np.broadcast_to(y0 + slabs, u.shape), u, y0, h, [(t_step, t[-1], 1.0, 3.0)], t0)
     tau1 = h ** 2 / (np.pi ** 2 * D) / t0
     assert r["tau1_t0"] == pytest.approx(tau1, rel=0.02) and r["tau1_lo"] < r["tau1_t0"] < r["tau1_hi"]
     lam = D * 2640 * (1 - 0.185) / 0.75e7                     # s: the lambda of that diffusivity
@@ -51,3 +51,25 @@ def test_a_power_law_exponent_comes_back():
     h = np.array([16, 24, 32, 48, 64.0])
     fit = clocks.power_law(h, 3.0 * h ** 2 * np.exp(np.random.default_rng(0).normal(0, 0.02, h.size)))
     assert fit["b_lo"] < 2.0 < fit["b_hi"] and fit["b"] == pytest.approx(2.0, abs=0.1)
+
+
+def test_steps_up_and_down_stack_and_their_interval_holds_the_true_time():
+    """A square wave of velocity steps (forcing.velocity_period_t0) on a noisy layer: the stacked first mode
+    of six steps up and down gives tau1 with an interval that holds the diffusion's."""
+    h, D, t0, y0 = 0.48, 2.94, 3.63e-6, 0.1
+    slabs = np.linspace(0, h, 25)[1:-1]
+    tau1 = h ** 2 / (np.pi ** 2 * D) / t0
+    half, rng = 6 * tau1, np.random.default_rng(7)
+    c = {"forcing.velocity_step_t0": 1000.0, "forcing.velocity_period_t0": 2 * half,
+         "forcing.velocity_over_vstar": 1.0, "forcing.velocity_after_over_vstar": 3.0}
+    steps = clocks.steps_of(c, t0, 0.0, (1000.0 + 6 * half) * t0)
+    assert len(steps) == 6 and [s[2:] for s in steps[:2]] == [(1.0, 3.0), (3.0, 1.0)]
+    t = np.arange(0, 1000.0 + 6 * half, 20.0) * t0
+    u = np.empty((t.size, slabs.size))
+    for k, (start, end, v1, v2) in enumerate(steps):
+        m = (t > start) & (t <= end)
+        u[m] = _diffusion(slabs, t[m] - start, D, h, v1, v2)
+    u[t <= steps[0][0]] = slabs / h
+    u += rng.normal(0, 0.15, u.shape)                      # slab noise, 15 % of the slow speed
+    r = clocks.relaxation(t, np.broadcast_to(y0 + slabs, u.shape), u, y0, h, steps, t0)
+    assert r["steps"] == 6 and r["tau1_lo"] < tau1 < r["tau1_hi"] and r["tau1_t0"] == pytest.approx(tau1, rel=0.15)

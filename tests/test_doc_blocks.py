@@ -1,19 +1,29 @@
-"""Generated tables inside the docs (catalog/doc_blocks.py)."""
+"""Generated blocks inside the docs (catalog/doc_blocks.py): found by their markers, refilled, prose untouched."""
 import pytest
 
+from catalog.doc_blocks import END, DocError, blocks, fill
 
 
-def test_results_doc_tables_are_replaced_and_a_missing_one_named(monkeypatch):
-    """catalog/doc_blocks.py swaps the cost line and each table by its header, prose untouched."""
-    from catalog.doc_blocks import HEADERS, DocError, replace_tables
-    doc = ["# Results", "cost: of another study", "cost: old", "prose before"]
-    out = ["wrote x", "cost: 9 CPU-hours"]
-    for k, head in enumerate(HEADERS):
-        doc += [head + " old |", "|---|", "| old row |", "", "prose %d" % k]
-        out += ["", head + " new |", "|---|", "| new row %d |" % k, "| another |"]
-    new = replace_tables(doc, out)
-    assert new[1:3] == ["cost: of another study", "cost: 9 CPU-hours"] and "prose before" in new and "prose 2" in new
-    assert sum(line.startswith("| old") for line in new) == 0 and "| new row 1 |" in new
-    assert new.count("| another |") == len(HEADERS)
-    with pytest.raises(DocError, match="regime_map.py output"):
-        replace_tables(doc, out[:2])
+def test_a_block_is_refilled_between_its_markers_and_the_prose_stays():
+    page = ["# T", "prose", "<!-- generated: a:x -->", "old 1", "old 2", END, "more prose",
+            "<!-- generated: b:y -->", END, "end"]
+    assert [b[0] for b in blocks(page)] == ["a:x", "b:y"]
+    new = fill(page, {"a:x": ["new"], "b:y": ["one", "two"]}.__getitem__)
+    assert new == ["# T", "prose", "<!-- generated: a:x -->", "new", END, "more prose",
+                   "<!-- generated: b:y -->", "one", "two", END, "end"]
+    assert fill(new, {"a:x": ["new"], "b:y": ["one", "two"]}.__getitem__) == new      # idempotent
+
+
+@pytest.mark.parametrize("page, match", [
+    (["<!-- generated: a -->", "x"], "no end marker"),
+    (["x", END], "without its block"),
+    (["<!-- generated: a -->", "<!-- generated: b -->", END], "opens inside"),
+])
+def test_a_broken_block_is_named(page, match):
+    with pytest.raises(DocError, match=match):
+        blocks(page, "page.md")
+
+
+def test_an_unknown_block_is_named_with_its_page():
+    with pytest.raises(DocError, match="page.md: unknown generated block 'zz'"):
+        fill(["<!-- generated: zz -->", END], {}.__getitem__, "page.md")

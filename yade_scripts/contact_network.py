@@ -11,6 +11,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
+from bootstrap import parse_only_exit  # noqa: E402
 from analysis.contacts import network  # noqa: E402
 from engines.yade_env import O  # noqa: E402
 
@@ -26,6 +27,7 @@ def scene_network(path):
 
 
 def main(paths):
+    parse_only_exit("contact_network.py")
     if not paths:
         sys.exit(__doc__)
     missing = [p for p in paths if not os.path.isfile(p)]

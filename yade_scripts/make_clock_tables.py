@@ -16,10 +16,6 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))
 from bootstrap import ROOT, Option, driver_options  # noqa: E402
 
 from catalog import clock_tables as ct, sweeps  # noqa: E402
-from analysis.thresholds import thresholds_of  # noqa: E402
-from catalog import records  # noqa: E402
-from catalog.runfile import read_run  # noqa: E402
-from catalog.study import entries  # noqa: E402
 from configs.tables import write_table  # noqa: E402
 from configs import load_params  # noqa: E402
 from physics.paper import PAIRS  # noqa: E402
@@ -27,26 +23,6 @@ from physics.paper import PAIRS  # noqa: E402
 OPTIONS = (Option("margin", float, 0.02, "sigma0 between the trough and the packing's threshold (the study's rule)"),)
 SWEEPS = os.path.join(ROOT, "configs", "sweeps")
 GENERATOR = "yade_scripts/make_clock_tables.py"
-
-
-def measured_thresholds():
-    """{(h/d, seed): continuous-sliding sigma'/sigma0} of the series' dry ramps and the paper study's, and the
-    rows still missing."""
-    out, missing = {}, []
-    for table in ("thickness_thresholds.table", "paper_thresholds.table"):
-        for e in entries([os.path.join(SWEEPS, table)], ROOT):
-            if e.p.wet or "granfrix" not in e.row.get("config", "") or e.p.layer.seed not in ct.MAP_PACKINGS:
-                continue
-            src = e.source()
-            thr = None
-            if src is not None:
-                attrs, s, _ = records.read_record(src) if src == e.record else read_run(src)
-                thr = thresholds_of(attrs, s)["sliding"]
-            if thr is None:
-                missing.append("%s (%s)" % (e.description, e.status))
-            else:
-                out[(int(round(e.p.layer.h_over_d)), e.p.layer.seed)] = thr
-    return out, missing
 
 
 def main(argv):
@@ -58,7 +34,7 @@ def main(argv):
     print(write_table(os.path.join(SWEEPS, "clocks_zeta.table"), ct.zeta_rows(p),
                       "velocity steps I = %g -> %g at h/d = %s (zeta_v)" % (ct.STEP_INERTIAL + (list(ct.THICKNESSES),)),
                       ROOT, GENERATOR))
-    thr, missing = measured_thresholds()
+    thr, missing = ct.measured_thresholds()
     if missing:
         print("thickness_map.table not written: thresholds missing for %s" % "; ".join(missing))
         return

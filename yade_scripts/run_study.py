@@ -14,7 +14,7 @@ of the budget less PAUSE_MARGIN_S (configs/cli.py) as its pause deadline ($GOUGE
 engines/checkpoint.py): one that runs slower than its worst case checkpoints and pauses instead of being
 killed with the session. ``pieces=1`` also starts the jobs that do not fit, once none that fits is left
 for a free core, if the part before their first step (start from rest, maybe packing) fits or they have a
-checkpoint (``_pausable``): each runs until the deadline, pauses, and the next session's run_study resumes
+checkpoint (``_pausable``): each runs until the deadline, pauses, and the next run_study resumes
 it where it stopped (its worst case shrinks by what its checkpoint holds), so a run longer than any
 session is done over several. Two jobs that need the same start
 from rest that is not made yet never run at once (one would wait on the other's lock). ``order=cost``
@@ -50,7 +50,7 @@ OPTIONS = (Option("preset", preset, None, "every table of this preset's study (r
                   "step_cost.py against docs/performance.md): the worst cases are scaled by it"),
            Option("order", parse_order, "cost", "cost: cheapest first; long: dearest first; table: the tables' order"),
            Option("pieces", flag, False, "also start jobs that do not fit, to pause at the budget's end and resume "
-                  "in the next session (after those that fit)"),
+                  "in the next run (after those that fit)"),
            Option("only", str, None, "run only the line with this description (repeatable)", repeat=True),
            Option("autogroup", parse_nice, None, "nice value [-20, 19] of each job's autogroup (Linux, /proc/<pid>/"
                   "autogroup; below 0 needs root): e.g. -5 so that work beside the study takes its CPU from neither"),

@@ -13,7 +13,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
-from bootstrap import ROOT  # noqa: E402
+from bootstrap import ROOT, driver_options  # noqa: E402
 
 from analysis.stability import violations      # noqa: E402
 from configs import ConfigError, load_params   # noqa: E402
@@ -48,6 +48,7 @@ CASES = [("k_%g" % k, WET, {"fluid.k_mean": k}) for k in (1e-16, 1e-14, 1e-12, 1
 
 
 def main():
+    driver_options(sys.argv[1:], (), "stability_matrix.py")      # no options: a one-line refusal of any
     rows = {}
     for name, (proto, base), over in CASES:
         o = dict(base, **over, **{"output.dir": OUT, "output.name": name, "output.overwrite": True,
