@@ -23,7 +23,7 @@ from analysis.thresholds import ramp_thresholds
 from configs.params import base_value
 from physics.forcing import criterion_window, is_hold, is_periodic, is_ramp, is_velocity
 
-__all__ = ["summarize", "slip_rate", "failure_window", "same_trajectory"]
+__all__ = ["summarize", "slip_rate", "failure_window", "same_trajectory", "outcome_lines"]
 
 
 def failure_window(attrs):
@@ -110,3 +110,48 @@ def same_trajectory(m1, m2):
     def same(x, y):
         return (x is None and y is None) or (x is not None and y is not None and abs(x - y) <= 1e-9 * max(abs(x), abs(y), 1e-300))
     return all(same(m1.get(k), m2.get(k)) for k in ("hold_t0", "t_fail", "first_cycle_vmax"))
+
+
+def outcome_lines(attrs, m):
+    """What a run found, in words (its summary m = summarize(...), its attrs): for a cyclic run whether it
+    failed by the criterion, the onset [t0, cycles], the mode, the max windowed slip rate, phi0 -> phi_f, and
+    whether it ran long enough to decide (continuous sliding needs failure.sustain_t0 after the onset); a
+    ramp's thresholds; a hold's rest or slide; a velocity run's steady friction and relaxation."""
+    c = attrs["config"]
+    kind, name = c["forcing.kind"], attrs.get("run_name", "run")
+    if m.get("mode") == "ramp":
+        return ["%s: quasi-static ramp; first slip at sigma'_n/sigma0 = %s, continuous sliding from %s"
+                % (name, _num(m.get("first"), "%.4f"), _num(m.get("sliding"), "%.4f"))]
+    if m.get("mode") == "velocity":
+        st, r = m.get("steady"), m.get("relaxation")
+        out = ["%s: steady sliding at %g V*: %s" % (name, m["velocity_over_vstar"], "mu = %.4f +- %.4f at I = %.3g, "
+               "from %.0f t0 on (%.2f of strain)" % (st["mu"], st["mu_se"], st["inertial"], st["start_t0"], st["strain"])
+               if st else "no steady window (too short a run)")]
+        if r:
+            out.append("  relaxation after %d velocity steps: tau1 = %.0f t0 [%.0f, %.0f], zeta_v = %.0f t0"
+                       % (r["steps"], r["tau1_t0"], r["tau1_lo"], r["tau1_hi"], r["zeta_v_t0"]))
+        return out
+    if is_hold(kind):
+        return ["%s: start from rest: %s" % (name, "slid at the mean load (the draw's outcome, no cycle)" if m.get("slid")
+                                             else "at rest after its ramp")]
+    if not is_periodic(kind):
+        return ["%s: %s run, max V/V* %s" % (name, kind, _num(m.get("vmax"), "%.3g"))]
+    run_t0 = m.get("sim_t0", float("nan"))
+    sustain = c.get("failure.sustain_t0", base_value("failure.sustain_t0"))
+    failed = m.get("t_fail") is not None
+    out = ["%s: %s by the criterion (windowed net slip rate > %g V*)%s" % (
+        name, "failed" if failed else "did not fail", c["failure.velocity_over_vstar"],
+        "; onset %.0f t0 = %.3f cycles; mode %s" % (m["t_fail_t0"], m["t_fail_cycles"], m["mode"]) if failed else ""),
+        "  max windowed rate %s V* (first cycle %s); phi %.4f -> %s; %.1f cycles, %.0f t0 run"
+        % (_num(m.get("vmax_rate"), "%.3g"), _num(m.get("first_cycle_vmax"), "%.3g"), m["phi0"],
+           _num(m.get("phi_f"), "%.4f") if failed else "(no onset)", m.get("cycles", float("nan")), run_t0)]
+    if run_t0 < sustain:
+        out.append("  too short to decide: %.0f t0 run, shorter than failure.sustain_t0 = %g t0, so it cannot show "
+                   "continuous sliding (Mode III) whatever it does" % (run_t0, sustain))
+    elif failed and m.get("slide_at_stop"):
+        out.append("  provisional: the stop rule ended it less than a period after a slide began (docs/analysis.md)")
+    return out
+
+
+def _num(x, fmt):
+    return "-" if x is None or x != x else fmt % x

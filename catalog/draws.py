@@ -8,6 +8,7 @@ asked (``replicates=True``: the regime map, the probability statements). ``load`
 (``USED``), so a figure can list the files it drew. No YADE, no plotting.
 """
 import os
+import re
 
 from analysis.summary import summarize as _summarize
 from catalog import records
@@ -17,7 +18,7 @@ from configs import ROOT, load_params
 from physics.forcing import DRY_CYCLE, DRY_RAMP, WET_CYCLE, is_hold, is_ramp
 from physics.paper import PAIRS as WET_PAIRS   # Delta P / sigma0 of the two pairs
 
-__all__ = ["INJECTION_RATE", "EXCLUDED", "USED", "UNDERSAMPLED", "Missing", "tables", "index", "find", "regime_rows", "threshold_groups", "delay_pairs", "twins",
+__all__ = ["INJECTION_RATE", "EXCLUDED", "USED", "UNDERSAMPLED", "GAPS", "Missing", "tables", "index", "find", "regime_rows", "threshold_groups", "delay_pairs", "twins",
            "other_run_costs",
            "per_frequency", "load", "summarize", "require", "dry_wet"]
 
@@ -32,7 +33,12 @@ UNDERSAMPLED = set()                         # records index() found sampled spa
 
 
 class Missing(Exception):
-    """A figure or table lacks runs; the message lists them."""
+    """A figure or table lacks runs; the message lists them. ``outcome``: every run it lacks is an outcome
+    (its start slid at the mean load, no cycle to draw), not a run left to make."""
+
+    def __init__(self, message, outcome=False):
+        super().__init__(message)
+        self.outcome = outcome
 
 
 def tables(preset, replicates=False):
@@ -117,11 +123,32 @@ def summarize(attrs, s, prof):
     return dict(_summarize(attrs, s, prof), **attrs["summary"])
 
 
-def require(found):
-    """found: {label: path or None}; raise Missing naming the absent ones."""
+GAPS = []      # (label, why) of the runs a figure asked for and did not find since the last save()
+SLID = "its start slid at the mean load before any cycle (a mean-load slide: no cycle to draw)"
+
+
+def _why_missing(label, preset):
+    """Why a labelled run ("dry 1 Hz", "wet (i) 100 Hz", ...) is missing: its start slid at the mean load (a
+    draw's outcome: no cycle to draw), or it is not recorded (what to run)."""
+    m = re.search(r"([\d.]+) Hz", label)
+    wet = "wet" in label or "sheared" in label or "tau=0" in label
+    if m and preset:
+        f = float(m.group(1))
+        for _, c in index(preset, slid=True):
+            if abs(c["forcing.frequency"] - f) < 1e-9 * f and (c["forcing.kind"] == WET_CYCLE) == wet:
+                return SLID
+    return "not recorded: yade_scripts/sweep_status.py preset=%s says what to run" % preset
+
+
+def require(found, preset=None):
+    """found: {label: path or None}. The absent ones are kept in GAPS with why (the figure says so on itself,
+    common.save); Missing only when none is there, naming what to do."""
     missing = [k for k, v in found.items() if v is None]
-    if missing:
-        raise Missing("missing runs: " + ", ".join(missing))
+    if missing and len(missing) == len(found):
+        why = {k: _why_missing(k, preset) for k in missing}
+        raise Missing("nothing to draw: %s" % "; ".join("%s: %s" % kv for kv in why.items()),
+                      outcome=all(w == SLID for w in why.values()))
+    GAPS.extend((k, _why_missing(k, preset)) for k in missing)
     return found
 
 
@@ -132,7 +159,7 @@ def dry_wet(preset, freqs, runs=None):
     for f in freqs:
         found["dry %g Hz" % f] = find(DRY_CYCLE, preset, f, runs=runs)
         found["wet %g Hz" % f] = find(WET_CYCLE, preset, f, WET_PAIRS["i"], runs=runs)
-    return require(found)
+    return require(found, preset)
 
 
 def regime_rows(preset):
@@ -187,9 +214,17 @@ def delay_pairs(preset, runs=None, study=None):
             find(WET_CYCLE, preset, 1.0, WET_PAIRS["i"], runs=literal))
     if d and w:
         out.append(("the paper's loads", d, w))
-    main_ = require({"dry": find(DRY_CYCLE, preset, 1.0, runs=study),
-                     "wet": find(WET_CYCLE, preset, 1.0, WET_PAIRS["i"], runs=study)})
-    return out + [("the study's loads", main_["dry"], main_["wet"])]
+    main_ = {"dry 1 Hz": find(DRY_CYCLE, preset, 1.0, runs=study),
+             "wet 1 Hz": find(WET_CYCLE, preset, 1.0, WET_PAIRS["i"], runs=study)}
+    gone = [k for k, v in main_.items() if v is None]
+    if gone and not out:                       # a pair is the figure's point: half of one is nothing to draw
+        why = {k: _why_missing(k, preset) for k in gone}
+        raise Missing("nothing to draw: %s" % "; ".join("%s: %s" % kv for kv in why.items()),
+                      outcome=all(w == SLID for w in why.values()))
+    if gone:
+        GAPS.extend(("the study's pair, " + k, _why_missing(k, preset)) for k in gone)
+        return out
+    return out + [("the study's loads", main_["dry 1 Hz"], main_["wet 1 Hz"])]
 
 
 def threshold_groups(preset):

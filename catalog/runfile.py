@@ -21,7 +21,7 @@ import numpy as np
 
 from configs import ROOT as REPO
 
-__all__ = ["RunFile", "RunFileError", "git_commit", "machine", "read_attr", "read_run", "read_status"]
+__all__ = ["code_provenance", "diff_of", "RunFile", "RunFileError", "git_commit", "machine", "read_attr", "read_run", "read_status"]
 
 JSON_ATTRS = ("config", "engines", "sources", "machine")   # attributes stored as JSON text
 MIN_FREE = 10e6                                  # bytes a flush needs free (a flush writes far less)
@@ -31,16 +31,51 @@ class RunFileError(OSError):
     """A run file is unreadable or damaged (the message names the path)."""
 
 
-def git_commit():
+def git_commit(repo=None):
     """HEAD commit of the repository, with '+dirty' when the work tree has changes ('unknown' outside git)."""
+    repo = repo or REPO
     try:
-        head = subprocess.run(["git", "-C", REPO, "rev-parse", "HEAD"], capture_output=True, text=True,
+        head = subprocess.run(["git", "-C", repo, "rev-parse", "HEAD"], capture_output=True, text=True,
                               check=True).stdout.strip()
-        dirty = subprocess.run(["git", "-C", REPO, "status", "--porcelain", "--untracked-files=no"],
+        dirty = subprocess.run(["git", "-C", repo, "status", "--porcelain", "--untracked-files=no"],
                                capture_output=True, text=True).stdout.strip()
         return head + ("+dirty" if dirty else "")
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
+
+
+DIFF_KEEP_BYTES = 40_000   # a diff larger than this, compressed, is kept by its sha256 alone (records <= 150 kB)
+
+
+def code_provenance(repo=None):
+    """{git_commit, and when the work tree holds uncommitted changes to tracked files: git_dirty_files (their
+    paths), git_diff (``git diff HEAD``, zlib-compressed and base64, or its sha256 when larger than
+    DIFF_KEEP_BYTES), git_diff_sha256}: with it a run made by code no commit holds leads back to its code
+    (``git apply`` on the commit; catalog.runfile.diff_of reads it back)."""
+    import base64
+    import hashlib
+    import zlib
+    repo = repo or REPO
+    out = dict(git_commit=git_commit(repo))
+    if not out["git_commit"].endswith("+dirty"):
+        return out
+    files = subprocess.run(["git", "-C", repo, "diff", "HEAD", "--name-only"], capture_output=True,
+                           text=True).stdout.split()
+    diff = subprocess.run(["git", "-C", repo, "diff", "HEAD"], capture_output=True).stdout
+    packed = base64.b64encode(zlib.compress(diff, 9)).decode()
+    out.update(git_dirty_files=files, git_diff_sha256=hashlib.sha256(diff).hexdigest(),
+               git_diff=packed if len(packed) <= DIFF_KEEP_BYTES else "")
+    return out
+
+
+def diff_of(attrs):
+    """The uncommitted diff a run was made with (bytes), b"" for a clean commit, None if only its hash was kept."""
+    import base64
+    import zlib
+    if not str(attrs.get("git_commit", "")).endswith("+dirty"):
+        return b""
+    packed = attrs.get("git_diff")
+    return zlib.decompress(base64.b64decode(packed)) if packed else None
 
 
 def machine():

@@ -8,7 +8,8 @@ and ``preset``). Each table line resolves, without YADE, to its Params and so to
 - ``complete``: its run file is complete, the record not written yet (``collect_results.py``);
 - ``running``: a live process holds its lock; ``dead``: unfinished and nobody holds it (the next
   sweep resumes it from its checkpoint or starts it again); ``failed``, ``unreadable``, ``missing``;
-- ``damaged record``: a record that fails its checksum (restore it from git, or rerun);
+- ``damaged record``: a record that fails its checksum: restored from git (``git checkout -- <record>``), never
+  run again (a paper-scale row is hours; what is in results/ is never run again);
 - ``undersampled``: its record or run file samples sparser than its config asks now (catalog.status
   .undersampled: a low-frequency run made before the sampling resolved the failure window), so it is run
   again; the figures still draw the old record until then, the regime map does not count it;
@@ -25,15 +26,18 @@ import os
 from analysis.failure import MEAN_LOAD_SLIDE   # also the status of a row whose start slid
 from catalog import records
 from catalog.mean_load_slide import hold_files, slid_source
-from catalog.naming import run_name, run_path
+from catalog.naming import physics_hash, run_name, run_path
+from catalog.runfile import RunFileError, read_attr
 from catalog.status import checkpoint_progress, file_undersampled, run_status, undersampled
 from configs.params import ConfigError
 from configs.tables import row_params, table_lines
 
-__all__ = ["Entry", "MEAN_LOAD_SLIDE", "entries", "records_only", "TODO", "study_tables", "tables_of",
+__all__ = ["Entry", "MEAN_LOAD_SLIDE", "DAMAGED", "MISMATCH", "entries", "records_only", "TODO", "study_tables", "tables_of",
            "STEP_MS", "WET_OVER_DRY", "step_ms", "PROFILE_MS", "profile_ms"]
 
-TODO = ("paused", "dead", "failed", "missing", "unreadable", "damaged record", "undersampled")   # (re)run these
+TODO = ("paused", "dead", "failed", "missing", "unreadable", "undersampled")   # (re)run these
+DAMAGED = "damaged record"        # restored from git, not run (the status tools print the command)
+MISMATCH = "not this row's run"   # a record or run file at the row's path holding another run: an error, never used
 # ms per DEM step of one job with another on the second core (docs/performance.md, "Measured on the study's
 # own runs": 1.5-2.3 ms at paper, ~0.1 at small); the status tools' cost estimates only
 STEP_MS = {"paper": 1.5, "small": 0.1, "tiny": 0.1}
@@ -90,7 +94,18 @@ class Entry:
         self.error = None
         self.slid_source = None          # the hold's record or run file, when the start slid at the mean load
         self.sparse_record = False       # its record samples sparser than the row asks now (run again)
+        self.dirty = False               # its record was made by code no commit holds (git_commit "+dirty")
         self.status = self._status()
+
+    def _mismatch(self, what, path, attrs_preset, config):
+        """An error naming both when a file at this row's path is not this row's run (another preset, other
+        physics: a run file copied or named by hand), else None."""
+        own = physics_hash(config) if config else None
+        if attrs_preset == self.p.preset and own == physics_hash(self.p.flat):
+            return None
+        return ("%s %s holds a run of preset %s, physics %s; %s:%d asks preset %s, physics %s (its name): not this "
+                "row's run" % (what, os.path.relpath(path, self.root), attrs_preset, own,
+                               os.path.relpath(self.table, self.root), self.line, self.p.preset, physics_hash(self.p.flat)))
 
     def _status(self):
         if os.path.exists(self.record):
@@ -98,11 +113,23 @@ class Entry:
                 attrs, _, _ = records.verify_record(self.record, self.name)
             except records.RecordError as e:
                 self.error = str(e)
-                return "damaged record"
+                return DAMAGED
+            self.error = self._mismatch("record", self.record, attrs.get("preset"), attrs.get("config"))
+            if self.error:
+                return MISMATCH
+            self.dirty = str(attrs.get("git_commit", "")).endswith("+dirty")
             if not undersampled(attrs.get("sample_dt"), self.p):
                 return "recorded"
             self.sparse_record = True
         status = run_status(self.run_file)
+        if status not in ("missing", "unreadable") and os.path.exists(self.run_file):
+            try:
+                self.error = self._mismatch("run file", self.run_file, read_attr(self.run_file, "preset"),
+                                            read_attr(self.run_file, "config"))
+            except RunFileError as e:
+                self.error = str(e)
+            if self.error:
+                return MISMATCH
         if status in ("complete", "paused", "dead") and file_undersampled(self.run_file, self.p):
             return "undersampled"
         if self.sparse_record and status not in ("complete", "running", "paused", "dead"):
@@ -112,7 +139,7 @@ class Entry:
                 self.slid_source = slid_source(self.hold_run, self.hold_record)
             except records.RecordError as e:
                 self.error = str(e)
-                return "damaged record"
+                return DAMAGED
             if self.slid_source:
                 return MEAN_LOAD_SLIDE
         return status

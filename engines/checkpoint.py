@@ -7,8 +7,8 @@ fluid's state (pressure field, previous porosity, the drag forces it last applie
 ``setPermF`` forces). The pointer ``<run>.h5.ckpt.json`` is replaced atomically only once the folder is
 complete, so a killed checkpoint is never taken for a whole one. The two newest are kept, each with the
 sha256 of its files in its state.json: resuming verifies the newest and falls back to the one before it
-if it is damaged. Before writing, the free space of the run's folder is checked (twice the last
-checkpoint, at least ``MIN_FREE`` bytes): on a full disk the run stops with a one-line error naming the
+if it is damaged, and says so. Before writing, the free space of the run's folder is checked (COEXIST × the
+last checkpoint's size, or before the first one BYTES_PER_BODY per body): on a full disk the run stops with a one-line error naming the
 folder, and everything written before is kept.
 
 The recorder only requests a checkpoint; it is written by a PyRunner placed first in the engine list,
@@ -36,9 +36,10 @@ import numpy as np
 from catalog.status import checkpoint_pointer
 from engines.yade_env import O, wrapper as w
 
-__all__ = ["Checkpointer", "DiskFull", "latest", "remove_all", "MIN_FREE"]
+__all__ = ["Checkpointer", "DiskFull", "latest", "remove_all", "BYTES_PER_BODY"]
 
-MIN_FREE = 50e6          # bytes of free space a checkpoint needs at least
+BYTES_PER_BODY = 1000.0  # first checkpoint's size guess: a saved scene measured 380-430 B a body (the packings)
+COEXIST = 3              # checkpoints on disk at once while one is written (k - 1, k, and k + 1 being written)
 
 
 def save_scene_state(folder, session):
@@ -71,37 +72,52 @@ def _sha256(path):
 
 
 def _verified(folder, k=None):
-    """state dict of a checkpoint folder whose files match their checksums (and number k), else None."""
+    """(state dict, None) of a checkpoint folder whose files match their checksums (and number k), else
+    (None, what is wrong with it)."""
     try:
         with open(os.path.join(folder, "state.json")) as f:
             state = json.load(f)
         if k is not None and state.get("k") != k:
-            return None
+            return None, "its state.json is checkpoint %s's" % state.get("k")
         for name, digest in state.get("files", {}).items():
             if _sha256(os.path.join(folder, name)) != digest:
-                return None
+                return None, "%s fails its checksum" % name
         if not os.path.exists(os.path.join(folder, "scene.yade.gz")):
-            return None
-    except (OSError, ValueError):
-        return None
-    return state
+            return None, "scene.yade.gz is missing"
+    except OSError as e:
+        return None, "unreadable (%s)" % (e.strerror or e)
+    except ValueError as e:
+        return None, "state.json is damaged (%s)" % e
+    return state, None
 
 
 _pointer = checkpoint_pointer      # one naming convention for the writer and catalog/status.py
 
 
-def latest(run_path):
-    """(folder, state dict) of the newest checkpoint of a run that verifies (else the one before), or None."""
+def latest(run_path, log=None):
+    """(folder, state dict) of the newest checkpoint of a run that verifies (else the one before), or None.
+    What was passed over and why is said through log (a damaged newest checkpoint, both damaged)."""
+    say = log or (lambda *a: None)
     try:
         with open(_pointer(run_path)) as f:
             k = int(json.load(f)["k"])
-    except (OSError, ValueError, KeyError):
+    except FileNotFoundError:
         return None
+    except (OSError, ValueError, KeyError) as e:
+        say("the checkpoint pointer %s is damaged (%s): no checkpoint to resume from" % (_pointer(run_path), e))
+        return None
+    wrong = []
     for kk in (k, k - 1):
         folder = os.path.join(os.path.dirname(run_path), "%s.ckpt-%d" % (os.path.basename(run_path), kk))
-        state = _verified(folder, kk)
+        state, why = _verified(folder, kk)
         if state is not None:
+            if wrong:
+                say("checkpoint %d of %s is damaged (%s): resuming from checkpoint %d instead"
+                    % (k, os.path.basename(run_path), wrong[0], kk))
             return folder, state
+        wrong.append(why)
+    say("both checkpoints of %s are damaged (%d: %s; %d: %s): none to resume from"
+        % (os.path.basename(run_path), k, wrong[0], k - 1, wrong[1]))
     return None
 
 
@@ -152,11 +168,14 @@ class Checkpointer:
         rf = session.runfile
         rf.flush()
         d = os.path.dirname(os.path.abspath(self.run_path))
-        need = max(MIN_FREE, 2 * getattr(self, "_size", 0))
+        size = getattr(self, "_size", 0) or BYTES_PER_BODY * len(O.bodies)       # the last one's, or a guess
+        need = COEXIST * size
         free = shutil.disk_usage(d).free
         if free < need:
+            again = ("it resumes from checkpoint %d" % self.k if self.k else
+                     "it starts again: no checkpoint was written yet")
             raise DiskFull("disk full: %.3g MB free in %s, a checkpoint needs %.3g MB; free space there and run the "
-                           "same command again (it resumes from the last checkpoint)" % (free / 1e6, d, need / 1e6))
+                           "same command again (%s)" % (free / 1e6, d, need / 1e6, again))
         self.k += 1
         folder = "%s.ckpt-%d" % (os.path.basename(self.run_path), self.k)
         full = os.path.join(os.path.dirname(self.run_path), folder)

@@ -183,9 +183,11 @@ def ensure_packing(p, root, log=print):
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with open(path + ".lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
-        if not (os.path.exists(path) and os.path.exists(meta_path)):
+        made = not (os.path.exists(path) and os.path.exists(meta_path))
+        if made:
             meta = prepare(p, log)
             save_packing(path, meta_path, meta)
             log("saved packing %s" % path)
         layer, meta = load_packing(path, meta_path)
+    meta = dict(meta, cached=not made)        # wall_seconds is the making's, not this call's
     return layer, meta, path

@@ -28,7 +28,7 @@ from catalog.status import SAMPLING_KEYS, RunLock, RunLocked, file_undersampled,
 from engines import checkpoint, packing, scene, start
 from physics import forcing
 from engines.recorder import Recorder
-from catalog.runfile import RunFile, git_commit, machine, read_attr
+from catalog.runfile import RunFile, code_provenance, machine, read_attr
 from engines.yade_env import O, VERSION, wrapper as w
 
 __all__ = ["REPO", "RunComplete", "RunLocked", "run_name", "run_path", "run_status", "build_run", "run", "run_session"]
@@ -57,9 +57,10 @@ def _check_existing(p, path, log):
     status = run_status(path)
     if status == "complete":
         raise RunComplete("run file %s is complete; pass output.overwrite=true to run it again" % path)
-    resume = checkpoint.latest(path)
+    resume = checkpoint.latest(path, log)
     if resume is None:
-        log("run file %s is unfinished (%s) with no checkpoint: starting it again" % (path, status))
+        what = "dead: its last status %r, no process holds it" % status if status == "running" else status
+        log("run file %s is unfinished (%s) with no checkpoint to resume from: starting it again" % (path, what))
         checkpoint.remove_all(path)
         os.remove(path)
     return resume
@@ -150,7 +151,7 @@ def _provenance(p, root, layer, meta, pack_path, path, n_sample, start_meta, flu
     """Step 5: the run file's attributes: config, provenance, scales, geometry, start, engines."""
     sm = start_meta or {}
     attrs = dict(config=p.flat, preset=p.preset, sources=p.sources, yade_version=VERSION,
-                 git_commit=git_commit(), machine=machine(), seed=p.layer.seed, t0=p.t0, vstar=p.vstar, dt=p.dt,
+                 machine=machine(), seed=p.layer.seed, t0=p.t0, vstar=p.vstar, dt=p.dt,
                  f_sim=p.f_sim, period=p.period, ramp_time=p.ramp_time, duration=p.duration,
                  length=layer.length, wall_area=layer.wall_area, thickness_D=layer.wall_area / layer.length,
                  y_bottom=layer.y_bottom, packing=os.path.relpath(pack_path, root), phi0=meta["phi0"],
@@ -161,6 +162,7 @@ def _provenance(p, root, layer, meta, pack_path, path, n_sample, start_meta, flu
                  engines=[type(e).__name__ + (":" + e.label if e.label else "") for e in O.engines])
     if fluid is not None:
         attrs.update(fluid.attrs())
+    attrs.update(code_provenance())          # the commit, and the diff of uncommitted code if there is one
     return attrs
 
 

@@ -18,7 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402,F401
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))   # the repository (bootstrap.py)
 from bootstrap import PRESET, ROOT, driver_options  # noqa: E402
 
-from catalog.draws import USED, UNDERSAMPLED, Missing  # noqa: E402
+from catalog.draws import GAPS, USED, UNDERSAMPLED, Missing  # noqa: E402
 
 def out_dir():
     return os.environ.get("GOUGE_FIG_OUT", os.path.join(ROOT, "figures", "out"))
@@ -60,15 +60,18 @@ def save(fig, name):
     os.makedirs(out, exist_ok=True)
     used = sorted(set(USED))
     sparse = [u for u in used if u in UNDERSAMPLED]
-    if sparse:
-        fig.text(0.005, -0.01, "%s: %s" % (SPARSE_NOTE, ", ".join(_short(u) for u in sparse)),
-                 fontsize=6, va="top", wrap=True)
+    notes = (["%s: %s" % (SPARSE_NOTE, ", ".join(_short(u) for u in sparse))] if sparse else []) + \
+        ["not drawn: %s (%s)" % gap for gap in GAPS]          # catalog.draws.require: what is missing, and why
+    for k, note in enumerate(notes):
+        fig.text(0.005, -0.01 - 0.03 * k, note, fontsize=6, va="top", wrap=True)
     for ext in ("png", "pdf"):
-        fig.savefig(os.path.join(out, "%s.%s" % (name, ext)), dpi=120, bbox_inches="tight" if sparse else None)
+        fig.savefig(os.path.join(out, "%s.%s" % (name, ext)), dpi=120, bbox_inches="tight" if notes else None)
     with open(os.path.join(out, name + ".runs.txt"), "w") as f:
-        f.write("\n".join(os.path.relpath(u, ROOT) + ("  # " + SPARSE_NOTE if u in UNDERSAMPLED else "")
-                          for u in used) + "\n")
-    del USED[:]
+        f.write("\n".join([os.path.relpath(u, ROOT) + ("  # " + SPARSE_NOTE if u in UNDERSAMPLED else "")
+                           for u in used] + ["# not drawn: %s (%s)" % gap for gap in GAPS]) + "\n")
+    if GAPS:
+        print("%s: drawn without %s" % (name, "; ".join("%s (%s)" % gap for gap in GAPS)))
+    del USED[:], GAPS[:]
     plt.close(fig)
     print("figure: %s (from %d runs: %s)" % (os.path.join(out, name + ".png"), len(used),
                                              ", ".join(os.path.basename(u) for u in used)))

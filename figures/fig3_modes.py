@@ -15,6 +15,8 @@ def main(preset):
     for ax, f, lab in zip(axes.flat, FREQS, "ABCD"):
         title = []
         for kind, ls in (("wet", "-"), ("dry", ":")):
+            if not found["%s %g Hz" % (kind, f)]:
+                continue
             a, s, prof = load(found["%s %g Hz" % (kind, f)])
             m = summarize(a, s, prof)
             ax.plot(s["t"] / a["t0"], s["vx_top"] / a["vstar"], "k" + ls, lw=0.8, label=kind)

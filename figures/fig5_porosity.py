@@ -13,9 +13,11 @@ def main(preset):
     r = require({"1 Hz": find(WET_CYCLE, preset, 1.0, WET_PAIRS["i"]),
                  "100 Hz": find(WET_CYCLE, preset, 100.0, WET_PAIRS["i"]),
                  "1000 Hz": find(WET_CYCLE, preset, 1000.0, WET_PAIRS["i"]),
-                 "injection": find(WET_RAMP, preset, rate=INJECTION_RATE)})
+                 "injection": find(WET_RAMP, preset, rate=INJECTION_RATE)}, preset)
     fig, ax = plt.subplots(figsize=(7, 4))
     for (label, path), col in zip(r.items(), ("r", "b", "m", "g")):
+        if not path:
+            continue
         a, s, p = load(path)
         m = summarize(a, s, p)
         ref = m["t_fail"] if m["t_fail"] is not None else s["t"][-1]

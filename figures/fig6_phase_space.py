@@ -12,9 +12,12 @@ def main(preset):
     r = require({"injection": find(WET_RAMP, preset, rate=INJECTION_RATE),
                  "1 Hz": find(WET_CYCLE, preset, 1.0, WET_PAIRS["i"]),
                  "100 Hz": find(WET_CYCLE, preset, 100.0, WET_PAIRS["i"]),
-                 "1000 Hz": find(WET_CYCLE, preset, 1000.0, WET_PAIRS["i"])})
+                 "1000 Hz": find(WET_CYCLE, preset, 1000.0, WET_PAIRS["i"])}, preset)
     fig, axes = plt.subplots(2, 2, figsize=(10, 7))
     for ax, (label, path), lab in zip(axes.flat, r.items(), "ABCD"):
+        if not path:
+            ax.set_axis_off()
+            continue
         a, s, p = load(path)
         m = summarize(a, s, p)
         on = s["t"] > a["ramp_time"]

@@ -47,6 +47,9 @@ def main(preset):
     for row, kind in enumerate(("dry", "wet")):
         for col, f in enumerate(FREQS):
             ax = axes[row, col]
+            if not found["%s %g Hz" % (kind, f)]:
+                ax.set_axis_off()
+                continue
             a, s, prof, m, on, note, _ = best_run(found["%s %g Hz" % (kind, f)], runs)
             terms = momentum_terms(prof, a["config"]["grains.E"], a["config"]["grains.d"], a["y_bottom"])
             if on.sum() < 3:                    # failed too early to show: the whole forcing phase instead

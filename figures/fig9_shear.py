@@ -17,10 +17,12 @@ def main(preset):
     for f in FREQS:
         found["sheared %g Hz" % f] = find(WET_CYCLE, preset, f, WET_PAIRS["i"])
         found["tau=0 %g Hz" % f] = find(WET_CYCLE, preset, f, WET_PAIRS["i"], tau0=True)
-    require(found)
+    require(found, preset)
     fig, axes = plt.subplots(2, 2, figsize=(10, 6.5))
     for ax, f, lab in zip(axes.flat, FREQS, "ABCD"):
         for key, col in (("sheared", "tab:orange"), ("tau=0", "tab:blue")):
+            if not found["%s %g Hz" % (key, f)]:
+                continue
             a, s, _ = load(found["%s %g Hz" % (key, f)])
             on = s["t"] > a["ramp_time"]
             ax.plot(s["t"][on] / a["t0"], thickness_change(s["h"][on]), color=col, lw=0.8, label=key)

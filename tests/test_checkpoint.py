@@ -31,6 +31,19 @@ def yade_run(work_dir, name, wait=True, extra=()):
     return proc
 
 
+def _time_to_first_step(work_dir):
+    """s from starting a short run to its "running" line (YADE's start-up and the scene's build), the run's
+    own end (its outcome read back from the file) left out."""
+    t = time.time()
+    proc = yade_run(work_dir, "startup", wait=False, extra=["forcing.cycles=0.05"])
+    for line in iter(proc.stdout.readline, b""):
+        if line.startswith(b"running startup.h5"):
+            startup = time.time() - t
+            break
+    proc.communicate(timeout=300)
+    return startup
+
+
 _WHOLE = {}
 
 
@@ -83,9 +96,7 @@ def test_a_run_paused_at_its_deadline_resumes_losing_nothing(work_dir, tiny_pack
     """pause_after= (run_study's and SLURM's $GOUGE_PAUSE_AT): checkpoint, status "paused", stop; the same
     command resumes from exactly there, and the run ends as an uninterrupted one does."""
     aw, sw, _ = whole_run(work_dir)                                    # (it made the start from rest)
-    t = time.time()
-    yade_run(work_dir, "startup", extra=["forcing.cycles=0.05"])     # YADE's start-up and the scene's build
-    startup = time.time() - t
+    startup = _time_to_first_step(work_dir)                            # YADE's start-up and the scene's build
     path = os.path.join(work_dir, "ckruns", "paused.h5")
     out = yade_run(work_dir, "paused", extra=["pause_after=%.1f" % (startup + 0.4 * aw["wall_seconds"])])
     assert "paused paused.h5" in out, out

@@ -51,8 +51,32 @@ def test_damaged_newest_checkpoint_falls_back_to_the_one_before(tmp_path):
         state = dict(k=k, files={"scene.yade.gz": checkpoint._sha256(str(d / "scene.yade.gz"))})
         (d / "state.json").write_text(json.dumps(state))
     (tmp_path / "r.h5.ckpt.json").write_text(json.dumps(dict(k=2, folder="r.h5.ckpt-2")))
-    assert checkpoint.latest(run)[1]["k"] == 2
+    said = []
+    assert checkpoint.latest(run, said.append)[1]["k"] == 2 and said == []
     (tmp_path / "r.h5.ckpt-2" / "scene.yade.gz").write_bytes(b"scene 2 but cut")
-    assert checkpoint.latest(run)[1]["k"] == 1
+    assert checkpoint.latest(run, said.append)[1]["k"] == 1                   # the fall-back is said, with why
+    assert said == ["checkpoint 2 of r.h5 is damaged (scene.yade.gz fails its checksum): resuming from checkpoint 1 "
+                    "instead"]
     (tmp_path / "r.h5.ckpt-1" / "state.json").write_text("{trunc")
-    assert checkpoint.latest(run) is None
+    assert checkpoint.latest(run, said.append) is None                        # both: each one's damage named
+    assert "both checkpoints of r.h5 are damaged (2: scene.yade.gz fails its checksum; 1: state.json is damaged" in said[-1]
+
+
+def test_the_disk_check_is_sized_from_the_state_and_says_whether_a_rerun_resumes(tmp_path, monkeypatch):
+    """The first checkpoint asks COEXIST x BYTES_PER_BODY per body (a tiny state: ~kB, not 50 MB); before any
+    checkpoint the message says the rerun starts again, after one that it resumes from it."""
+    import types
+    from engines.yade_env import O
+    O.reset()
+    from yade import utils
+    O.bodies.append([utils.sphere((0, 0, i), 0.5) for i in range(40)])
+    ck = checkpoint.Checkpointer(str(tmp_path / "r.h5"))
+    rf = types.SimpleNamespace(flush=lambda: None)
+    need = checkpoint.COEXIST * checkpoint.BYTES_PER_BODY * 40
+    monkeypatch.setattr(checkpoint.shutil, "disk_usage", lambda d: types.SimpleNamespace(free=need - 1))
+    with pytest.raises(checkpoint.DiskFull, match="needs 0.12 MB.*starts again: no checkpoint was written yet"):
+        ck.save(types.SimpleNamespace(runfile=rf))
+    ck.k, ck._size = 3, 1e6
+    with pytest.raises(checkpoint.DiskFull, match="needs 3 MB.*resumes from checkpoint 3"):
+        ck.save(types.SimpleNamespace(runfile=rf))
+    O.reset()

@@ -64,16 +64,28 @@ def test_all_figures_render_from_the_study_only(figure_study, monkeypatch, tmp_p
                             os.path.abspath(os.path.join(ROOT, u)).startswith(work) for u in used)
 
 
-def test_make_all_fails_when_a_figure_cannot_be_drawn(figure_study, monkeypatch, tmp_path):
+def test_a_figure_draws_what_exists_says_what_is_missing_and_make_all_fails_only_for_runs_to_make(figure_study,
+                                                                                                  monkeypatch, tmp_path):
+    """Without the tau = 0 table, Fig. 9 is drawn from its sheared runs and names the missing ones on itself and in
+    its runs list (why: not recorded, what to run): make_all succeeds. Without the wet tables too, Fig. 9 has
+    nothing to draw: make_all fails, saying what to run, and removes the figure's stale PNG."""
+    import subprocess
     tables, work = figure_study
-    monkeypatch.setenv("GOUGE_TABLES", ":".join(t for t in tables if "tau0" not in t))   # Fig. 9 lacks its runs
     monkeypatch.setenv("GOUGE_FIG_OUT", str(tmp_path))
     monkeypatch.setenv("GOUGE_RESULTS", os.path.join(work, "results"))
+
+    def make_all(names):
+        monkeypatch.setenv("GOUGE_TABLES", ":".join(t for t in tables if not any(n in t for n in names)))
+        return subprocess.run([sys.executable, os.path.join(FIG_DIR, "make_all.py"), "preset=tiny"],
+                              capture_output=True, text=True, env=dict(os.environ))
+    out = make_all(["tau0"])
+    assert out.returncode == 0 and "fig9_shear_tiny: drawn without tau=0 1 Hz (not recorded" in out.stdout
+    listed = open(str(tmp_path / "fig9_shear_tiny.runs.txt")).read()
+    assert "# not drawn: tau=0 1000 Hz (not recorded: yade_scripts/sweep_status.py preset=tiny" in listed
     (tmp_path / "fig9_shear_tiny.png").write_bytes(b"stale")
-    import subprocess
-    out = subprocess.run([sys.executable, os.path.join(FIG_DIR, "make_all.py"), "preset=tiny"], capture_output=True,
-                         text=True, env=dict(os.environ))
-    assert out.returncode == 1 and "fig9_shear: not drawn" in out.stdout
+    out = make_all(["tau0", "wet_i", "wet_ii", "injection"])
+    assert out.returncode == 1 and "fig9_shear: not drawn, nothing to draw" in out.stdout
+    assert "sweep_status.py preset=tiny: what to run" in out.stdout
     assert not (tmp_path / "fig9_shear_tiny.png").exists()
 
 

@@ -1,5 +1,6 @@
 """Figure-ready records: round trip, decimation, refusal of damage (catalog/records.py)."""
 import os
+import subprocess
 
 import numpy as np
 import pytest
@@ -46,3 +47,22 @@ def test_records_round_trip_decimate_and_refuse_damage(tmp_path):
         f.write(b"\0" * 64)
     with pytest.raises(records.RecordError, match=path):
         records.read_record(path)
+
+
+def test_a_run_from_uncommitted_code_keeps_the_diff_that_leads_back_to_it(tmp_path):
+    """catalog/runfile.py code_provenance: a clean work tree gives its commit alone; one with uncommitted changes
+    to tracked files gives commit+dirty, the files, and the diff itself, which diff_of reads back."""
+    from catalog.runfile import code_provenance, diff_of
+    repo = str(tmp_path)
+    git = ["git", "-C", repo, "-c", "user.email=t@t", "-c", "user.name=t"]
+    subprocess.run(["git", "init", "-q", repo], check=True)
+    (tmp_path / "a.py").write_text("x = 1\n")
+    subprocess.run(git + ["add", "a.py"], check=True)
+    subprocess.run(git + ["commit", "-qm", "a"], check=True)
+    clean = code_provenance(repo)
+    assert not clean["git_commit"].endswith("+dirty") and "git_diff" not in clean and diff_of(clean) == b""
+    (tmp_path / "a.py").write_text("x = 2\n")
+    (tmp_path / "untracked.py").write_text("y = 0\n")          # untracked files are not the code that ran
+    dirty = code_provenance(repo)
+    assert dirty["git_commit"] == clean["git_commit"] + "+dirty" and dirty["git_dirty_files"] == ["a.py"]
+    assert b"-x = 1\n+x = 2" in diff_of(dirty)

@@ -123,3 +123,11 @@ def test_every_configured_contact_law_has_a_scene_entry_and_others_are_refused()
     assert set(CONTACT_LAWS) == set(scene.CONTACT_LAWS)
     with pytest.raises(ConfigError, match="grains.contact_law"):
         tiny_params(grains__contact_law="hertz")
+
+
+def test_a_cached_packing_says_it_was_made_earlier(tiny_packing):
+    """engines/packing.py ensure_packing: the second call loads the cache and says so (its wall_seconds are the
+    making's; yade_scripts/prepare.py prints them under that name)."""
+    p, _, meta = tiny_packing
+    _, again, _ = packing.ensure_packing(p, ROOT, log=lambda *a: None)
+    assert again["cached"] and again["wall_seconds"] == meta["wall_seconds"]

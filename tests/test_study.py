@@ -11,7 +11,7 @@ import pytest
 from catalog.study import entries
 from catalog.runfile import read_run
 from tests.conftest import ROOT
-from tests.study_helpers import run_line, tiny_table
+from tests.study_helpers import ENV, run_line, tiny_table
 
 
 def test_status_and_slurm_array_list_only_unfinished_jobs(work_dir, tiny_packing):
@@ -59,6 +59,7 @@ def test_a_run_killed_without_checkpoint_starts_again_by_itself(work_dir, tiny_p
     assert [e.status for e in entries([table], ROOT)] == ["dead"]
     out = run_line(table, 2)
     assert out.returncode == 0 and "starting it again" in out.stdout
+    assert "dead: its last status 'running', no process holds it" in out.stdout       # not "unfinished (running)"
     assert read_run(path)[0]["status"] == "complete"
 
 
@@ -160,3 +161,54 @@ def test_a_record_sampled_sparser_than_its_row_asks_is_undersampled_and_left_to_
     monkeypatch.setattr(catalog.study, "run_status", lambda path: "paused")    # its row running again, in pieces:
     e = entries([table], ROOT, results)[0]                                   # the old record is still drawn, as
     assert e.status == "paused" and e.source() == e.record and e.sparse_source()   # under-sampled
+
+
+def test_a_damaged_record_is_restored_from_git_not_run_again(work_dir, tiny_packing, tmp_path):
+    """A record that fails its checksum is status DAMAGED: not among the lines sweep_status offers to run (a
+    paper row is hours), and the command it prints restores it from git."""
+    from catalog.study import DAMAGED, TODO
+    table = tiny_table(work_dir, "damaged", [("d", 1, 1)])
+    results = str(tmp_path / "results")
+    e = entries([table], ROOT, results)[0]
+    os.makedirs(os.path.dirname(e.record))
+    with open(e.record, "wb") as f:
+        f.write(b"not a record")
+    assert entries([table], ROOT, results)[0].status == DAMAGED and DAMAGED not in TODO
+    out = subprocess.run([sys.executable, "yade_scripts/sweep_status.py", table], cwd=ROOT, capture_output=True,
+                         text=True, env=dict(ENV, GOUGE_RESULTS=results))
+    assert out.returncode == 0 and "--lines" not in out.stdout
+    assert "restore (damaged records are never run again): git checkout -- " in out.stdout
+
+
+def test_a_fresh_clone_has_the_folder_the_batch_logs_go_to():
+    """README's yade-batch lines log into runs/logs/, and yade-batch waits for ever when the folder is missing:
+    the repository carries it (runs/logs/.keep; its logs are ignored)."""
+    tracked = subprocess.run(["git", "-C", ROOT, "ls-files", "runs"], capture_output=True, text=True).stdout.split()
+    assert tracked == ["runs/logs/.keep"]
+    ignored = subprocess.run(["git", "-C", ROOT, "check-ignore", "runs/logs/x.1.log", "runs/x.h5"],
+                             capture_output=True, text=True).stdout.split()
+    assert ignored == ["runs/logs/x.1.log", "runs/x.h5"]
+
+
+def test_a_run_file_under_another_rows_name_is_that_rows_error_not_its_run(work_dir, tiny_packing, tmp_path):
+    """A run file copied to the path another row names (a tiny run given the name of an unrecorded row) is not
+    called complete, drawn or collected: its status says it holds another run, naming both."""
+    import shutil
+    from catalog.study import MISMATCH
+    table = tiny_table(work_dir, "mismatch", [("a", 0.25, 1), ("b", 0.25, 2)])
+    a, b = entries([table], ROOT, str(tmp_path))
+    assert run_line(table, 2).returncode == 0
+    shutil.copy(a.run_file, b.run_file)                 # row a's run under row b's name
+    a, b = entries([table], ROOT, str(tmp_path))
+    assert a.status == "complete" and b.status == MISMATCH and b.source() is None
+    assert "holds a run of preset tiny, physics %s" % a.name.rsplit("_", 1)[1] in b.error and ":3 asks" in b.error
+    from catalog.draws import index
+    os.environ["GOUGE_TABLES"] = table
+    try:
+        assert [p for p, _ in index("tiny")] == [a.run_file]    # the figures draw row a only
+    finally:
+        del os.environ["GOUGE_TABLES"]
+    out = subprocess.run([sys.executable, "yade_scripts/collect_results.py", table], cwd=ROOT, capture_output=True,
+                         text=True, env=dict(ENV, GOUGE_RESULTS=str(tmp_path)))
+    assert out.returncode == 0 and "1 new records" in out.stdout                   # row a's, not b's
+    assert os.listdir(os.path.join(str(tmp_path), "tiny")) == [os.path.basename(a.record)]

@@ -32,7 +32,7 @@ def main(argv):
         sys.exit(__doc__)
     again = o.again
     n, done = 0, set()
-    for e in entries(tables, ROOT):
+    for e in entries(tables, ROOT, os.environ.get("GOUGE_RESULTS")):   # $GOUGE_RESULTS: records elsewhere (tests)
         if e.name in done:
             continue
         done.add(e.name)

@@ -39,7 +39,7 @@ def main(argv):
         print("thickness_map.table not written: thresholds missing for %s" % "; ".join(missing))
         return
     def keys(preset, f):
-        return sweeps.duration_keys(preset, f, "dry_cyclic.toml", {}, ROOT, ct.PREP)
+        return sweeps.study_duration_keys(preset, f, "dry_cyclic.toml", {}, ROOT, ct.PREP)
     rows = ct.map_rows(thr, keys, o.margin, PAIRS["i"])
     print(write_table(os.path.join(SWEEPS, "thickness_map.table"), rows,
                       "dry Protocol 1 at h/d = %s, trough %g sigma0 above each packing's threshold, amplitude %g"

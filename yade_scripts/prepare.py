@@ -20,8 +20,9 @@ except ConfigError as e:
     sys.exit("config error: %s" % e)
 from engines import packing                # noqa: E402
 layer, meta, path = packing.ensure_packing(p, ROOT)
-print(json.dumps({k: meta[k] for k in ("phi0", "h0", "n_gouge", "n_contacts", "unbalanced",
-                                         "reaction_sigma_over_sigma0", "reaction_tau_over_sigma0",
-                                         "wall_seconds")}, indent=1))
-print("packing:", os.path.relpath(path, ROOT))
+shown = {k: meta[k] for k in ("phi0", "h0", "n_gouge", "n_contacts", "unbalanced", "reaction_sigma_over_sigma0",
+                              "reaction_tau_over_sigma0")}
+shown["wall_seconds_of_its_making" if meta["cached"] else "wall_seconds"] = meta["wall_seconds"]
+print(json.dumps(shown, indent=1))
+print("packing: %s (%s)" % (os.path.relpath(path, ROOT), "found in the cache, made earlier" if meta["cached"] else "made now"))
 sys.exit(0)

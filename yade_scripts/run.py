@@ -31,6 +31,17 @@ from configs.cli import resolve            # noqa: E402
 from configs.params import ConfigError     # noqa: E402
 
 
+def print_outcome(path):
+    """Say what a finished run found (analysis.summary.outcome_lines); a paused one says so instead."""
+    from analysis.summary import outcome_lines, summarize
+    from catalog.runfile import read_run
+    attrs, s, prof = read_run(path)
+    if attrs.get("status") != "complete":
+        print("outcome: %s is %s (the same command resumes it)" % (os.path.basename(path), attrs.get("status")))
+        return
+    print("outcome: " + "\n".join(outcome_lines(attrs, summarize(attrs, s, prof))))
+
+
 def main():
     try:
         p, flags = resolve(sys.argv[1:], ROOT)
@@ -54,7 +65,8 @@ def main():
             runner.build_run(p, ROOT)
             print("scene ready: O.step() / O.run(); session objects in _gouge (p, layer, recorder, fluid)")
             return None
-        runner.run(p, ROOT, pause_at=flags["pause_at"])
+        path = runner.run(p, ROOT, pause_at=flags["pause_at"])
+        print_outcome(path)
     except (runner.RunComplete, StartSlides) as e:   # done already, or no cycle: the start slid at the mean
         print(e)                                      # load, which is the draw's outcome (engines/start.py)
     except (runner.RunLocked, OSError) as e:

@@ -14,11 +14,12 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
-from bootstrap import ROOT, Option, driver_options, preset  # noqa: E402
+from bootstrap import ROOT, Option, driver_options, flag, preset  # noqa: E402
 
-from catalog.study import MEAN_LOAD_SLIDE, TODO, entries, profile_ms, step_ms, tables_of  # noqa: E402
+from catalog.study import DAMAGED, MEAN_LOAD_SLIDE, TODO, entries, profile_ms, step_ms, tables_of  # noqa: E402
 
-OPTIONS = (Option("preset", preset, None, "every table of this preset's study (repeatable)", repeat=True),)
+OPTIONS = (Option("preset", preset, None, "every table of this preset's study (repeatable)", repeat=True),
+           Option("dirty", flag, False, "list the records made by code no commit holds (git_commit +dirty)"))
 
 
 def main(argv):
@@ -28,7 +29,7 @@ def main(argv):
         sys.exit(__doc__)
     total, starts, left_h = {}, set(), 0.0
     for table in tables:
-        rows = entries([table], ROOT)
+        rows = entries([table], ROOT, os.environ.get("GOUGE_RESULTS"))   # $GOUGE_RESULTS: records elsewhere (tests)
         for e in rows:
             status = e.status
             if status in ("dead", "paused") and e.progress() > 0:
@@ -51,6 +52,15 @@ def main(argv):
                                      profile_ms(rows[0].p.preset)))
             print("  run: yade-batch -j 2 --lines %s --log 'runs/logs/%s.%%.log' %s yade_scripts/run.py"
                   % (",".join(todo), os.path.splitext(os.path.basename(table))[0], rel))
+        dirty = [e for e in rows if e.dirty]
+        if dirty:
+            print("  %d records made by code no commit holds (git_commit +dirty; records made since keep the diff)%s"
+                  % (len(dirty), ":" if o.dirty else ": dirty=1 lists them"))
+            for e in dirty if o.dirty else ():
+                print("    %d %s" % (e.line, os.path.relpath(e.record, ROOT)))
+        damaged = [os.path.relpath(e.record, ROOT) for e in rows if e.status == DAMAGED]
+        if damaged:
+            print("  restore (damaged records are never run again): git checkout -- %s" % " ".join(damaged))
         if any(e.status == "complete" or (e.slid_source and e.slid_source == e.hold_run) for e in rows):
             print("  collect: /usr/bin/python3 yade_scripts/collect_results.py %s" % rel)
     print("all: " + ", ".join("%s %d" % kv for kv in sorted(total.items())))
