@@ -94,7 +94,7 @@ def _unmade(start):
 
 def pausable(e, left_h, slowdown):
     """A job may run as a piece if what it does before its first step, which cannot pause (its start from
-    rest and maybe its packing), ends within left_h [h]: a session's end would lose it. A made start proves
+    rest and maybe its packing), ends within left_h [h]: the allocation's end would lose it. A made start proves
     its packing exists; an unmade one is given PACKING_OVER_START more for a packing that may be missing. A
     job without a start from rest (thresholds, ramp starts) does at most its packing before its first step
     (PACKING_STEPS at the preset's step cost); one with a checkpoint to resume from (a paused or dead run) is

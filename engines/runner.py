@@ -10,9 +10,10 @@ its config asks now (catalog.status.undersampled) is moved to ``superseded/`` be
 again, so nothing written is lost.
 
 ``build_run`` leaves a ready scene in ``O`` (used as is by an interactive ``yade`` session) and returns
-the session objects; ``run`` also steps it to the end. The engines are, in order: YADE's stock loop, the
-wall loads (C++), Newton (no numerical damping), the pore fluid PyRunner (wet scenes only), and the
-recorder PyRunner. Session objects live in ``builtins._gouge`` so that PyRunner commands reach them.
+the session objects; ``run`` also steps it to the end. The engines are, in order: the checkpoint PyRunner (first: a
+checkpoint is written at a step boundary, engines/checkpoint.py), YADE's stock loop, the wall loads (C++),
+Newton (no numerical damping), the pore fluid PyRunner (wet scenes only), the wall's drive PyRunner (velocity
+kinds only), and the recorder PyRunner. Session objects live in ``builtins._gouge`` so that PyRunner commands reach them.
 """
 import builtins
 import os

@@ -60,6 +60,21 @@ def test_no_working_sitting_is_named_anywhere_in_the_project():
     assert not hits, hits[:20]
 
 
+def test_the_project_stands_alone_no_path_outside_the_repository():
+    """Facts are measured inside the project or cited (the paper by authors, title and DOI; a public repository
+    by URL and commit), never a path outside the repository, which a clone does not have."""
+    hits = []
+    for rel, path in sorted(set(_tracked_text_files())):
+        if rel == "tests/test_docs.py":
+            continue
+        try:
+            text = _text(path)
+        except UnicodeDecodeError:
+            continue
+        hits += ["%s: %s" % (rel, m.group(0)) for m in re.finditer(r"\.\./shared\b|/work/shared", text)]
+    assert not hits, hits
+
+
 def _slug(heading):
     """GitHub's anchor of a markdown heading: lower case, punctuation but - and _ dropped, spaces to -."""
     h = heading.strip().lower()

@@ -8,15 +8,15 @@ yade-batch would run it (``YADE_BATCH=<table>:<line> yade -n -x yade_scripts/run
 log in logs/<table>.<line>.log beside its run file: runs/logs for the studies), so a recorded or complete
 run is skipped and a dead one resumes.
 A job is started only if its worst case (no early stop: ``Entry.max_cpu_hours``: catalog/study.py) ends
-within ``hours`` of the start (or by ``until``), so a session's runs finish inside it (on a slower machine,
+within ``hours`` of the start (or by ``until``), so the runs finish inside the budget (on a slower machine,
 ``slowdown`` scales the worst cases: docs/performance.md, "This machine"). Every job is given the end
 of the budget less PAUSE_MARGIN_S (configs/cli.py) as its pause deadline ($GOUGE_PAUSE_AT,
 engines/checkpoint.py): one that runs slower than its worst case checkpoints and pauses instead of being
-killed with the session. ``pieces=1`` also starts the jobs that do not fit, once none that fits is left
+killed when the allocation ends. ``pieces=1`` also starts the jobs that do not fit, once none that fits is left
 for a free core, if the part before their first step (start from rest, maybe packing) fits or they have a
 checkpoint (``_pausable``): each runs until the deadline, pauses, and the next run_study resumes
 it where it stopped (its worst case shrinks by what its checkpoint holds), so a run longer than any
-session is done over several. Two jobs that need the same start
+allocation is done over several. Two jobs that need the same start
 from rest that is not made yet never run at once (one would wait on the other's lock). ``order=cost``
 starts the cheapest first, ``order=long`` the dearest first (fills a budget best: the short jobs fill the gaps
 the long ones leave), ``order=table`` keeps the tables' order. ``only=<description>`` (repeatable, the table's

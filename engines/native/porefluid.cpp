@@ -154,7 +154,7 @@ Arr theta_step(Arr P, Arr phi, Arr k, Arr src, double pb_old, double pb_new, dou
 }
 
 // Node pressure gradient: central differences, periodic in x (zero if nx <= 2), one-sided at the base
-// row, zero on the no-flux top row. Same as engines.pore_fluid.PoreFluid.gradient.
+// row, zero on the no-flux top row. Checked by physics/pore_fluid_ref.py gradient (tests/test_pore_fluid_numerics.py compares them).
 void gradient(const double* P, long ny, long nx, double dx, double dy, double* gx, double* gy) {
     for (long j = 0; j < ny; ++j)
         for (long i = 0; i < nx; ++i) {
