@@ -221,18 +221,23 @@ def clock_threshold_lines():
     return out
 
 
+def _clock_summaries(table):
+    """(entry, summarize() of its record, or None when not recorded yet) for each row of a clock table."""
+    for e in _clock_entries(table):
+        src = e.source()
+        yield e, None if src is None else summarize(*load(src))
+
+
 def clock_lambda_lines():
     """Steady sliding at imposed wall velocities (configs/sweeps/clocks_lambda.table): mu per run and the fit
     mu = mu_k + lambda gamma_dot per protocol (analysis/clocks.py)."""
     from analysis.clocks import fit_lambda
     rows, left = {}, 0
-    for e in _clock_entries("clocks_lambda.table"):
-        src = e.source()
-        if src is None:
+    for e, summary in _clock_summaries("clocks_lambda.table"):
+        if summary is None:
             left += 1
             continue
-        a, s, prof = load(src)
-        st = summarize(a, s, prof).get("steady")
+        st = summary.get("steady")
         if st:
             key = ("wet" if e.p.wet else "dry", e.p.numerics.dt_over_tcrit == 0.15 and "dt0.15" in e.description)
             rows.setdefault(key, []).append((e.p.layer.seed, st))
@@ -263,13 +268,11 @@ def clock_zeta_lines():
     from analysis.clocks import power_law
     out = ["| h/d | packing | steps | tau1 [t0] (95 %) | zeta_v = 4 tau1 [t0] |", "|---|---|---|---|---|"]
     pts, left = [], 0
-    for e in _clock_entries("clocks_zeta.table"):
-        src = e.source()
-        if src is None:
+    for e, summary in _clock_summaries("clocks_zeta.table"):
+        if summary is None:
             left += 1
             continue
-        a, s, prof = load(src)
-        r = summarize(a, s, prof).get("relaxation")
+        r = summary.get("relaxation")
         if not r:
             out.append("| %d | %d | - | no fit | - |" % (round(e.p.layer.h_over_d), e.p.layer.seed))
             continue

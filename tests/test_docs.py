@@ -45,33 +45,30 @@ def _tracked_text_files():
             yield rel, path
 
 
-def test_no_working_sitting_is_named_anywhere_in_the_project():
-    """"session" stays only where it means a YADE, Python or SLURM session; notes on a piece of work go in its
-    issue's closing note, history in git and CHANGELOG.md."""
-    hits = []
+def _project_texts():
+    """(path relative to the repository, text) of every tracked text file but this test's own."""
     for rel, path in sorted(set(_tracked_text_files())):
         if rel == "tests/test_docs.py":
             continue
         try:
-            text = _text(path)
+            yield rel, _text(path)
         except UnicodeDecodeError:
             continue
-        hits += ["%s:%d: %s" % (rel, text[:m.start()].count("\n") + 1, m.group(0)) for m in DIARY.finditer(text)]
+
+
+def test_no_working_sitting_is_named_anywhere_in_the_project():
+    """"session" stays only where it means a YADE, Python or SLURM session; notes on a piece of work go in its
+    issue's closing note, history in git and CHANGELOG.md."""
+    hits = ["%s:%d: %s" % (rel, text[:m.start()].count("\n") + 1, m.group(0))
+            for rel, text in _project_texts() for m in DIARY.finditer(text)]
     assert not hits, hits[:20]
 
 
 def test_the_project_stands_alone_no_path_outside_the_repository():
     """Facts are measured inside the project or cited (the paper by authors, title and DOI; a public repository
     by URL and commit), never a path outside the repository, which a clone does not have."""
-    hits = []
-    for rel, path in sorted(set(_tracked_text_files())):
-        if rel == "tests/test_docs.py":
-            continue
-        try:
-            text = _text(path)
-        except UnicodeDecodeError:
-            continue
-        hits += ["%s: %s" % (rel, m.group(0)) for m in re.finditer(r"\.\./shared\b|/work/shared", text)]
+    hits = ["%s: %s" % (rel, m.group(0)) for rel, text in _project_texts()
+            for m in re.finditer(r"\.\./shared\b|/work/shared", text)]
     assert not hits, hits
 
 
