@@ -31,6 +31,7 @@ WALL_MASSES = ("sum", "mean_per_grain")
 RESTITUTION_MATCHES = ("coefficient", "rebound")
 CONTACT_LAWS = ("linear_viscoelastic",)         # engines/scene.py CONTACT_LAWS
 WALL_SPREADINGS = ("rows", "centre")            # engines/pore_fluid.py
+DRAGS = ("nodal_gradient", "consistent")        # engines/pore_fluid.py, physics/pore_fluid_ref.py
 MIN_STEPS_PER_PERIOD = 50       # a forcing period resolved by fewer DEM steps is refused (make_sweeps asks 60)
 MAX_DT_OVER_TCRIT = contact.MAX_DT_OVER_TCRIT
 
@@ -143,6 +144,7 @@ RANGES = {
     "fluid.phi_clip_max": in_range(0, 1, closed_lo=False),
     "fluid.phi_clip_min": in_range(0, 0.5),
     "fluid.wall_spreading": one_of(WALL_SPREADINGS),
+    "fluid.drag": one_of(DRAGS),
     "numerics.dt_over_tcrit": in_range(0, MAX_DT_OVER_TCRIT, closed_lo=False, closed_hi=True,
                                        note="(stable-step bound, docs/contact_law.md)"),
     "numerics.threads": at_least(1),

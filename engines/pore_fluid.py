@@ -15,7 +15,8 @@ Called from a PyRunner every ``fluid.coupling_interval`` DEM steps. Each call:
 4. permeability from Carman-Kozeny (Eq. 7) with k_c set so that k(phi0) = ``fluid.k_mean`` (Table 1);
 5. implicit theta-step of beta phi dP/dt = div(k grad P)/eta - div(u_s) (Eq. 6), P imposed at the base
    (physics.forcing.base_pressure), no flux through the impermeable top wall, periodic in x;
-6. grid -> grain: drag F_i = -V_i/(1 - phi) grad P (Eq. 8) interpolated bilinearly, V_i = pi r_i^2 D with
+6. grid -> grain: drag F_i = -V_i/(1 - phi) grad P (Eq. 8) interpolated bilinearly (``fluid.drag =
+   "consistent"``: -V_i grad of the interpolant of P/(1 - phi), physics.pore_fluid_ref.consistent_drag), V_i = pi r_i^2 D with
    the scene's out-of-plane thickness D = wall_area/L, set as permanent forces (kept between couplings);
    the top wall gets the pore pressure under it, mean(P_top) * wall_area, so sigma'_n = sigma_n - P.
 
@@ -25,7 +26,7 @@ Steps 2-6 are one call of the compiled helper ``engines.native.porefluid_native.
 import numpy as np
 
 from physics import forcing, geometry
-from physics.pore_fluid_ref import calibrated_k_c, control_volumes
+from physics.pore_fluid_ref import calibrated_k_c, consistent_drag, control_volumes
 from engines.yade_env import O, utils
 
 try:
@@ -114,9 +115,14 @@ class PoreFluid:
         fl = self.p.fluid
         self._read_positions()
         x, y, area = self._spread_points()
-        return native.couple(x, y, area, self.volume, self.P, phi_prev, k_c, fl.beta, fl.eta,
-                             dt_f, self.theta, pb_old, pb_new, self.dx, self.nx, self.layer.y_bottom, self.dy,
-                             self.ny, fl.phi_clip_max, self.gouge.size, fl.phi_clip_min, fl.carman_kozeny_exponent)
+        P, phi, fx, fy = native.couple(x, y, area, self.volume, self.P, phi_prev, k_c, fl.beta, fl.eta,
+                                       dt_f, self.theta, pb_old, pb_new, self.dx, self.nx, self.layer.y_bottom,
+                                       self.dy, self.ny, fl.phi_clip_max, self.gouge.size, fl.phi_clip_min,
+                                       fl.carman_kozeny_exponent)
+        if fl.drag == "consistent":
+            n = self.gouge.size
+            fx, fy = consistent_drag(P, phi, x[:n], y[:n], self.volume, 0.0, self.dx, self.layer.y_bottom, self.dy)
+        return P, phi, fx, fy
 
     # ---- one coupling ----------------------------------------------------------------------
     def step(self):

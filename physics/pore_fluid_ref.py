@@ -12,7 +12,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 __all__ = ["bilinear_weights", "spread", "interpolate", "theta_step", "control_volumes", "step_response_1d", "gradient", "carman_kozeny", "calibrated_k_c",
-           "couple"]
+           "couple", "consistent_drag"]
 
 
 def bilinear_weights(x, y, x0, dx, nx, y0, dy, ny):
@@ -23,6 +23,22 @@ def bilinear_weights(x, y, x0, dx, nx, y0, dy, ny):
     v = np.clip((np.asarray(y) - y0) / dy, 0, ny - 1)
     j0 = np.minimum(np.floor(v).astype(int), ny - 2)
     return i0, (i0 + 1) % nx, j0, u - fu, v - j0
+
+
+def consistent_drag(P, phi, x, y, vol_i, x0, dx, y0, dy):
+    """Drag [N] that is the work the fluid takes from the grains: F_i = -V_i grad(Q)(x_i), Q the bilinear
+    interpolant of P/(1 - phi) over the nodes. Eq. 6's source (phi - phi_prev)/((1 - phi) dt) makes a grain
+    moved by dx_i change the fluid volume of node n by D A_i dw_n/(1 - phi_n), so the fluid does -sum_n P_n
+    that on the grain: this force, conservative in the undrained limit (a grain moved round a closed loop
+    gets no net work; tests/test_pore_fluid_numerics.py). P, phi (ny, nx); x, y, vol_i [m3] per grain."""
+    q = np.asarray(P, float) / (1.0 - np.asarray(phi, float))
+    ny, nx = q.shape
+    i0, i1, j0, fx, fy = bilinear_weights(x, y, x0, dx, nx, y0, dy, ny)
+    j1 = j0 + 1
+    gx = ((q[j0, i1] - q[j0, i0]) * (1 - fy) + (q[j1, i1] - q[j1, i0]) * fy) / dx
+    gy = ((q[j1, i0] - q[j0, i0]) * (1 - fx) + (q[j1, i1] - q[j0, i1]) * fx) / dy
+    vol_i = np.asarray(vol_i, float)
+    return -vol_i * gx, -vol_i * gy
 
 
 def spread(x, y, q, x0, dx, nx, y0, dy, ny):

@@ -183,3 +183,52 @@ def test_column_response_is_what_the_solver_gives_under_an_oscillating_base():
     z = np.mean(top * np.exp(-1j * w * tt)) / np.mean(np.sin(w * tt) * np.exp(-1j * w * tt))   # top over base
     want = column_response(w, h, D)
     assert abs(abs(z) / abs(want) - 1) < 1e-2 and abs(np.angle(z) - np.angle(want)) < 0.02
+
+
+def _loop_work(drag, centre, radius, n=2000, a=0.05):
+    """Net work [J] the fluid does on one grain moved round a circle through an undrained grid (k -> 0, unit
+    beta, eta, spacing) of background porosity 0.8, and the scale |F| * path of that loop."""
+    nx, ny = 8, 9
+    J, I = np.mgrid[0:ny, 0:nx]
+    bx, by = I.ravel().astype(float), J.ravel().astype(float)
+    ba = 0.2 * ref.control_volumes(nx, ny, 1.0, 1.0).ravel()
+    th = np.linspace(0, 2 * np.pi, n + 1)
+    px, py = centre[0] + radius * np.cos(th), centre[1] + radius * np.sin(th)
+    P, phi, work, scale, f_old = np.zeros((ny, nx)), None, 0.0, 0.0, None
+    for k in range(n + 1):
+        x, y = np.r_[px[k], bx], np.r_[py[k], by]
+        P, phi, fx, fy = ref.couple(x, y, np.r_[a, ba], [a], P, np.zeros((ny, nx)) if phi is None else phi, 1e-30,
+                                    1.0, 1.0, 0.0 if phi is None else 1.0, 1.0, 0.0, 0.0, 1.0, nx, 0.0, 1.0, ny, 0.99, 1)
+        if drag == "consistent":
+            fx, fy = ref.consistent_drag(P, phi, x[:1], y[:1], [a], 0.0, 1.0, 0.0, 1.0)
+        f = np.array([fx[0], fy[0]])
+        if f_old is not None:
+            step = np.array([px[k] - px[k - 1], py[k] - py[k - 1]])
+            work += 0.5 * (f + f_old) @ step
+            scale += np.abs(f) @ np.abs(step)
+        f_old = f
+    return work, scale
+
+
+@pytest.mark.parametrize("centre,radius", [((3.3, 4.2), 0.45), ((3.5, 7.6), 0.3), ((3.5, 0.5), 0.3)])
+def test_consistent_drag_does_no_net_work_round_a_closed_loop_undrained(centre, radius):
+    """The undrained fluid is a spring: the consistent drag takes back what it gives (measured |W| <= 1.5e-4 of
+    |F| * path, either sign, the path's discretisation), where the nodal-gradient drag pumps energy in
+    (+7 % to +18 % of the scale a loop, the same at 1000 and 2000 steps: the energy source of the undrained
+    case in docs/stability.md)."""
+    w, scale = _loop_work("consistent", centre, radius)
+    assert abs(w) < 1e-3 * scale
+    w_old, scale_old = _loop_work("nodal_gradient", centre, radius)
+    assert w_old > 5e-2 * scale_old
+
+
+def test_consistent_drag_is_eq8_in_a_uniform_gradient():
+    """Linear P and uniform phi: -V/(1 - phi) grad P (Eq. 8) exactly, at any point of any cell."""
+    nx, ny, dx, dy, y0 = 6, 8, 0.02, 0.021, 0.006
+    J, I = np.mgrid[0:ny, 0:nx]
+    P = 1e5 + 3e6 * (J * dy) + 0.0 * I
+    phi = np.full((ny, nx), 0.2)
+    x, y = RNG.uniform(0, nx * dx, 40), RNG.uniform(y0, y0 + dy * (ny - 1), 40)
+    vol = RNG.uniform(1, 2, 40) * 1e-8
+    fx, fy = ref.consistent_drag(P, phi, x, y, vol, 0.0, dx, y0, dy)
+    assert np.allclose(fx, 0.0, atol=1e-15) and np.allclose(fy, -vol / 0.8 * 3e6, rtol=1e-12)

@@ -4,7 +4,9 @@ Cases (small preset unless noted, wet 100 Hz paper-equivalent, ramp 500 t0 + 3 c
 1e-16 ... 1e-8 m2, compressibility 1e-12 and 0 (incompressible limit), grains 10x stiffer (dry), tau = 0,
 a grid of one cell row, the highest paper frequency 10 kHz and 20 kHz at the paper preset (dry),
 50 kHz (refused), amplitude at the measured threshold (refused), explicit scheme outside its limit
-(refused), CN at coupling 50 (refused). The fast ones are also in tests/test_stability.py.
+(refused), CN at coupling 50 (refused). The fast ones are also in tests/test_stability.py. A case whose start
+from rest slides at the mean load (engines.start.StartSlides: that draw's outcome, no cycle) is checked on a
+ramp start instead, and its row says so ("start").
 
 Usage: yade -n -x yade_scripts/stability_matrix.py      (~10 min; writes runs/stability/summary.json)
 """
@@ -18,6 +20,7 @@ from bootstrap import ROOT, driver_options  # noqa: E402
 from analysis.stability import violations      # noqa: E402
 from configs import ConfigError, load_params   # noqa: E402
 from engines import runner                     # noqa: E402
+from engines.start import StartSlides          # noqa: E402
 from catalog.runfile import read_run           # noqa: E402
 
 OUT = os.path.join(ROOT, "runs", "stability")
@@ -58,9 +61,16 @@ def main():
         except ConfigError as e:
             rows[name] = dict(outcome="refused", message=str(e))
         else:
-            attrs, s, _ = read_run(runner.run(p, ROOT, log=lambda *a: None))
+            start = "from rest"
+            try:
+                path = runner.run(p, ROOT, log=lambda *a: None)
+            except StartSlides:       # this draw slides at the mean load: the case is checked on a ramp start
+                start = "ramp (the start from rest slid at the mean load)"
+                path = runner.run(load_params([os.path.join(ROOT, "configs", proto)], dict(o, **{"start.kind": "ramp"})),
+                                  ROOT, log=lambda *a: None)
+            attrs, s, _ = read_run(path)
             bad = violations(attrs, s)
-            rows[name] = dict(outcome="unstable" if bad else "stable", problems=bad,
+            rows[name] = dict(outcome="unstable" if bad else "stable", problems=bad, start=start,
                               seconds=float(attrs["wall_seconds"]), max_v_over_vstar=float(
                                   max(abs(s["vx_top"]).max(), abs(s["vy_top"]).max()) / attrs["vstar"]),
                               P_top_range=[float(s["P_top"].min()), float(s["P_top"].max())] if "P_top" in s else None)
