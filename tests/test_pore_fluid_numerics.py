@@ -232,3 +232,19 @@ def test_consistent_drag_is_eq8_in_a_uniform_gradient():
     vol = RNG.uniform(1, 2, 40) * 1e-8
     fx, fy = ref.consistent_drag(P, phi, x, y, vol, 0.0, dx, y0, dy)
     assert np.allclose(fx, 0.0, atol=1e-15) and np.allclose(fy, -vol / 0.8 * 3e6, rtol=1e-12)
+
+
+def test_the_nodal_gradient_is_blind_to_the_odd_even_mode_and_the_consistent_drag_is_not():
+    """P alternating row to row (the undrained mode of docs/stability.md): the central-difference gradient of
+    Eq. 8 is zero at every interior node, so no grain there feels it; the consistent drag pushes grains
+    between rows with the full jump 2 P/dy."""
+    nx, ny, dx, dy = 6, 9, 0.02, 0.02
+    J = np.mgrid[0:ny, 0:nx][0]
+    P = 1e6 * (-1.0) ** J
+    P[0] = 0.0                                            # the imposed base node
+    phi = np.full((ny, nx), 0.2)
+    gx, gy = ref.gradient(P, dx, dy)
+    assert np.allclose(gy[2:-1], 0.0)
+    y = np.full(nx, 4.5 * dy)                             # grains midway between rows 4 and 5
+    fx, fy = ref.consistent_drag(P, phi, np.arange(nx) * dx, y, np.ones(nx), 0.0, dx, 0.0, dy)
+    assert np.allclose(np.abs(fy), 2e6 / dy / 0.8)
