@@ -115,12 +115,13 @@ class PoreFluid:
         fl = self.p.fluid
         self._read_positions()
         x, y, area = self._spread_points()
+        n = self.gouge.size
+        consistent = fl.drag == "consistent"       # the helper then computes no drag (n_drag = 0)
         P, phi, fx, fy = native.couple(x, y, area, self.volume, self.P, phi_prev, k_c, fl.beta, fl.eta,
                                        dt_f, self.theta, pb_old, pb_new, self.dx, self.nx, self.layer.y_bottom,
-                                       self.dy, self.ny, fl.phi_clip_max, self.gouge.size, fl.phi_clip_min,
+                                       self.dy, self.ny, fl.phi_clip_max, 0 if consistent else n, fl.phi_clip_min,
                                        fl.carman_kozeny_exponent)
-        if fl.drag == "consistent":
-            n = self.gouge.size
+        if consistent:
             fx, fy = consistent_drag(P, phi, x[:n], y[:n], self.volume, 0.0, self.dx, self.layer.y_bottom, self.dy)
         return P, phi, fx, fy
 

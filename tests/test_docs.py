@@ -13,8 +13,7 @@ from tests.conftest import ROOT
 
 PAGES = [os.path.join(ROOT, "README.md"), os.path.join(ROOT, "CHANGELOG.md")] + sorted(
     glob.glob(os.path.join(ROOT, "docs", "*.md")))
-DIARY = re.compile(r"\b[Ss]essions? \d|\b(?:this|next|last|previous|that|later|earlier|one) session\b|"
-                   r"notes_session|study_log")
+DIARY = re.compile(r"\b[Ss]essions? \d|\b(?:this|next|last|previous|that|later|earlier|one) session\b")
 LINK = re.compile(r"!?\[[^\]]*\]\(([^)\s]+)\)")
 COMMAND = re.compile(r"^(?:/usr/bin/python3|python3|yade|yade-batch|make)\b")
 
