@@ -3,6 +3,7 @@ an uninterrupted run; a complete run is skipped, never overwritten."""
 import os
 import random
 import re
+import shutil
 import signal
 import subprocess
 import time
@@ -98,7 +99,15 @@ def test_a_run_paused_at_its_deadline_resumes_losing_nothing(work_dir, tiny_pack
     aw, sw, _ = whole_run(work_dir)                                    # (it made the start from rest)
     startup = _time_to_first_step(work_dir)                            # YADE's start-up and the scene's build
     path = os.path.join(work_dir, "ckruns", "paused.h5")
-    out = yade_run(work_dir, "paused", extra=["pause_after=%.1f" % (startup + 0.4 * aw["wall_seconds"])])
+    # the deadline is wall clock: YADE's start-up varies between two launches by more than the run lasts
+    # (2.7 s here), so a deadline that came after the run's end is tried again earlier, from scratch
+    for fraction in (0.4, 0.15, 0.02):
+        out = yade_run(work_dir, "paused", extra=["pause_after=%.2f" % (startup + fraction * aw["wall_seconds"])])
+        if "paused paused.h5" in out:
+            break
+        for leftover in [f for f in os.listdir(os.path.dirname(path)) if f.startswith("paused.h5")]:
+            p = os.path.join(os.path.dirname(path), leftover)
+            shutil.rmtree(p) if os.path.isdir(p) else os.remove(p)
     assert "paused paused.h5" in out, out
     assert run_status(path) == "paused"                                # what sweep_status and run_study see
     a, part, _ = read_run(path)
