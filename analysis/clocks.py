@@ -19,12 +19,23 @@ decay as exp(-t/tau1), tau1 = h^2 / (pi^2 D), D = sigma'_n lambda / (rho_s (1 - 
 (Eq. 16, 4 rho_s (1 - phi) h^2 / (pi^2 sigma'_n lambda)) is the slowest time of the same equation with a
 stress-imposed top (sin(pi s / 2h)), so zeta_v = 4 tau1: measured from the data, not through lambda
 (analysis.timescales.zeta_v is Eq. 16 itself).
+
+zeta_v, second reading of the same runs (``periodic_lag``): steps up and down every half period P/2 make the
+wall velocity a square wave, whose odd harmonics n omega (omega = 2 pi / P) the layer passes on with the
+diffusion equation's transfer function G(s) = sinh(k s)/sinh(k h), k^2 = i n omega / D (u = 0 at the bottom
+wall, the wall's velocity at the top). Each slab's complex amplitude at n omega over each whole period (its
+linear trend removed: the drift of the profile's shape), divided by the wall's, gives the phase lag of
+depth s, fitted with G's phase for x = n omega h^2 / D (weights |U/W|, x of either sign so that noise does not
+bias it). The phase, not the amplitude, because the steady profile is not the linear one uniform rheology
+gives (shear concentrates near the driven wall: docs/clocks.md), while the lag is the time momentum takes to
+reach s. zeta_v = 4 h^2/(pi^2 D) = 4 x / (pi^2 n omega); the estimate is the fit of the periods' mean
+transfer function, its 95 % interval Student t over the periods' own fits.
 """
 import numpy as np
 from scipy import optimize, stats
 
 __all__ = ["RUNNING_STRAIN", "DILATED", "BLOCKS", "LATE_FRACTION", "steady_start", "steady_friction", "fit_lambda",
-           "first_mode", "steps_of", "relaxation", "power_law"]
+           "first_mode", "steps_of", "relaxation", "diffusion_lag", "periodic_lag", "power_law"]
 
 RUNNING_STRAIN = 0.1   # shear strain of the running mean of h that decides the steady window's start
 DILATED = 0.95         # share of the start's dilation after which the window may start (3 e-folds of it)
@@ -179,6 +190,72 @@ def relaxation(t, y, vx, y0, h, steps, t0):
     q = stats.t.ppf(0.975, max(len(pieces) - 1, 1) if len(pieces) >= 3 else max(grid.size - 2, 1))
     return dict(tau1_t0=tau1, tau1_lo=tau1 - q * se, tau1_hi=tau1 + q * se, zeta_v_t0=4 * tau1, a0=amp,
                 steps=len(pieces), n=int(grid.size), t=grid.tolist(), a1=(a1 / vstar_scale).tolist())
+
+
+def diffusion_lag(s, x):
+    """Phase lag [rad] behind the wall of the diffusion transfer function sinh(k s)/sinh(k) at heights s [/h]
+    for x = omega h^2 / D (k^2 = i x; x < 0 the mirror image, a lead)."""
+    s = np.asarray(s, float)
+    k = np.sqrt(1j * abs(x)) if x else 0.0
+    if abs(x) < 1e-9:
+        return np.zeros_like(s)
+    lag = -np.angle(np.sinh(k * s) / np.sinh(k))
+    return np.sign(x) * lag
+
+
+def _lag_fit(s, ratio):
+    """x = omega h^2/D of complex ratios U(s)/W (module docstring), or nan."""
+    ok = np.isfinite(ratio) & (np.abs(ratio) > 0)
+    if ok.sum() < 3:
+        return float("nan")
+    s, ratio = s[ok], ratio[ok]
+    lag, w = -np.angle(ratio), np.abs(ratio)
+    def res(q):
+        return w * np.angle(np.exp(1j * (diffusion_lag(s, q[0]) - lag)))
+    starts = [optimize.least_squares(res, [x0]) for x0 in (0.5, 3.0, 10.0, -3.0)]
+    best = min(starts, key=lambda r: r.cost)
+    return float(best.x[0])
+
+
+def periodic_lag(t, y, vx, t_wall, v_wall, y0, h, t_start, period_t0, t0, harmonic=1, level=0.95):
+    """zeta_v from the phase lag of the layer's velocity behind the wall's square wave (module docstring):
+    profiles vx [m/s] (rows at times t [s], slab centres y [m]), the wall's velocity v_wall at t_wall, the
+    bottom wall line y0 and height h [m], the first step at t_start [s], the square wave's period [t0].
+    Returns {zeta_v_t0, zeta_lo, zeta_hi, x (omega h^2/D of the mean transfer function), periods, harmonic,
+    per_period (each period's zeta_v), s, lag (the mean's lag of each slab [rad]), amplitude (|U/W|)}, or None
+    with fewer than 2 whole periods."""
+    t, vx, y = np.asarray(t, float), np.asarray(vx, float), np.asarray(y, float)
+    period = period_t0 * t0
+    n_per = int(np.floor((t[-1] - t_start) / period + 1e-9)) if t.size else 0
+    if n_per < 2:
+        return None
+    w_at = np.interp(t, np.asarray(t_wall, float), np.asarray(v_wall, float))
+    omega = 2 * np.pi * harmonic / period
+    ratios, s_all = [], []
+    for k in range(n_per):
+        m = (t >= t_start + k * period) & (t < t_start + (k + 1) * period)
+        if m.sum() < 8 * harmonic:
+            return None
+        tt = t[m] - t_start
+        basis = np.vstack([np.ones_like(tt), tt]).T
+        def amplitude(x):
+            coef = np.linalg.lstsq(basis, x, rcond=None)[0]
+            e = np.exp(-1j * omega * tt)
+            return 2 * np.mean((x - basis @ coef) * (e[:, None] if x.ndim > 1 else e), axis=0)
+        ratios.append(amplitude(vx[m]) / amplitude(w_at[m]))
+        s_all.append((y[m].mean(axis=0) - y0) / h)
+    s = np.mean(s_all, axis=0)
+    mean_ratio = np.mean(ratios, axis=0)
+    x = _lag_fit(s, mean_ratio)
+    per = np.array([_lag_fit(s, r) for r in ratios])
+    scale = 4.0 / (np.pi ** 2 * omega * t0)      # zeta_v [t0] per unit x (omega is n 2 pi / P)
+    zeta = scale * x
+    good = per[np.isfinite(per)]
+    se = float(np.std(good * scale, ddof=1) / np.sqrt(good.size)) if good.size >= 2 else float("nan")
+    q = stats.t.ppf(0.5 + level / 2, max(good.size - 1, 1))
+    return dict(zeta_v_t0=float(zeta), zeta_lo=float(zeta - q * se), zeta_hi=float(zeta + q * se), x=x,
+                periods=n_per, harmonic=int(harmonic), per_period=(per * scale).tolist(), s=s.tolist(),
+                lag=(-np.angle(mean_ratio)).tolist(), amplitude=np.abs(mean_ratio).tolist())
 
 
 def power_law(x, y, level=0.95):

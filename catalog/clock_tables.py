@@ -23,7 +23,7 @@ from catalog.study import entries
 from configs import ROOT
 
 __all__ = ["THICKNESSES", "PRESET_OF_H", "LAMBDA_INERTIAL", "LAMBDA_STRAIN", "STEP_INERTIAL", "STEP_STRAIN",
-           "ZETA_HALVES", "zeta_half_t0", "MAP_FREQS", "velocity_over_vstar", "lambda_rows", "zeta_rows", "map_rows", "measured_thresholds"]
+           "ZETA_HALVES", "ZETA_SCALED", "ZETA_SCALED_HALVES", "zeta_half_t0", "MAP_FREQS", "velocity_over_vstar", "lambda_rows", "zeta_rows", "map_rows", "measured_thresholds"]
 
 THICKNESSES = (16, 24, 32, 48, 64)                         # h/d of the series (issue: 16, 24, 32, 48, 64 d)
 PRESET_OF_H = {16: "h16", 24: "h24", 32: "h32", 48: "paper", 64: "h64"}   # configs/presets.toml
@@ -39,6 +39,10 @@ ZETA_HALF_MIN_T0, ZETA_HALF_PER_D2 = 4000.0, 6.0   # each step lasts max(4000, 6
 #   times if tau1 grows as h^2 from the 500-800 t0 a single step gave at 16-24 d (docs/clocks.md), and the fit's
 #   offset (analysis/clocks.py _fit) takes what a shorter span leaves
 ZETA_PACKINGS = (1, 2)
+ZETA_SCALED = {16: (1, 2, 3)}  # h/d where the floor above broke the period's h^2 scaling: rows again with steps of
+#   ZETA_HALF_PER_D2 (h/d)^2 t0 (the same omega zeta_v as at 32-64 d if zeta_v ~ h^2), ZETA_SCALED_HALVES of them,
+#   on these packings, for the phase-lag reading (analysis/clocks.py periodic_lag; docs/clocks.md)
+ZETA_SCALED_HALVES = 16        # 8 periods: the lag's interval is over periods
 ZETA_SAMPLE_T0 = 4.0           # a sample every 4 t0, a profile every 20 t0 after (and before) the step
 ZETA_PROFILE_EVERY = 5
 MAP_FREQS = {16: (100, 500, 1000, 2000, 5000, 10000), 24: (100, 500, 1000, 2000, 5000, 10000),
@@ -91,25 +95,30 @@ def zeta_half_t0(h):
     return max(ZETA_HALF_MIN_T0, ZETA_HALF_PER_D2 * h ** 2)
 
 
+def _zeta_row(p, h, seed, half, halves, tag):
+    v1 = velocity_over_vstar(STEP_INERTIAL[0], h, SIGMA_EFF, p)
+    v2 = velocity_over_vstar(STEP_INERTIAL[1], h, SIGMA_EFF, p)
+    t_step = STEP_STRAIN * h / v1                                   # t0
+    return {"description": tag, "config": "configs/dry_velocity.toml,%s" % PREP,
+            "preset": PRESET_OF_H[h], "layer.seed": seed,
+            "forcing.velocity_over_vstar": float("%.4g" % v1),
+            "forcing.velocity_after_over_vstar": float("%.4g" % v2),
+            "forcing.velocity_step_t0": float("%.5g" % t_step),
+            "forcing.velocity_period_t0": 2 * half,
+            "forcing.duration": float("%.4g" % ((t_step + halves * half) * p.t0 + 1000 * p.t0)),
+            "output.min_sample_t0": ZETA_SAMPLE_T0, "output.profile_every": ZETA_PROFILE_EVERY,
+            "numerics.dt_over_tcrit": 0.15}
+
+
 def zeta_rows(p):
     """Velocity steps at every THICKNESSES on ZETA_PACKINGS (dry): STEP_STRAIN at STEP_INERTIAL[0], then
-    ZETA_HALVES steps of zeta_half_t0 between the two rates, densely profiled."""
-    rows = []
-    for h in THICKNESSES:
-        for seed in ZETA_PACKINGS:
-            v1 = velocity_over_vstar(STEP_INERTIAL[0], h, SIGMA_EFF, p)
-            v2 = velocity_over_vstar(STEP_INERTIAL[1], h, SIGMA_EFF, p)
-            t_step = STEP_STRAIN * h / v1                                   # t0
-            half = zeta_half_t0(h)
-            rows.append({"description": "zeta_h%d_s%d" % (h, seed), "config": "configs/dry_velocity.toml,%s" % PREP,
-                         "preset": PRESET_OF_H[h], "layer.seed": seed,
-                         "forcing.velocity_over_vstar": float("%.4g" % v1),
-                         "forcing.velocity_after_over_vstar": float("%.4g" % v2),
-                         "forcing.velocity_step_t0": float("%.5g" % t_step),
-                         "forcing.velocity_period_t0": 2 * half,
-                         "forcing.duration": float("%.4g" % ((t_step + ZETA_HALVES * half) * p.t0 + 1000 * p.t0)),
-                         "output.min_sample_t0": ZETA_SAMPLE_T0, "output.profile_every": ZETA_PROFILE_EVERY,
-                         "numerics.dt_over_tcrit": 0.15})
+    ZETA_HALVES steps of zeta_half_t0 between the two rates, densely profiled; then the ZETA_SCALED rows."""
+    rows = [_zeta_row(p, h, seed, zeta_half_t0(h), ZETA_HALVES, "zeta_h%d_s%d" % (h, seed))
+            for h in THICKNESSES for seed in ZETA_PACKINGS]
+    for h, seeds in ZETA_SCALED.items():
+        half = ZETA_HALF_PER_D2 * h ** 2
+        rows += [_zeta_row(p, h, seed, half, ZETA_SCALED_HALVES, "zeta_h%d_s%d_P%g" % (h, seed, 2 * half))
+                 for seed in seeds]
     return rows
 
 

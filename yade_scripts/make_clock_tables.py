@@ -32,7 +32,8 @@ def main(argv):
                       "steady sliding at imposed wall velocities, inertial numbers %s, %g shear strain (lambda)"
                       % (list(ct.LAMBDA_INERTIAL), ct.LAMBDA_STRAIN), ROOT, GENERATOR))
     print(write_table(os.path.join(SWEEPS, "clocks_zeta.table"), ct.zeta_rows(p),
-                      "velocity steps I = %g -> %g at h/d = %s (zeta_v)" % (ct.STEP_INERTIAL + (list(ct.THICKNESSES),)),
+                      "velocity steps I = %g -> %g at h/d = %s; steps of %g (h/d)^2 t0 at h/d = %s (zeta_v)"
+                      % (ct.STEP_INERTIAL + (list(ct.THICKNESSES), ct.ZETA_HALF_PER_D2, list(ct.ZETA_SCALED))),
                       ROOT, GENERATOR))
     thr, missing = ct.measured_thresholds()
     if missing:
