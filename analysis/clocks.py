@@ -40,6 +40,7 @@ __all__ = ["RUNNING_STRAIN", "DILATED", "BLOCKS", "LATE_FRACTION", "steady_start
 RUNNING_STRAIN = 0.1   # shear strain of the running mean of h that decides the steady window's start
 DILATED = 0.95         # share of the start's dilation after which the window may start (3 e-folds of it)
 BLOCKS = 10            # block means over the steady window for the friction's standard error
+LAG_HARMONICS = 9      # harmonics of the period fitted with the trend (a square wave's 9th: 1/9 of its fundamental)
 LATE_FRACTION = 0.5    # the post-step steady profile: the mean over this last fraction of the run after the step
 
 
@@ -234,14 +235,17 @@ def periodic_lag(t, y, vx, t_wall, v_wall, y0, h, t_start, period_t0, t0, harmon
     ratios, s_all = [], []
     for k in range(n_per):
         m = (t >= t_start + k * period) & (t < t_start + (k + 1) * period)
-        if m.sum() < 8 * harmonic:
+        if m.sum() < 4 * LAG_HARMONICS:
             return None
         tt = t[m] - t_start
-        basis = np.vstack([np.ones_like(tt), tt]).T
+        # a linear trend fitted jointly with the period's first LAG_HARMONICS harmonics (a trend removed alone
+        # would take part of the square wave's fundamental with it)
+        ph = 2 * np.pi * np.outer(tt / period, np.arange(1, LAG_HARMONICS + 1))
+        basis = np.hstack([np.ones((tt.size, 1)), tt[:, None], np.cos(ph), np.sin(ph)])
+        j = harmonic + 1                                  # the columns of cos, sin (n omega t)
         def amplitude(x):
             coef = np.linalg.lstsq(basis, x, rcond=None)[0]
-            e = np.exp(-1j * omega * tt)
-            return 2 * np.mean((x - basis @ coef) * (e[:, None] if x.ndim > 1 else e), axis=0)
+            return coef[j] - 1j * coef[j + LAG_HARMONICS]
         ratios.append(amplitude(vx[m]) / amplitude(w_at[m]))
         s_all.append((y[m].mean(axis=0) - y0) / h)
     s = np.mean(s_all, axis=0)
@@ -273,7 +277,8 @@ MAX_KEPT = 300    # rows of a relaxation's a1(t) kept in a run's summary (every 
 def velocity_run(attrs, s, prof):
     """The summary of a velocity-driven run (analysis.summary.summarize): ``steady`` (steady_friction over the
     run, or before the step of a stepped run) and, for a stepped run, ``relaxation`` (the first-mode fit
-    after the step, its a1(t) thinned to MAX_KEPT rows) with the layer's h/d after the step."""
+    after the step, its a1(t) thinned to MAX_KEPT rows) with the layer's h/d after the step, and for steps up and
+    down ``lag`` (periodic_lag at the square wave's fundamental)."""
     c = attrs["config"]
     t0, ramp = attrs["t0"], attrs["ramp_time"]
     t = np.asarray(s["t"], float)
@@ -293,4 +298,7 @@ def velocity_run(attrs, s, prof):
             r["h_over_d"] = h / c["grains.d"]
             r["velocity_after_over_vstar"] = c["forcing.velocity_after_over_vstar"]
         out["relaxation"] = r
+        if c.get("forcing.velocity_period_t0", 0.0) > 0:
+            out["lag"] = periodic_lag(prof["t"], prof["y_centre"], prof["vx"], t, s["vx_top"], attrs["y_bottom"], h,
+                                      t_step, c["forcing.velocity_period_t0"], t0)
     return out

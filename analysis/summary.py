@@ -130,6 +130,10 @@ def outcome_lines(attrs, m):
         if r:
             out.append("  relaxation after %d velocity steps: tau1 = %.0f t0 [%.0f, %.0f], zeta_v = %.0f t0"
                        % (r["steps"], r["tau1_t0"], r["tau1_lo"], r["tau1_hi"], r["zeta_v_t0"]))
+        lag = m.get("lag")
+        if lag:
+            out.append("  phase lag behind the wall over %d periods: zeta_v = %.0f t0 [%.0f, %.0f]"
+                       % (lag["periods"], lag["zeta_v_t0"], lag["zeta_lo"], lag["zeta_hi"]))
         return out
     if is_hold(kind):
         return ["%s: start from rest: %s" % (name, "slid at the mean load (the draw's outcome, no cycle)" if m.get("slid")

@@ -39,10 +39,12 @@ ZETA_HALF_MIN_T0, ZETA_HALF_PER_D2 = 4000.0, 6.0   # each step lasts max(4000, 6
 #   times if tau1 grows as h^2 from the 500-800 t0 a single step gave at 16-24 d (docs/clocks.md), and the fit's
 #   offset (analysis/clocks.py _fit) takes what a shorter span leaves
 ZETA_PACKINGS = (1, 2)
-ZETA_SCALED = {16: (1, 2, 3)}  # h/d where the floor above broke the period's h^2 scaling: rows again with steps of
-#   ZETA_HALF_PER_D2 (h/d)^2 t0 (the same omega zeta_v as at 32-64 d if zeta_v ~ h^2), ZETA_SCALED_HALVES of them,
-#   on these packings, for the phase-lag reading (analysis/clocks.py periodic_lag; docs/clocks.md)
-ZETA_SCALED_HALVES = 16        # 8 periods: the lag's interval is over periods
+ZETA_SCALED = {16: (1, 2, 3), 24: (1, 2, 3), 32: (1, 2, 3), 48: (1, 2, 3)}
+#   h/d and packings of the rows for the phase-lag reading (analysis/clocks.py periodic_lag; docs/clocks.md): steps
+#   of ZETA_HALF_PER_D2 (h/d)^2 t0 with no floor (the same omega zeta_v at every h if zeta_v ~ h^2; the floor
+#   broke it at 16-24 d), ZETA_SCALED_HALVES of them; 64 d keeps the first design's 3 periods (8 would cost
+#   ~2.5 CPU-h a run)
+ZETA_SCALED_HALVES = 16        # 8 periods: the lag's interval is over periods (3 left it wide: docs/clocks.md)
 ZETA_SAMPLE_T0 = 4.0           # a sample every 4 t0, a profile every 20 t0 after (and before) the step
 ZETA_PROFILE_EVERY = 5
 MAP_FREQS = {16: (100, 500, 1000, 2000, 5000, 10000), 24: (100, 500, 1000, 2000, 5000, 10000),

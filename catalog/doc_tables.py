@@ -262,26 +262,54 @@ def clock_lambda_lines():
     return out
 
 
+def _dry_lambda():
+    """The dry fit mu = mu_k + lambda gamma_dot of the recorded clocks_lambda.table runs (analysis/clocks.py
+    fit_lambda; the dt check row left out), or None with fewer than 3."""
+    from analysis.clocks import fit_lambda
+    sts = [summary["steady"] for e, summary in _clock_summaries("clocks_lambda.table")
+           if summary and summary.get("steady") and not e.p.wet and "dt0.15" not in e.description]
+    if len(sts) < 3:
+        return None
+    return fit_lambda([st["gamma_dot_t0"] for st in sts], [st["mu"] for st in sts], [st["mu_se"] for st in sts])
+
+
 def clock_zeta_lines():
-    """The stacked relaxation after velocity steps (configs/sweeps/clocks_zeta.table) per thickness and
-    packing: tau1, zeta_v = 4 tau1 (analysis/clocks.py), and the exponent of zeta_v(h)."""
+    """zeta_v per run of configs/sweeps/clocks_zeta.table by its two readings (analysis/clocks.py): the phase
+    lag behind the wall's square wave (periodic_lag) and the stacked relaxation (relaxation, zeta_v = 4 tau1);
+    beside Eq. 16 with the measured dry lambda; the exponent of zeta_v(h) over the runs whose lag interval
+    excludes zero."""
     from analysis.clocks import power_law
-    out = ["| h/d | packing | steps | tau1 [t0] (95 %) | zeta_v = 4 tau1 [t0] |", "|---|---|---|---|---|"]
+    from analysis.timescales import zeta_v
+    from catalog.clock_tables import SIGMA_EFF
+    lam = _dry_lambda()
+    out = ["| h/d | packing | step [t0] | periods | zeta_v, phase lag [t0] (95 %) | zeta_v = 4 tau1, stacked [t0] (95 %) "
+           "| Eq. 16, measured lambda [t0] |", "|---|---|---|---|---|---|---|"]
     pts, left = [], 0
     for e, summary in _clock_summaries("clocks_zeta.table"):
         if summary is None:
             left += 1
             continue
-        r = summary.get("relaxation")
-        if not r:
-            out.append("| %d | %d | - | no fit | - |" % (round(e.p.layer.h_over_d), e.p.layer.seed))
-            continue
-        out.append("| %d | %d | %d | %.0f [%.0f, %.0f] | %.0f |" % (round(e.p.layer.h_over_d), e.p.layer.seed, r["steps"],
-                                                                   r["tau1_t0"], r["tau1_lo"], r["tau1_hi"], r["zeta_v_t0"]))
-        pts.append((e.p.layer.h_over_d, r["zeta_v_t0"]))
+        p, r, g = e.p, summary.get("relaxation"), summary.get("lag")
+        eq16 = "-"
+        if lam and summary.get("steady"):
+            ph = summary["steady"]["phi"]
+            ze = [zeta_v(p.grains.rho_s, ph, p.layer.h_over_d * p.d, SIGMA_EFF * p.load.sigma0, x * p.t0) / p.t0
+                  for x in (lam["lambda_t0"], lam["lambda_hi"], lam["lambda_lo"])]
+            eq16 = "%.0f [%.0f, %.0f]" % tuple(ze)
+        stacked = "%.0f [%.0f, %.0f]" % (4 * r["tau1_t0"], 4 * r["tau1_lo"], 4 * r["tau1_hi"]) if r else "no fit"
+        lagged = "**%.0f** [%.0f, %.0f]" % (g["zeta_v_t0"], g["zeta_lo"], g["zeta_hi"]) if g else "-"
+        out.append("| %d | %d | %.0f | %s | %s | %s | %s |" % (
+            round(p.layer.h_over_d), p.layer.seed, p.forcing.velocity_period_t0 / 2, g["periods"] if g else "-",
+            lagged, stacked, eq16))
+        if g and g["zeta_lo"] > 0:
+            pts.append((p.layer.h_over_d, g["zeta_v_t0"]))
     if len({h for h, _ in pts}) >= 3:
         f = power_law(*zip(*pts))
-        out += ["", "zeta_v ~ h^b: **b = %.2f [%.2f, %.2f]** over %d runs (Eq. 16: b = 2)" % (f["b"], f["b_lo"], f["b_hi"], f["n"])]
+        out += ["", "zeta_v ~ h^b from the phase lag: **b = %.2f [%.2f, %.2f]** over the %d runs whose interval excludes "
+                "zero (Eq. 16: b = 2)" % (f["b"], f["b_lo"], f["b_hi"], f["n"])]
+    if lam:
+        out += ["", "Eq. 16's lambda: the dry fit of clocks_lambda.table, %.0f t0 [%.0f, %.0f]; sigma'_n = %g sigma0, "
+                "phi the run's steady porosity" % (lam["lambda_t0"], lam["lambda_lo"], lam["lambda_hi"], SIGMA_EFF)]
     if left:
         out += ["", "(%d runs of the table not recorded yet)" % left]
     return out

@@ -73,3 +73,48 @@ def test_steps_up_and_down_stack_and_their_interval_holds_the_true_time():
     u += rng.normal(0, 0.15, u.shape)                      # slab noise, 15 % of the slow speed
     r = clocks.relaxation(t, np.broadcast_to(y0 + slabs, u.shape), u, y0, h, steps, t0)
     assert r["steps"] == 6 and r["tau1_lo"] < tau1 < r["tau1_hi"] and r["tau1_t0"] == pytest.approx(tau1, rel=0.15)
+
+
+def _square_wave_response(s, t, x1, omega, mean=2.0, amp=1.0, harmonics=199):
+    """Periodic steady state u(s, t) of the diffusion equation (u = 0 at s = 0) under a square-wave wall
+    velocity mean + amp sq(omega t) at s = 1, x1 = omega h^2 / D; and the wall's velocity."""
+    u, w = mean * s[None, :] + 0 * t[:, None], mean + 0 * t
+    for n in range(1, harmonics + 1, 2):
+        k = np.sqrt(1j * n * x1)
+        g = np.sinh(k * s) / np.sinh(k)
+        e = np.exp(1j * n * omega * t)
+        u = u + amp * 4 / (np.pi * n) * np.imag(g[None, :] * e[:, None])
+        w = w + amp * 4 / (np.pi * n) * np.sin(n * omega * t)
+    return u, w
+
+
+def test_the_phase_lag_behind_a_square_wave_gives_the_diffusions_zeta_v():
+    """Steps up and down on a noisy, drifting layer: the lag of the fundamental over 8 periods gives
+    zeta_v = 4 h^2/(pi^2 D) with an interval that holds it; the 3rd harmonic gives the same D."""
+    h, D, t0, y0 = 0.48, 2.94, 3.63e-6, 0.1
+    zeta = 4 * h ** 2 / (np.pi ** 2 * D) / t0
+    period = 2 * zeta                                       # t0: omega zeta_v = pi, the design's order
+    omega = 2 * np.pi / (period * t0)
+    slabs = (np.arange(23) + 0.5) / 23
+    t = np.arange(0, 8 * period + 40, 20.0) * t0
+    u, w = _square_wave_response(slabs, t, omega * h ** 2 / D, omega)
+    rng = np.random.default_rng(11)
+    u = u + rng.normal(0, 0.3, u.shape) + 0.2 * slabs[None, :] * (t[:, None] / t[-1])   # noise and a drift
+    args = (t, np.broadcast_to(y0 + slabs * h, u.shape), u, t, w, y0, h, 0.0, period, t0)
+    r = clocks.periodic_lag(*args)
+    assert r["periods"] == 8 and r["zeta_lo"] < zeta < r["zeta_hi"]
+    assert r["zeta_v_t0"] == pytest.approx(zeta, rel=0.1) and r["zeta_hi"] - r["zeta_lo"] < 0.4 * zeta
+    assert clocks.periodic_lag(*args, harmonic=3)["zeta_v_t0"] == pytest.approx(zeta, rel=0.15)
+
+
+def test_the_phase_lag_of_pure_noise_is_not_biased_away_from_zero():
+    """No diffusion delay (the layer follows the wall at once) under noise: the interval holds zero (the fit
+    takes x of either sign, so noise does not push zeta_v up)."""
+    t0, period = 3.63e-6, 3000.0
+    slabs = (np.arange(8) + 0.5) / 8
+    t = np.arange(0, 6 * period, 20.0) * t0
+    w = 2.0 + np.sign(np.sin(2 * np.pi * t / (period * t0)))
+    u = slabs[None, :] * w[:, None] + np.random.default_rng(5).normal(0, 0.5, (t.size, slabs.size))
+    r = clocks.periodic_lag(t, np.broadcast_to(0.1 + 0.16 * slabs, u.shape), u, t, w, 0.1, 0.16, 0.0, period, t0)
+    assert r["zeta_lo"] < 0 < r["zeta_hi"]
+    assert clocks.diffusion_lag(slabs, -2.0) == pytest.approx(-clocks.diffusion_lag(slabs, 2.0))
