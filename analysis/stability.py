@@ -1,6 +1,7 @@
 """Checks that a run stayed numerically sane: finite, bounded energy and pressure, physical wall motion.
 
-``violations(attrs, series)`` returns a list of human-readable problems (empty = sane). Bounds:
+``violations(attrs, series)`` returns a list of human-readable problems (empty = sane); ``classify`` tells
+what a run with problems is. Bounds:
 - every series finite;
 - top-wall speed below ``V_MAX_OVER_VSTAR`` V* (a rigid wall moving at a sizeable fraction of the grain
   collision velocity scale d/t0 means the integration has blown up);
@@ -9,17 +10,58 @@
   times ``ENERGY_FACTOR``) -- a blow-up grows without bound, a physical run stays of that order;
 - pore pressure within the imposed base range widened by sigma0 on each side: dilatancy can lower P,
   compaction raise it, by at most the load the skeleton carries.
+
+``classify(attrs, series)`` sorts a run into ``stable`` (no problem), ``unstable`` (a mechanical bound broken:
+not finite, wall speed, thickness, kinetic energy: the integration has run away), and, with mechanics within
+every bound and only the pore pressure outside the drained range, the two physical outcomes of an undrained
+layer: ``liquefied`` (the mean pore pressure reached the total normal stress: no effective stress left) or
+``undrained`` (a pressure the skeleton's dilation or compaction froze in because the fluid cannot drain in the
+run's time; docs/stability.md "The undrained limit"). A pressure outside the range is a numerical failure only
+together with a broken mechanical bound: a coupling that runs away drives the grains as well.
 """
 import numpy as np
 
-__all__ = ["violations", "V_MAX_OVER_VSTAR", "H_CHANGE_MAX", "ENERGY_FACTOR"]
+__all__ = ["violations", "classify", "OUTCOMES", "V_MAX_OVER_VSTAR", "H_CHANGE_MAX", "ENERGY_FACTOR"]
+
+OUTCOMES = ("stable", "undrained", "liquefied", "unstable")
 
 V_MAX_OVER_VSTAR = 0.1
 H_CHANGE_MAX = 0.5
 ENERGY_FACTOR = 100.0
 
 
+def _pressure_problems(s, s0):
+    """The pore pressure's excursions beyond the drained range (module docstring)."""
+    out = []
+    if "P_mean" in s:
+        lo, hi = np.min(s["P_base"]) - s0, np.max(s["P_base"]) + s0
+        for k in ("P_mean", "P_top"):
+            if np.min(s[k]) < lo or np.max(s[k]) > hi:
+                out.append("%s left [%.3g, %.3g] Pa" % (k, lo, hi))
+    return out
+
+
 def violations(attrs, s):
+    """Every problem of a run (module docstring), mechanical and pressure, as one-line messages."""
+    out = _mechanical_problems(attrs, s)
+    return out if out and out[0].endswith("not finite") else out + _pressure_problems(s, attrs["config"]["load.sigma0"])
+
+
+def classify(attrs, s):
+    """(outcome, problems): outcome one of OUTCOMES (module docstring)."""
+    mech = _mechanical_problems(attrs, s)
+    if mech:
+        return "unstable", mech + ([] if mech[0].endswith("not finite") else
+                                   _pressure_problems(s, attrs["config"]["load.sigma0"]))
+    pressure = _pressure_problems(s, attrs["config"]["load.sigma0"])
+    if not pressure:
+        return "stable", []
+    if "sigma_n" in s and np.max(np.asarray(s["P_mean"]) - np.asarray(s["sigma_n"])) >= 0:
+        return "liquefied", pressure
+    return "undrained", pressure
+
+
+def _mechanical_problems(attrs, s):
     cfg = attrs["config"]
     s0, E = cfg["load.sigma0"], cfg["grains.E"]
     out = []
@@ -38,9 +80,4 @@ def violations(attrs, s):
     e_scale = ENERGY_FACTOR * s0 ** 2 / E * volume
     if np.max(s["e_kin"]) > e_scale:
         out.append("kinetic energy %.3g J > %.3g J" % (np.max(s["e_kin"]), e_scale))
-    if "P_mean" in s:
-        lo, hi = np.min(s["P_base"]) - s0, np.max(s["P_base"]) + s0
-        for k in ("P_mean", "P_top"):
-            if np.min(s[k]) < lo or np.max(s[k]) > hi:
-                out.append("%s left [%.3g, %.3g] Pa" % (k, lo, hi))
     return out

@@ -315,7 +315,69 @@ def clock_zeta_lines():
     return out
 
 
+def _stamp(hashes):
+    """The defaults stamp of a table made on the current defaults: the sha1 of its rows' physics hashes."""
+    import hashlib
+    return hashlib.sha1(" ".join(hashes).encode()).hexdigest()[:8]
+
+
+def _short(message, n=110):
+    message = message.split(" (docs/")[0].split("; use ")[0]
+    return message if len(message) <= n else message[:n - 1] + "…"
+
+
+def stability_matrix_lines():
+    """The stiff-case matrix as its record says (results/stability/matrix.json, make stability), stamped with
+    the defaults it was measured on (tests/test_stability.py fails when they changed)."""
+    from catalog.stability_cases import CASES, RECORD, read_record
+    rec = read_record(RECORD)
+    if rec is None:
+        return ["(not measured: make stability)"]
+    out = ["| case | outcome | start | e_kin max [J] | P_mean [sigma0] | note |", "|---|---|---|---|---|---|"]
+    for name, _, _ in CASES:
+        r = rec["cases"].get(name)
+        if r is None:
+            out.append("| %s | not measured | | | | |" % name)
+            continue
+        if r["outcome"] == "refused":
+            out.append("| %s | refused | | | | %s |" % (name, _short(r["message"])))
+            continue
+        pm = r.get("P_mean_range")
+        out.append("| %s | **%s** | %s | %.3g | %s | %s |" % (
+            name, r["outcome"], "ramp (slid from rest)" if r["start"].startswith("ramp") else "rest", r["e_kin_max"],
+            "%.2f … %.2f" % (pm[0] / r["sigma0"], pm[1] / r["sigma0"]) if pm else "-", "; ".join(r["problems"])))
+    out += ["", "Measured on defaults %s (the physics hashes of the cases, catalog/stability_cases.py) at commit %s; "
+            "`make stability` took %.0f s." % (_stamp([rec["cases"][n]["hash"] for n, _, _ in CASES if n in rec["cases"]]),
+                                              rec.get("git_commit", "?")[:12], rec["wall_seconds"])]
+    return out
+
+
+def stability_coupling_lines():
+    """The coupling scan as its record says (results/stability/coupling_scan.json): per walls, drag, k and beta
+    the intervals that ran and that blew up, beside the bound the current defaults give."""
+    from catalog.stability_cases import SCAN_RECORD, read_record, scan_params
+    rec = read_record(SCAN_RECORD)
+    if rec is None:
+        return ["(not measured: yade -n -x yade_scripts/coupling_scan.py)"]
+    groups = {}
+    for r in rec["rows"]:
+        groups.setdefault((r["walls"], r["drag"], r["k"], r["beta"]), []).append(r)
+    out = ["| walls | drag | k [m²] | beta [1/Pa] | ran (T [t0]: outcome) | blew up at T [t0] | bound now [t0] |",
+           "|---|---|---|---|---|---|---|"]
+    for (walls, drag, k, beta), rows in groups.items():
+        ran = ["%.2f: %s" % (r["T_t0"], r["outcome"]) for r in rows if r["outcome"] != "unstable"]
+        bad = ["%.2f" % r["T_t0"] for r in rows if r["outcome"] == "unstable"]
+        p = scan_params(walls, drag, k, beta, 1)
+        out.append("| %s | %s | %g | %g | %s | %s | %.2f |" % (walls, drag, k, beta, ", ".join(ran) or "-",
+                                                               ", ".join(bad) or "-", p.max_coupling_time / p.t0))
+    out += ["", "Measured on defaults %s at commit %s (%d runs, %.0f s)." % (
+        _stamp([r["hash"] for r in rec["rows"]]), rec.get("git_commit", "?")[:12], len(rec["rows"]), rec["wall_seconds"])]
+    return out
+
+
 GENERATORS.update({
+    "stability:matrix": stability_matrix_lines,
+    "stability:coupling": stability_coupling_lines,
     "clocks:thresholds": clock_threshold_lines,
     "clocks:lambda": clock_lambda_lines,
     "clocks:zeta": clock_zeta_lines,

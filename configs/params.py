@@ -19,7 +19,7 @@ PRESETS = os.path.join(CONFIG_DIR, "presets.toml")
 BASE = os.path.join(CONFIG_DIR, "base.toml")
 
 from physics.forcing import KINDS as FORCING_KINDS, criterion_window, is_hold, is_periodic, is_ramp, is_velocity, is_wet  # noqa: E402
-from physics import contact, fluid as fluid_physics  # noqa: E402 (pure)
+from physics import contact, fluid as fluid_physics, pore_fluid_ref  # noqa: E402 (pure)
 
 START_KINDS = ("rest", "ramp")                  # engines/start.py; docs/choices.md "start from rest"
 PERTURB_AT = ("hold", "cycle")                  # engines/start.py perturb; docs/choices.md "replicates"
@@ -406,10 +406,21 @@ class Params:
 
     @property
     def max_coupling_time(self):
-        """Longest stable fluid coupling interval [s] (physics.fluid.max_coupling_time; docs/stability.md);
-        at beta = 0, coupling every step."""
-        t = fluid_physics.max_coupling_time(self.d, self.grid_dx, self.fluid.beta, self.mass_mean)
+        """Longest stable fluid coupling interval [s] (physics.fluid.max_coupling_time; docs/stability.md), at
+        the grid's porosity floor fluid.phi_clip_min and its Carman-Kozeny permeability (Eq. 7, k_c from
+        fluid.k_mean at Table 1's porosity), on the nominal square grid (dy = dx)."""
+        fl, phi, k = self.fluid, self.fluid.phi_clip_min, self.floor_permeability
+        t = fluid_physics.max_coupling_time(self.d, self.mass_mean, self.grid_dx, self.grid_dx, self.grains.rho_s,
+                                            fl.beta, fl.eta, k, phi, self.cn / self.mass_mean)
         return t if t > 0 else self.dt
+
+    @property
+    def floor_permeability(self):
+        """Carman-Kozeny permeability [m2] (Eq. 7) of a node at the porosity floor fluid.phi_clip_min, with k_c
+        from fluid.k_mean at Table 1's porosity."""
+        fl = self.fluid
+        k_c = pore_fluid_ref.calibrated_k_c(fl.k_mean, fluid_physics.PHI_REF, fl.carman_kozeny_exponent)
+        return pore_fluid_ref.carman_kozeny(fl.phi_clip_min, k_c, fl.carman_kozeny_exponent)
 
     @property
     def sample_dt(self):
@@ -545,6 +556,24 @@ def _check_velocity_drive(p):
                           "never happen" % (fc.velocity_step_t0, fc.duration))
 
 
+DARCY_MIN_T0 = 0.38   # t0: the shortest Darcy time of a grain (physics.fluid.darcy_time, at the porosity floor)
+#   measured to run on the default walls and drag (results/stability/coupling_scan.json): k = 1e-12 m2 (0.385 t0)
+#   runs, k = 1e-13 (0.0385 t0) blows up on alternating walls at every coupling interval tried, and the
+#   nodal-gradient drag leaves an odd-even pressure pattern of 0.3-4 sigma0 on either wall (docs/stability.md
+#   "The undrained limit")
+
+
+def _check_undrained_grains(p):
+    """Grains the fluid locks in place (a short Darcy time) run only on uniform walls with the consistent drag."""
+    fl = p.fluid
+    t = fluid_physics.darcy_time(p.grains.rho_s, p.floor_permeability, fl.phi_clip_min, fl.eta) / p.t0
+    if t < DARCY_MIN_T0 and (p.layer.walls != "uniform" or fl.drag != "consistent"):
+        raise ConfigError("fluid.k_mean = %g: a grain's Darcy time is %.3g t0 (< %g t0, the shortest measured to run "
+                          "on layer.walls = %r with fluid.drag = %r); there the wall rows or the odd-even pressure "
+                          "mode run away (docs/stability.md); use layer.walls = \"uniform\" and "
+                          "fluid.drag = \"consistent\"" % (fl.k_mean, t, DARCY_MIN_T0, p.layer.walls, fl.drag))
+
+
 PHYSICS_CHECKS = (
     (lambda p: p.velocity_driven, _check_velocity_drive),
     (lambda p: p.periodic and not p.wet, _check_dry_load_stays_above_threshold),
@@ -553,6 +582,7 @@ PHYSICS_CHECKS = (
     (lambda p: p.periodic, _check_period_resolved),
     (lambda p: True, _check_cell_long_enough),
     (lambda p: p.wet, _check_fluid_scheme_stable),
+    (lambda p: p.wet, _check_undrained_grains),
     (lambda p: p.wet, _check_coupling_stable),
 )
 
@@ -568,10 +598,12 @@ def base_value(key):
     return _read_toml(BASE)[key]
 
 
-def load_params(files=(), overrides=None, preset=None):
+def load_params(files=(), overrides=None, preset=None, physics_checks=True):
     """Merge base < preset < files < overrides, validate, return ``Params``.
 
-    ``overrides`` may carry ``preset`` (name in presets.toml); files are protocol TOMLs."""
+    ``overrides`` may carry ``preset`` (name in presets.toml); files are protocol TOMLs. physics_checks=False
+    leaves out the cross-key limits (PHYSICS_CHECKS), not the keys' own: for a measurement that goes beyond a
+    limit on purpose (yade_scripts/coupling_scan.py measures the coupling bound)."""
     overrides = dict(overrides or {})
     preset = overrides.pop("preset", preset) or DEFAULT_PRESET
     base = _read_toml(BASE)
@@ -591,5 +623,6 @@ def load_params(files=(), overrides=None, preset=None):
             flat[key] = _check_type(key, v, base[key])
     _validate(flat)
     p = Params(flat, preset, [BASE] + [s for s, _ in layers])
-    _validate_physics(p)
+    if physics_checks:
+        _validate_physics(p)
     return p
