@@ -42,13 +42,15 @@ clean:
 	rm -f $(NATIVE)
 	rm -rf figures/out benchmarks/out
 
-accuracy: build   ## error against run time (docs/accuracy.md)
+accuracy: build   ## error against run time (docs/accuracy.md): records results/accuracy/$(PRESET).json
 	$(YADE) -n -x yade_scripts/accuracy_study.py preset=$(PRESET)
 	$(PY) benchmarks/solver_accuracy.py
-	$(PY) figures/fig_accuracy.py
+	$(PY) figures/fig_accuracy.py preset=$(PRESET)
+	$(PY) yade_scripts/update_docs.py
 
-stability: build  ## stiff and extreme cases (docs/stability.md)
+stability: build  ## stiff and extreme cases (docs/stability.md): records results/stability/matrix.json
 	$(YADE) -n -x yade_scripts/stability_matrix.py
+	$(PY) yade_scripts/update_docs.py
 
 test-slurm: build   ## a real one-node SLURM on this machine: array, requeue, resume (docs/running.md)
 	tests/slurm/run.sh

@@ -6,7 +6,8 @@ compared on the reference's sample times (linear interpolation of the other run)
 """
 import numpy as np
 
-__all__ = ["relative_l2", "velocity_error", "porosity_error", "pressure_error", "series_on"]
+__all__ = ["relative_l2", "velocity_error", "porosity_error", "pressure_error", "series_on", "swing_error",
+           "scaled_error"]
 
 
 def series_on(t_ref, t, y):
@@ -44,3 +45,18 @@ def pressure_error(s, ref, sigma0):
     for key in ("P_mean", "P_top"):
         out.append(float(np.max(np.abs(series_on(ref["t"][m], s["t"], s[key]) - ref[key][m])) / sigma0))
     return tuple(out)
+
+
+def swing_error(s, ref, key):
+    """max |x - x_ref| over the forcing part / the reference's swing (max - min) there: the error of a response
+    (the layer's thickness h) in units of the response itself; nan for a reference that does not move."""
+    m = _forcing(ref)
+    x, xr = series_on(ref["t"][m], s["t"], s[key]), np.asarray(ref[key])[m]
+    swing = float(np.max(xr) - np.min(xr))
+    return float(np.max(np.abs(x - xr)) / swing) if swing > 0 else float("nan")
+
+
+def scaled_error(s, ref, key, scale):
+    """max |x - x_ref| / scale over the forcing part (a pore pressure over the imposed swing, Pa)."""
+    m = _forcing(ref)
+    return float(np.max(np.abs(series_on(ref["t"][m], s["t"], s[key]) - np.asarray(ref[key])[m])) / scale)

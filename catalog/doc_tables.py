@@ -12,7 +12,7 @@ from analysis import onset_delay, regimes
 from analysis.momentum import closure
 from analysis.thresholds import spread
 from catalog.draws import WET_PAIRS, index, load, per_frequency, regime_rows, summarize, threshold_groups
-from configs import ROOT
+from configs import ROOT, ConfigError
 from physics.forcing import DRY_CYCLE, WET_CYCLE
 from physics.paper import MODE_BANDS_HZ
 
@@ -362,14 +362,19 @@ def stability_coupling_lines():
     groups = {}
     for r in rec["rows"]:
         groups.setdefault((r["walls"], r["drag"], r["k"], r["beta"]), []).append(r)
-    out = ["| walls | drag | k [m²] | beta [1/Pa] | ran (T [t0]: outcome) | blew up at T [t0] | bound now [t0] |",
+    out = ["| walls | drag | k [m²] | beta [1/Pa] | ran (T [t0]: outcome) | blew up at T [t0] | allowed now [t0] |",
            "|---|---|---|---|---|---|---|"]
     for (walls, drag, k, beta), rows in groups.items():
         ran = ["%.2f: %s" % (r["T_t0"], r["outcome"]) for r in rows if r["outcome"] != "unstable"]
         bad = ["%.2f" % r["T_t0"] for r in rows if r["outcome"] == "unstable"]
         p = scan_params(walls, drag, k, beta, 1)
-        out.append("| %s | %s | %g | %g | %s | %s | %.2f |" % (walls, drag, k, beta, ", ".join(ran) or "-",
-                                                               ", ".join(bad) or "-", p.max_coupling_time / p.t0))
+        try:
+            scan_params(walls, drag, k, beta, 1, physics_checks=True)
+            limit = "%.2f" % (p.max_coupling_time / p.t0)
+        except ConfigError as e:
+            limit = "refused: Darcy time" if "Darcy time" in str(e) else "refused"
+        out.append("| %s | %s | %g | %g | %s | %s | %s |" % (walls, drag, k, beta, ", ".join(ran) or "-",
+                                                             ", ".join(bad) or "-", limit))
     out += ["", "Measured on defaults %s at commit %s (%d runs, %.0f s)." % (
         _stamp([r["hash"] for r in rec["rows"]]), rec.get("git_commit", "?")[:12], len(rec["rows"]), rec["wall_seconds"])]
     return out

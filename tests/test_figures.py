@@ -89,7 +89,7 @@ def test_a_figure_draws_what_exists_says_what_is_missing_and_make_all_fails_only
     assert not (tmp_path / "fig9_shear_tiny.png").exists()
 
 
-@pytest.mark.parametrize("script, option", [("fig_demo.py", "run"), ("fig_accuracy.py", "summary")])
+@pytest.mark.parametrize("script, option", [("fig_demo.py", "run"), ("fig_accuracy.py", "record")])
 def test_single_file_figures_name_a_missing_input_in_one_line(script, option, tmp_path):
     import subprocess
     missing, out = str(tmp_path / "absent"), str(tmp_path / "out.png")
