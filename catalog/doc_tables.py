@@ -302,11 +302,16 @@ def clock_zeta_lines():
             round(p.layer.h_over_d), p.layer.seed, p.forcing.velocity_period_t0 / 2, g["periods"] if g else "-",
             lagged, stacked, eq16))
         if g and g["zeta_lo"] > 0:
-            pts.append((p.layer.h_over_d, g["zeta_v_t0"]))
-    if len({h for h, _ in pts}) >= 3:
-        f = power_law(*zip(*pts))
-        out += ["", "zeta_v ~ h^b from the phase lag: **b = %.2f [%.2f, %.2f]** over the %d runs whose interval excludes "
-                "zero (Eq. 16: b = 2)" % (f["b"], f["b_lo"], f["b_hi"], f["n"])]
+            pts.append(("phase lag", p.layer.h_over_d, g["zeta_v_t0"]))
+        if r and r["tau1_lo"] > 0:
+            pts.append(("stacked relaxation", p.layer.h_over_d, 4 * r["tau1_t0"]))
+    for reading in ("phase lag", "stacked relaxation"):
+        hz = [(h, z) for rd, h, z in pts if rd == reading]
+        if len({h for h, _ in hz}) >= 2 and len(hz) >= 3:
+            f = power_law(*zip(*hz))
+            out += ["", "zeta_v ~ h^b by the %s: **b = %.2f [%.2f, %.2f]** over the %d runs whose interval excludes "
+                    "zero, at h/d = %s (Eq. 16: b = 2)" % (reading, f["b"], f["b_lo"], f["b_hi"], f["n"],
+                                                          sorted({round(h) for h, _ in hz}))]
     if lam:
         out += ["", "Eq. 16's lambda: the dry fit of clocks_lambda.table, %.0f t0 [%.0f, %.0f]; sigma'_n = %g sigma0, "
                 "phi the run's steady porosity" % (lam["lambda_t0"], lam["lambda_lo"], lam["lambda_hi"], SIGMA_EFF)]
@@ -380,7 +385,35 @@ def stability_coupling_lines():
     return out
 
 
+def _accuracy_lines(preset):
+    """The accuracy study's record (results/accuracy/<preset>.json) as one table, stamped."""
+    from catalog.accuracy_cases import cases, read_record, record_path
+    rec = read_record(preset)
+    if rec is None:
+        return ["(not measured: yade -n -x yade_scripts/accuracy_study.py preset=%s)" % preset]
+    rows = rec["cases"]
+    out = ["| scene | run | against | seconds | steps | h error [swing] | P_mean error [swing] | P_top error [swing] |",
+           "|---|---|---|---|---|---|---|---|"]
+    for name, scene, knob, ref in cases(preset):
+        r = rows.get(name)
+        if r is None:
+            continue
+        if "refused" in r:
+            out.append("| %s | %s | %s | refused: %s | | | | |" % (scene, name, ref or "-", _short(r["refused"], 80)))
+            continue
+        def f(key):
+            return "%.2g" % r[key] if key in r else "-"
+        out.append("| %s | %s | %s | %.1f | %d | %s | %s | %s |" % (scene, name[len(scene) + 1:], (ref or "(reference)")[len(scene) + 1:] if ref else "(reference)",
+                                                                  r["seconds"], r["steps"], f("h"), f("P_mean"), f("P_top")))
+    out += ["", "Measured on defaults %s at commit %s (%s preset, %.0f s in all; %s)." % (
+        _stamp([rows[c[0]]["hash"] for c in cases(preset) if c[0] in rows]), rec.get("git_commit", "?")[:12], preset,
+        rec["wall_seconds"], os.path.relpath(record_path(preset), ROOT))]
+    return out
+
+
 GENERATORS.update({
+    "accuracy:small": lambda: _accuracy_lines("small"),
+    "accuracy:paper": lambda: _accuracy_lines("paper"),
     "stability:matrix": stability_matrix_lines,
     "stability:coupling": stability_coupling_lines,
     "clocks:thresholds": clock_threshold_lines,
