@@ -44,7 +44,7 @@ def main(preset, record, out):
     for prefix, label in (("wet_c", "coupling interval [steps]"), ("wet_g", "grid spacing [d]")):
         r = [(k, v) for k, v in rows.items() if k.startswith(prefix) and k[len(prefix):].replace(".", "").isdigit()
              and "P_mean" in v]
-        ax[1].loglog([v["seconds"] for _, v in r], [v["P_mean"] for _, v in r], "o-", label=label)
+        ax[1].loglog([v["seconds"] for _, v in r], [v["P_mean"] for _, v in r], "o", label=label)
         for k, v in r:
             ax[1].annotate(k[len(prefix):], (v["seconds"], v["P_mean"]), fontsize=8)
     for k, label in (("wet_crank_nicolson", "Crank-Nicolson"), ("wet_explicit", "explicit"),
