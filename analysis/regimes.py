@@ -428,3 +428,45 @@ def dt_matches(ref, other):
     if not compared:
         reasons.append("modes only: one draw each")
     return ok, reasons
+
+
+STEADY_FROM_CYCLE = 2   # the map's second reading counts slips from this complete cycle on (the first left out)
+
+
+def steady_outcome(r):
+    """A draw's outcome by the map's second reading, the cyclic steady state after the first cycle: its mode if
+    it slips (windowed net rate over failure.velocity_over_vstar) in a complete cycle from STEADY_FROM_CYCLE on,
+    "non-failure" if it slipped in the first cycle alone or never, a mean-load slide as it is; None when it has
+    fewer than STEADY_FROM_CYCLE complete cycles (it cannot tell)."""
+    if r["mode"] in ("non-failure", MEAN_LOAD_SLIDE):
+        return r["mode"]
+    if r.get("cycles") is None or not r["cycles"] >= STEADY_FROM_CYCLE or r.get("last_slip_cycle") is None:
+        return None
+    return r["mode"] if r["last_slip_cycle"] >= STEADY_FROM_CYCLE else "non-failure"
+
+
+def two_readings_lines(rs):
+    """Markdown lines: per forcing and frequency of the map's draws (map_rows), P(fail) by the study's criterion
+    (any windowed slip over the threshold, first cycle included) beside P(fail) by the cyclic steady state after
+    the first cycle (steady_outcome), each with its 95 % Wilson interval, and the second reading's modes."""
+    groups = {}
+    for r in map_rows(rs):
+        groups.setdefault(((r["protocol"], r["pair"], r["tau0"]), r["frequency"]), []).append(r)
+    out = ["| forcing | f [Hz] | draws | P(fail), study's criterion | P(fail), after the first cycle | modes after the "
+           "first cycle | complete cycles after the first (median) |", "|---|---|---|---|---|---|---|"]
+    for (key, f), group in sorted(groups.items(), key=lambda kv: (kv[0][0][2], kv[0][0][0], kv[0][0][1], kv[0][1])):
+        n = len(group)
+        k1 = sum(r["mode"] != "non-failure" for r in group)
+        steady = [steady_outcome(r) for r in group]
+        told = [m for m in steady if m is not None]
+        k2 = sum(m != "non-failure" for m in told)
+        lo1, hi1 = wilson(k1, n)
+        lo2, hi2 = wilson(k2, len(told))
+        modes = ", ".join("%d %s" % (told.count(m), SHORT[m]) for m in MODES if told.count(m))
+        seen = sorted(math.floor(r["cycles"]) - 1 for r in group if r.get("cycles") is not None and r["cycles"] >= 1)
+        out.append("| %s | %g | %d | %.2f [%.2f, %.2f] | %s | %s%s | %s |" % (
+            _column(key), f, n, k1 / n, lo1, hi1,
+            "%.2f [%.2f, %.2f]" % (k2 / len(told), lo2, hi2) if told else "-", modes or "-",
+            "; %d too short to tell" % (len(steady) - len(told)) if len(told) < len(steady) else "",
+            "%g" % seen[len(seen) // 2] if seen else "-"))
+    return out

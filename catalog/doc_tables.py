@@ -191,6 +191,7 @@ def verdict_lines(preset="paper"):
 GENERATORS = {
     "verdict:paper": lambda: verdict_lines("paper"),
     "map:paper": lambda: map_lines("paper"),
+    "map2:paper": lambda: regimes.two_readings_lines(regime_rows("paper")),
     "map:small": lambda: map_lines("small"),
     "cost:paper": lambda: cost_lines("paper"),
     "thresholds:paper": lambda: threshold_lines("paper"),

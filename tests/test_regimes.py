@@ -107,3 +107,17 @@ def test_the_provisional_table_names_a_run_through_that_is_another_draw(monkeypa
     assert run_through([stopped, other], stopped) is None and other_draw_through([stopped, other], stopped) is other
     line = [x for x in stopped_in_slide([stopped, other]) if "x.npz" in x][0]
     assert "not run; another draw (onset 0.592) run through: I, 2 / 4" in line
+
+
+def test_the_second_reading_leaves_out_the_first_cycle_only():
+    """steady_outcome: a first-cycle slip alone is non-failure, a slip in cycle 2 or later keeps the mode, a
+    mean-load slide stays one, a run of under two complete cycles cannot tell."""
+    from analysis.regimes import steady_outcome
+    from analysis.failure import MEAN_LOAD_SLIDE
+    base = dict(mode="I", cycles=2.6, last_slip_cycle=1)
+    assert steady_outcome(base) == "non-failure"
+    assert steady_outcome(dict(base, last_slip_cycle=2)) == "I"
+    assert steady_outcome(dict(base, mode="III", last_slip_cycle=5, cycles=40.0)) == "III"
+    assert steady_outcome(dict(base, mode="non-failure", last_slip_cycle=0)) == "non-failure"
+    assert steady_outcome(dict(base, mode=MEAN_LOAD_SLIDE, cycles=None, last_slip_cycle=None)) == MEAN_LOAD_SLIDE
+    assert steady_outcome(dict(base, cycles=1.5)) is None
