@@ -11,6 +11,7 @@ import os
 from analysis import onset_delay, regimes
 from analysis.momentum import closure
 from analysis.thresholds import spread
+from catalog import clock_records
 from catalog.draws import WET_PAIRS, index, load, per_frequency, regime_rows, summarize, threshold_groups
 from configs import ROOT, ConfigError
 from physics.forcing import DRY_CYCLE, WET_CYCLE
@@ -201,11 +202,6 @@ GENERATORS = {
 }
 
 
-def _clock_entries(table):
-    from catalog.study import entries
-    return entries([os.path.join(ROOT, "configs", "sweeps", table)], ROOT)
-
-
 def clock_threshold_lines():
     """The thickness series' continuous-sliding thresholds (its dry ramps; 48 d: the paper study's)."""
     from catalog.clock_tables import MAP_PACKINGS, THICKNESSES, measured_thresholds
@@ -222,19 +218,12 @@ def clock_threshold_lines():
     return out
 
 
-def _clock_summaries(table):
-    """(entry, summarize() of its record, or None when not recorded yet) for each row of a clock table."""
-    for e in _clock_entries(table):
-        src = e.source()
-        yield e, None if src is None else summarize(*load(src))
-
-
 def clock_lambda_lines():
     """Steady sliding at imposed wall velocities (configs/sweeps/clocks_lambda.table): mu per run and the fit
     mu = mu_k + lambda gamma_dot per protocol (analysis/clocks.py)."""
     from analysis.clocks import fit_lambda
     rows, left = {}, 0
-    for e, summary in _clock_summaries("clocks_lambda.table"):
+    for e, summary in clock_records.summaries("clocks_lambda.table"):
         if summary is None:
             left += 1
             continue
@@ -263,17 +252,6 @@ def clock_lambda_lines():
     return out
 
 
-def _dry_lambda():
-    """The dry fit mu = mu_k + lambda gamma_dot of the recorded clocks_lambda.table runs (analysis/clocks.py
-    fit_lambda; the dt check row left out), or None with fewer than 3."""
-    from analysis.clocks import fit_lambda
-    sts = [summary["steady"] for e, summary in _clock_summaries("clocks_lambda.table")
-           if summary and summary.get("steady") and not e.p.wet and "dt0.15" not in e.description]
-    if len(sts) < 3:
-        return None
-    return fit_lambda([st["gamma_dot_t0"] for st in sts], [st["mu"] for st in sts], [st["mu_se"] for st in sts])
-
-
 def clock_zeta_lines():
     """zeta_v per run of configs/sweeps/clocks_zeta.table by its two readings (analysis/clocks.py): the phase
     lag behind the wall's square wave (periodic_lag) and the stacked relaxation (relaxation, zeta_v = 4 tau1);
@@ -282,11 +260,11 @@ def clock_zeta_lines():
     from analysis.clocks import power_law
     from analysis.timescales import zeta_v
     from catalog.clock_tables import SIGMA_EFF
-    lam = _dry_lambda()
+    lam = clock_records.dry_lambda()
     out = ["| h/d | packing | step [t0] | periods | zeta_v, phase lag [t0] (95 %) | zeta_v = 4 tau1, stacked [t0] (95 %) "
            "| Eq. 16, measured lambda [t0] |", "|---|---|---|---|---|---|---|"]
     pts, left = [], 0
-    for e, summary in _clock_summaries("clocks_zeta.table"):
+    for e, summary in clock_records.summaries("clocks_zeta.table"):
         if summary is None:
             left += 1
             continue

@@ -118,3 +118,14 @@ def test_the_phase_lag_of_pure_noise_is_not_biased_away_from_zero():
     r = clocks.periodic_lag(t, np.broadcast_to(0.1 + 0.16 * slabs, u.shape), u, t, w, 0.1, 0.16, 0.0, period, t0)
     assert r["zeta_lo"] < 0 < r["zeta_hi"]
     assert clocks.diffusion_lag(slabs, -2.0) == pytest.approx(-clocks.diffusion_lag(slabs, 2.0))
+
+
+def test_results_clocks_csv_is_what_the_records_give_now():
+    """results/clocks.csv (yade_scripts/clocks_csv.py) matches the committed records: a record added or a
+    reading changed without writing the file again fails here."""
+    from catalog.clock_records import CSV, csv_text
+    from catalog.study import records_only
+    with records_only():
+        text = csv_text()
+    with open(CSV) as f:
+        assert f.read() == text, "results/clocks.csv is stale: /usr/bin/python3 yade_scripts/clocks_csv.py"

@@ -1,0 +1,82 @@
+"""The clock study's records read back (docs/clocks.md): each clock table row's summary, the dry lambda fit,
+and results/clocks.csv, one row per thickness and packing (yade_scripts/clocks_csv.py writes it,
+tests/test_clocks.py checks it is what the records give now). Pure: no YADE.
+"""
+import csv
+import io
+import os
+
+from analysis.clocks import fit_lambda
+from analysis.timescales import zeta_v
+from catalog.clock_tables import SIGMA_EFF
+from catalog.draws import load, summarize
+from configs import ROOT
+
+__all__ = ["summaries", "dry_lambda", "CSV", "CSV_FIELDS", "csv_rows", "csv_text"]
+
+CSV = os.path.join(ROOT, "results", "clocks.csv")
+CSV_FIELDS = ("h_over_d", "packing", "lambda_t0", "lambda_lo", "lambda_hi", "zeta_v_t0", "zeta_v_lo", "zeta_v_hi",
+              "zeta_v_reading", "zeta_v_relax_t0", "zeta_v_relax_lo", "zeta_v_relax_hi", "zeta_v_eq16_t0", "f_res_hz", "Q")
+
+
+def summaries(table):
+    """(entry, summarize() of its record, or None when not recorded yet) for each row of a clock table."""
+    from catalog.study import entries
+    for e in entries([os.path.join(ROOT, "configs", "sweeps", table)], ROOT):
+        src = e.source()
+        yield e, None if src is None else summarize(*load(src))
+
+
+def dry_lambda(packing=None):
+    """The dry fit mu = mu_k + lambda gamma_dot (analysis/clocks.py fit_lambda) of the recorded clocks_lambda.table
+    runs, of one packing or all (the dt check row left out), or None with fewer than 3 runs."""
+    sts = [summary["steady"] for e, summary in summaries("clocks_lambda.table")
+           if summary and summary.get("steady") and not e.p.wet and "dt0.15" not in e.description
+           and (packing is None or e.p.layer.seed == packing)]
+    if len(sts) < 3:
+        return None
+    return fit_lambda([st["gamma_dot_t0"] for st in sts], [st["mu"] for st in sts], [st["mu_se"] for st in sts])
+
+
+def csv_rows():
+    """results/clocks.csv's rows: per thickness and packing of clocks_zeta.table (48 d: also clocks_lambda's
+    packings), lambda where measured (its packing's fit, at 48 d), zeta_v by the phase lag of its longest run
+    (analysis/clocks.py periodic_lag; the most periods) and by the stacked relaxation, Eq. 16's zeta_v with the
+    all-packing dry lambda, and the wave clock where measured (blank until then)."""
+    lam_all = dry_lambda()
+    by = {}
+    for e, summary in summaries("clocks_zeta.table"):
+        if summary is None:
+            continue
+        key = (round(e.p.layer.h_over_d), e.p.layer.seed)
+        g, r = summary.get("lag"), summary.get("relaxation")
+        cur = by.get(key)
+        if cur is None or (g and g["periods"] > cur[0]):
+            by[key] = (g["periods"] if g else 0, e.p, summary)
+    rows = []
+    for (h, seed), (_, p, summary) in sorted(by.items()):
+        g, r = summary.get("lag"), summary.get("relaxation")
+        lam = dry_lambda(seed) if h == 48 else None
+        row = dict(h_over_d=h, packing=seed)
+        if lam:
+            row.update(lambda_t0=lam["lambda_t0"], lambda_lo=lam["lambda_lo"], lambda_hi=lam["lambda_hi"])
+        if g:
+            row.update(zeta_v_t0=g["zeta_v_t0"], zeta_v_lo=g["zeta_lo"], zeta_v_hi=g["zeta_hi"],
+                       zeta_v_reading="phase lag, %d periods" % g["periods"])
+        if r:
+            row.update(zeta_v_relax_t0=4 * r["tau1_t0"], zeta_v_relax_lo=4 * r["tau1_lo"], zeta_v_relax_hi=4 * r["tau1_hi"])
+        if lam_all and summary.get("steady"):
+            row["zeta_v_eq16_t0"] = zeta_v(p.grains.rho_s, summary["steady"]["phi"], p.layer.h_over_d * p.d,
+                                           SIGMA_EFF * p.load.sigma0, lam_all["lambda_t0"] * p.t0) / p.t0
+        rows.append(row)
+    return rows
+
+
+def csv_text(rows=None):
+    """The CSV file's text (3 significant digits of every float)."""
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=CSV_FIELDS, lineterminator="\n")
+    w.writeheader()
+    for r in csv_rows() if rows is None else rows:
+        w.writerow({k: ("%.4g" % v if isinstance(v, float) else v) for k, v in r.items()})
+    return buf.getvalue()
