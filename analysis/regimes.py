@@ -448,7 +448,8 @@ def steady_outcome(r):
 def two_readings_lines(rs):
     """Markdown lines: per forcing and frequency of the map's draws (map_rows), P(fail) by the study's criterion
     (any windowed slip over the threshold, first cycle included) beside P(fail) by the cyclic steady state after
-    the first cycle (steady_outcome), each with its 95 % Wilson interval, and the second reading's modes."""
+    the first cycle (steady_outcome, read on the draw's run without the stop rule where one exists: run_through),
+    each with its 95 % Wilson interval, and the second reading's modes."""
     groups = {}
     for r in map_rows(rs):
         groups.setdefault(((r["protocol"], r["pair"], r["tau0"]), r["frequency"]), []).append(r)
@@ -457,13 +458,14 @@ def two_readings_lines(rs):
     for (key, f), group in sorted(groups.items(), key=lambda kv: (kv[0][0][2], kv[0][0][0], kv[0][0][1], kv[0][1])):
         n = len(group)
         k1 = sum(r["mode"] != "non-failure" for r in group)
-        steady = [steady_outcome(r) for r in group]
+        longest = [run_through(rs, r) or r for r in group]
+        steady = [steady_outcome(r) for r in longest]
         told = [m for m in steady if m is not None]
         k2 = sum(m != "non-failure" for m in told)
         lo1, hi1 = wilson(k1, n)
         lo2, hi2 = wilson(k2, len(told))
         modes = ", ".join("%d %s" % (told.count(m), SHORT[m]) for m in MODES if told.count(m))
-        seen = sorted(math.floor(r["cycles"]) - 1 for r in group if r.get("cycles") is not None and r["cycles"] >= 1)
+        seen = sorted(math.floor(r["cycles"]) - 1 for r in longest if r.get("cycles") is not None and r["cycles"] >= 1)
         out.append("| %s | %g | %d | %.2f [%.2f, %.2f] | %s | %s%s | %s |" % (
             _column(key), f, n, k1 / n, lo1, hi1,
             "%.2f [%.2f, %.2f]" % (k2 / len(told), lo2, hi2) if told else "-", modes or "-",
