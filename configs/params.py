@@ -409,18 +409,24 @@ class Params:
         """Longest stable fluid coupling interval [s] (physics.fluid.max_coupling_time; docs/stability.md), at
         the grid's porosity floor fluid.phi_clip_min and its Carman-Kozeny permeability (Eq. 7, k_c from
         fluid.k_mean at Table 1's porosity), on the nominal square grid (dy = dx)."""
-        fl, phi, k = self.fluid, self.fluid.phi_clip_min, self.floor_permeability
+        fl, phi, k = self.fluid, self.stiffest_porosity, self.floor_permeability
         t = fluid_physics.max_coupling_time(self.d, self.mass_mean, self.grid_dx, self.grid_dx, self.grains.rho_s,
                                             fl.beta, fl.eta, k, phi, self.cn / self.mass_mean)
         return t if t > 0 else self.dt
 
     @property
+    def stiffest_porosity(self):
+        """The lowest porosity a node of the grid can have: the floor fluid.phi_clip_min, and without a floor the
+        densest packing of disks (physics.fluid.PHI_DENSEST): lower only the wall grains' spreading over-fills."""
+        return max(self.fluid.phi_clip_min, fluid_physics.PHI_DENSEST)
+
+    @property
     def floor_permeability(self):
-        """Carman-Kozeny permeability [m2] (Eq. 7) of a node at the porosity floor fluid.phi_clip_min, with k_c
-        from fluid.k_mean at Table 1's porosity."""
+        """Carman-Kozeny permeability [m2] (Eq. 7) of a node at stiffest_porosity, with k_c from fluid.k_mean at
+        Table 1's porosity."""
         fl = self.fluid
         k_c = pore_fluid_ref.calibrated_k_c(fl.k_mean, fluid_physics.PHI_REF, fl.carman_kozeny_exponent)
-        return pore_fluid_ref.carman_kozeny(fl.phi_clip_min, k_c, fl.carman_kozeny_exponent)
+        return pore_fluid_ref.carman_kozeny(self.stiffest_porosity, k_c, fl.carman_kozeny_exponent)
 
     @property
     def sample_dt(self):
@@ -566,7 +572,7 @@ DARCY_MIN_T0 = 0.38   # t0: the shortest Darcy time of a grain (physics.fluid.da
 def _check_undrained_grains(p):
     """Grains the fluid locks in place (a short Darcy time) run only on uniform walls with the consistent drag."""
     fl = p.fluid
-    t = fluid_physics.darcy_time(p.grains.rho_s, p.floor_permeability, fl.phi_clip_min, fl.eta) / p.t0
+    t = fluid_physics.darcy_time(p.grains.rho_s, p.floor_permeability, p.stiffest_porosity, fl.eta) / p.t0
     if t < DARCY_MIN_T0 and (p.layer.walls != "uniform" or fl.drag != "consistent"):
         raise ConfigError("fluid.k_mean = %g: a grain's Darcy time is %.3g t0 (< %g t0, the shortest measured to run "
                           "on layer.walls = %r with fluid.drag = %r); there the wall rows or the odd-even pressure "

@@ -4,11 +4,13 @@ import math
 
 import numpy as np
 
-__all__ = ["PHI_REF", "CN_MAX_DIFFUSION_NUMBER", "diffusivity", "explicit_step_limit", "checkerboard_stiffness", "UNDRAINED_MARGIN",
+__all__ = ["PHI_REF", "CN_MAX_DIFFUSION_NUMBER", "diffusivity", "explicit_step_limit", "checkerboard_stiffness", "UNDRAINED_MARGIN", "PHI_DENSEST",
            "single_grain_coupling_time", "max_coupling_time", "darcy_time",
            "ramp_lag", "skeleton_storage", "column_response"]
 
 from physics.paper import PHI0 as PHI_REF     # Table 1's initial porosity: the bounds below are estimated at it
+PHI_DENSEST = 1.0 - math.pi / (2.0 * math.sqrt(3.0))   # 0.0931: the densest packing of disks (hexagonal); a node
+#   below it is over-filled by the wall grains' spreading, not by grains (configs/base.toml fluid.phi_clip_min)
 UNDRAINED_MARGIN = 2.0   # the undrained coupling limit's margin on its energy balance (max_coupling_time)
 CN_MAX_DIFFUSION_NUMBER = 2.0   # D dt_f / dx^2 above which CN coupled to the grains blew up (docs/stability.md)
 
