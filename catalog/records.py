@@ -19,7 +19,7 @@ import numpy as np
 from analysis.momentum import PRE_FAILURE_CYCLES   # periods before a cyclic run's onset kept at full profile density
 
 __all__ = ["RecordError", "MAX_SERIES", "MAX_PROFILES", "record_path", "write_record", "read_record",
-           "verify_record", "list_records", "write_csv"]
+           "verify_record", "list_records", "write_csv", "write_json_record"]
 
 MAX_SERIES = 1200        # rows: 1200 x ~20 series x 4-8 bytes: ~0.1 MB a record (results/ <= 40 MB)
 MAX_PROFILES = 150       # rows of (slab) profiles over the whole run, plus every row of the window below
@@ -176,3 +176,15 @@ def write_csv(path, fields, rows):
         for r in rows:
             w.writerow({k: ("%.6g" % v if isinstance(v, float) else v) for k, v in r.items() if k in fields})
     os.replace(path + ".part", path)
+
+
+def write_json_record(path, record, made_by, root):
+    """Write a script's JSON record (results/stability/*.json, results/accuracy/<preset>.json) atomically, with
+    the script that made it and the code's provenance (catalog/runfile.py code_provenance of root)."""
+    from catalog.runfile import code_provenance
+    record = dict(record, made_by=made_by, **code_provenance(root))
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path + ".part", "w") as f:
+        json.dump(record, f, indent=1, sort_keys=True)
+    os.replace(path + ".part", path)
+    return record

@@ -23,7 +23,8 @@ from bootstrap import ROOT, PRESET, driver_options  # noqa: E402
 
 from analysis import accuracy                  # noqa: E402
 from catalog.accuracy_cases import case_hash, cases, params, record_path   # noqa: E402
-from catalog.runfile import code_provenance, read_run   # noqa: E402
+from catalog.records import write_json_record   # noqa: E402
+from catalog.runfile import read_run           # noqa: E402
 from configs import ConfigError                # noqa: E402
 from engines import runner                     # noqa: E402
 
@@ -66,13 +67,9 @@ def main(argv):
         rows[name] = row
         print(name, json.dumps(row))
         sys.stdout.flush()
-    record = dict(preset=o.preset, cases=rows, wall_seconds=time.time() - t, made_by="yade_scripts/accuracy_study.py",
-                  **code_provenance(ROOT))
     path = record_path(o.preset)
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with open(path + ".part", "w") as f:
-        json.dump(record, f, indent=1, sort_keys=True)
-    os.replace(path + ".part", path)
+    record = write_json_record(path, dict(preset=o.preset, cases=rows, wall_seconds=time.time() - t),
+                               "yade_scripts/accuracy_study.py", ROOT)
     print("wrote %s (%.0f s)" % (os.path.relpath(path, ROOT), record["wall_seconds"]))
 
 

@@ -18,7 +18,8 @@ from bootstrap import ROOT, driver_options  # noqa: E402
 
 from analysis.stability import classify        # noqa: E402
 from catalog.naming import physics_hash        # noqa: E402
-from catalog.runfile import code_provenance, read_run   # noqa: E402
+from catalog.records import write_json_record   # noqa: E402
+from catalog.runfile import read_run           # noqa: E402
 from catalog.stability_cases import SCAN, SCAN_RECORD, scan_params   # noqa: E402
 from configs import ConfigError                # noqa: E402
 from engines import runner                     # noqa: E402
@@ -48,12 +49,8 @@ def main():
                              hash=physics_hash(p.flat), seconds=float(attrs["wall_seconds"])))
             print(json.dumps(rows[-1]))
             sys.stdout.flush()
-    record = dict(rows=rows, wall_seconds=time.time() - t, made_by="yade_scripts/coupling_scan.py",
-                  **code_provenance(ROOT))
-    os.makedirs(os.path.dirname(SCAN_RECORD), exist_ok=True)
-    with open(SCAN_RECORD + ".part", "w") as f:
-        json.dump(record, f, indent=1, sort_keys=True)
-    os.replace(SCAN_RECORD + ".part", SCAN_RECORD)
+    record = write_json_record(SCAN_RECORD, dict(rows=rows, wall_seconds=time.time() - t),
+                               "yade_scripts/coupling_scan.py", ROOT)
     print("wrote %s (%.0f s)" % (os.path.relpath(SCAN_RECORD, ROOT), record["wall_seconds"]))
 
 

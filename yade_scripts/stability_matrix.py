@@ -16,7 +16,8 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))
 from bootstrap import ROOT, driver_options  # noqa: E402
 
 from analysis.stability import classify        # noqa: E402
-from catalog.runfile import code_provenance, read_run   # noqa: E402
+from catalog.records import write_json_record   # noqa: E402
+from catalog.runfile import read_run           # noqa: E402
 from catalog.stability_cases import CASES, RECORD, case_hash, resolve   # noqa: E402
 from configs import ConfigError                # noqa: E402
 from engines import runner                     # noqa: E402
@@ -58,12 +59,8 @@ def main():
         rows[case[0]] = run_case(case)
         print(case[0], json.dumps(rows[case[0]]))
         sys.stdout.flush()
-    record = dict(cases=rows, wall_seconds=time.time() - t, made_by="yade_scripts/stability_matrix.py",
-                  **code_provenance(ROOT))
-    os.makedirs(os.path.dirname(RECORD), exist_ok=True)
-    with open(RECORD + ".part", "w") as f:
-        json.dump(record, f, indent=1, sort_keys=True)
-    os.replace(RECORD + ".part", RECORD)
+    record = write_json_record(RECORD, dict(cases=rows, wall_seconds=time.time() - t),
+                               "yade_scripts/stability_matrix.py", ROOT)
     print("wrote %s (%.0f s); then: /usr/bin/python3 yade_scripts/update_docs.py" % (os.path.relpath(RECORD, ROOT),
                                                                                       record["wall_seconds"]))
 
