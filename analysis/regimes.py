@@ -38,7 +38,7 @@ def row(c, m, record, a):
     kind, amp = c["forcing.kind"], c["forcing.amplitude_over_sigma0"]
     pair = "" if kind != WET_CYCLE else next((k for k, v in WET_PAIRS.items() if abs(v - amp) < 1e-9), "%g" % amp)
     return dict(protocol="dry" if kind == DRY_CYCLE else ("wet" if kind == WET_CYCLE else kind),
-                pair=pair, mean=c["forcing.mean_over_sigma0"],
+                pair=pair, mean=c["forcing.mean_over_sigma0"], h_over_d=c["layer.h_over_d"],
                 loads=_loads(c), frequency=c["forcing.frequency"], packing=c["layer.seed"],
                 replicate=c.get("start.replicate", 0), start=c.get("start.kind", "rest"),
                 dt=c["numerics.dt_over_tcrit"], perturb=_perturbed_at(c),

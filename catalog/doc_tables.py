@@ -390,7 +390,16 @@ def _accuracy_lines(preset):
     return out
 
 
+def thickness_map_lines():
+    """The thickness series' map (catalog/thickness_series.py; analysis/thickness.py cell_lines)."""
+    from analysis.thickness import cell_lines
+    from catalog.thickness_series import series_cells
+    cs = series_cells()
+    return cell_lines(cs) if cs else ["(no draw of configs/sweeps/thickness_map.table recorded yet)"]
+
+
 GENERATORS.update({
+    "clocks:thickness_map": thickness_map_lines,
     "accuracy:small": lambda: _accuracy_lines("small"),
     "accuracy:paper": lambda: _accuracy_lines("paper"),
     "stability:matrix": stability_matrix_lines,

@@ -48,14 +48,14 @@ def tables(preset, replicates=False):
     return [t for t in found if replicates or not t.endswith(EXCLUDED)]
 
 
-def index(preset, replicates=False, slid=False):
+def index(preset, replicates=False, slid=False, table_list=None):
     """[(path, config)] of every job of the study with a record or a complete run file (config: the
     resolved keys, ``preset``, ``study_tables``: the tables that name the run, and ``undersampled``: its
     record samples sparser than its row asks now, catalog/study.py, to be run again); unreadable records
     raise Missing naming the path. With ``slid``: instead, the jobs whose start slid at the mean load, each
     with its hold's record or run file (catalog/mean_load_slide.py; no cycle of theirs to draw)."""
     out, by_src = [], {}
-    for e in entries(tables(preset, replicates), ROOT, os.environ.get("GOUGE_RESULTS")):
+    for e in entries(table_list or tables(preset, replicates), ROOT, os.environ.get("GOUGE_RESULTS")):
         if e.status == "damaged record":
             raise Missing("unreadable: " + e.error)
         src = e.slid_source if slid else e.source()
@@ -162,19 +162,20 @@ def dry_wet(preset, freqs, runs=None):
     return require(found, preset)
 
 
-def regime_rows(preset):
+def regime_rows(preset, table_list=None):
     """analysis.regimes rows of every cyclic draw of a preset's study (replicates and comparisons included), and
     of its rows whose start slid at the mean load (mode MEAN_LOAD_SLIDE: no cycle, no run cost; the hold's wall
-    time counts as its start's), in the map's order."""
+    time counts as its start's), in the map's order; with table_list, of those tables' rows instead (any
+    preset: the thickness series, configs/sweeps/thickness_map.table)."""
     from analysis import regimes
     from catalog.mean_load_slide import hold_summary
     out = []
-    for path, c in index(preset, replicates=True):
+    for path, c in index(preset, replicates=True, table_list=table_list):
         if not regimes.is_cyclic(c):
             continue
         a, s, prof = load(path)
         out.append(regimes.row(c, summarize(a, s, prof), os.path.relpath(path, ROOT), a))
-    for path, c in index(preset, replicates=True, slid=True):
+    for path, c in index(preset, replicates=True, slid=True, table_list=table_list):
         m = hold_summary(path)
         out.append(regimes.row(c, dict(m, cycles=0.0, seconds=0.0, vmax_rate=m["slip_rate"]), os.path.relpath(path, ROOT),
                                dict(start_state=os.path.relpath(path, ROOT), hold_seconds=m["seconds"])))

@@ -13,7 +13,7 @@ from common import out_dir, script  # noqa: E402 (common puts the repository on 
 from catalog.draws import Missing  # noqa: E402
 
 FIGURES = ("fig1_forcing", "fig2_delay", "fig3_modes", "fig4_vmax", "fig5_porosity", "fig6_phase_space",
-           "fig7_momentum_time", "fig8_momentum_freq", "fig9_shear")
+           "fig7_momentum_time", "fig8_momentum_freq", "fig9_shear", "fig_thickness_collapse")
 
 
 def main(preset):

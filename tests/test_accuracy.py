@@ -21,7 +21,7 @@ def test_swing_and_scaled_errors():
     t = np.linspace(0, 1, 101)
     ref = dict(t=t, t_forcing=t - 0.5, h=np.sin(2 * np.pi * t), P=np.cos(2 * np.pi * t))
     s = dict(ref, h=ref["h"] + 0.1 * t, P=ref["P"] + 0.3)
-    assert accuracy.swing_error(s, ref, "h") == pytest.approx(0.1 / 2.0, rel=1e-3)   # forcing part only: t >= 0.5
+    assert accuracy.swing_error(s, ref, "h") == pytest.approx(0.1, rel=1e-3)   # forcing part only (t >= 0.5): swing 1
     assert accuracy.scaled_error(s, ref, "P", 0.6) == pytest.approx(0.5)
 
 

@@ -1,5 +1,6 @@
 """The regime map as probabilities (analysis/regimes.py): the map beside the paper's, the cost, the time-step
 check, the provisional draws."""
+import pytest
 
 
 def test_dt_check_matches_equal_statistics_and_refuses_a_shifted_onset(monkeypatch):
@@ -121,3 +122,28 @@ def test_the_second_reading_leaves_out_the_first_cycle_only():
     assert steady_outcome(dict(base, mode="non-failure", last_slip_cycle=0)) == "non-failure"
     assert steady_outcome(dict(base, mode=MEAN_LOAD_SLIDE, cycles=None, last_slip_cycle=None)) == MEAN_LOAD_SLIDE
     assert steady_outcome(dict(base, cycles=1.5)) is None
+
+
+def test_thickness_cells_count_draws_modes_and_clocks():
+    """analysis/thickness.py cells: per h and f, P(fail) counts every mode but non-failure, P(III) Mode III, the
+    clocks f zeta_v and f h/c are the products they say."""
+    from analysis.thickness import cells, zeta_by_h
+    base = dict(protocol="dry", tau0=False, vmax_rate=1e-3, first_cycle_vmax=2e-4, cycles=10.0, last_slip_cycle=5)
+    rows = [dict(base, h_over_d=16.0, frequency=100.0, mode=m) for m in ("I", "III", "non-failure", "III")]
+    rows.append(dict(base, h_over_d=16.0, frequency=100.0, mode="I", protocol="wet"))        # not dry: left out
+    (c,) = cells(rows, {16: 150.0}, 4e-6, 0.01, 1600.0)
+    assert c["draws"] == 4 and c["p_fail"] == 0.75 and c["p_III"] == 0.5 and c["p_after_first"] == 0.75
+    assert c["p_fail_lo"] < 0.75 < c["p_fail_hi"]
+    assert c["f_zeta_v"] == pytest.approx(100 * 150 * 4e-6) and c["f_h_over_c"] == pytest.approx(100 * 0.16 / 1600)
+    z = zeta_by_h([dict(h_over_d=16, zeta_v_t0=50.0, zeta_v_lo=-10.0, zeta_v_hi=110.0, zeta_v_relax_t0=150.0,
+                        zeta_v_relax_lo=100.0, zeta_v_relax_hi=200.0)])
+    assert z == {16: 150.0}                 # the lag's interval holds zero: the relaxation's reading is taken
+
+
+def test_results_thickness_regime_map_csv_is_what_the_records_give_now():
+    from catalog.study import records_only
+    from catalog.thickness_series import CSV, csv_text, series_cells
+    with records_only():
+        text = csv_text(series_cells())
+    with open(CSV) as f:
+        assert f.read() == text, "results/thickness/regime_map.csv is stale: /usr/bin/python3 yade_scripts/thickness_map.py"

@@ -1,0 +1,85 @@
+"""The thickness test of the map (docs/clocks.md, "The thickness test of the map"): dry Protocol 1 at h = 16-64 d
+without frequency scaling, per thickness and frequency the draws' failure and mode probabilities with 95 %
+Wilson intervals, their slip rates, and the dimensionless frequencies the map is tested to collapse on:
+f zeta_v(h) (the paper's Sec. 5: boundaries move with the momentum-diffusion time) and f h / c (the
+quarter-wave resonance's clock). Pure: rows are analysis/regimes.py rows (with h_over_d).
+"""
+import math
+
+from analysis.failure import MEAN_LOAD_SLIDE
+from analysis.regimes import SHORT, MODES, steady_outcome, wilson
+
+__all__ = ["CELL_FIELDS", "cells", "cell_lines", "zeta_by_h"]
+
+CELL_FIELDS = ("h_over_d", "frequency", "draws", "p_fail", "p_fail_lo", "p_fail_hi", "p_III", "p_III_lo", "p_III_hi",
+               "p_after_first", "p_after_first_lo", "p_after_first_hi", "modes", "vmax_rate_median",
+               "first_cycle_vmax_median", "f_zeta_v", "f_h_over_c")
+
+
+def _median(values):
+    v = sorted(x for x in values if x is not None and x == x)
+    return v[len(v) // 2] if v else float("nan")
+
+
+def cells(rows, zeta_t0=None, t0=None, d=None, c=None):
+    """Per (h/d, frequency) of dry cyclic rows: draws, P(fail) (any mode but non-failure, a mean-load slide
+    included), P(III), P(fail after the first cycle) (analysis/regimes.py steady_outcome; over the draws that can
+    tell), the modes, the median max windowed rate and first-cycle rate [V*], and where given the clocks:
+    zeta_t0 {h/d: zeta_v [t0]} and t0 [s] give f zeta_v; d [m] and c [m/s] give f h / c."""
+    groups = {}
+    for r in rows:
+        if r["protocol"] == "dry" and not r["tau0"]:
+            groups.setdefault((round(r["h_over_d"]), r["frequency"]), []).append(r)
+    out = []
+    for (h, f), group in sorted(groups.items()):
+        n = len(group)
+        modes = [r["mode"] for r in group]
+        k_fail = sum(m != "non-failure" for m in modes)
+        k3 = modes.count("III")
+        told = [m for m in (steady_outcome(r) for r in group) if m is not None]
+        k_after = sum(m != "non-failure" for m in told)
+        row = dict(h_over_d=h, frequency=f, draws=n, p_fail=k_fail / n, p_III=k3 / n,
+                   p_after_first=k_after / len(told) if told else float("nan"),
+                   modes=", ".join("%d %s" % (modes.count(m), SHORT[m]) for m in MODES if modes.count(m)),
+                   vmax_rate_median=_median(r["vmax_rate"] for r in group if r["mode"] != MEAN_LOAD_SLIDE),
+                   first_cycle_vmax_median=_median(r["first_cycle_vmax"] for r in group),
+                   f_zeta_v=f * zeta_t0[h] * t0 if zeta_t0 and h in zeta_t0 and t0 else float("nan"),
+                   f_h_over_c=f * h * d / c if d and c else float("nan"))
+        row["p_fail_lo"], row["p_fail_hi"] = wilson(k_fail, n)
+        row["p_III_lo"], row["p_III_hi"] = wilson(k3, n)
+        row["p_after_first_lo"], row["p_after_first_hi"] = wilson(k_after, len(told)) if told else (math.nan, math.nan)
+        out.append(row)
+    return out
+
+
+def cell_lines(cs):
+    """Markdown lines of cells()."""
+    out = ["| h/d | f [Hz] | draws | modes | P(fail) | P(III) | P(fail after the first cycle) | max windowed rate "
+           "[V*] | first cycle [V*] | f ζv | f h/c |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for c in cs:
+        out.append("| %d | %g | %d | %s | %.2f [%.2f, %.2f] | %.2f [%.2f, %.2f] | %s | %.2g | %.2g | %s | %s |" % (
+            c["h_over_d"], c["frequency"], c["draws"], c["modes"], c["p_fail"], c["p_fail_lo"], c["p_fail_hi"],
+            c["p_III"], c["p_III_lo"], c["p_III_hi"],
+            "-" if c["p_after_first"] != c["p_after_first"] else "%.2f [%.2f, %.2f]" % (
+                c["p_after_first"], c["p_after_first_lo"], c["p_after_first_hi"]),
+            c["vmax_rate_median"], c["first_cycle_vmax_median"],
+            "-" if c["f_zeta_v"] != c["f_zeta_v"] else "%.3g" % c["f_zeta_v"],
+            "-" if c["f_h_over_c"] != c["f_h_over_c"] else "%.3g" % c["f_h_over_c"]))
+    return out
+
+
+def zeta_by_h(clock_rows):
+    """{h/d: zeta_v [t0]} from results/clocks.csv's rows (catalog/clock_records.py csv_rows): per thickness, of
+    the two readings the one whose runs resolve it (interval above zero) with the smaller mean relative
+    half-width, averaged over those runs. A thickness neither reading resolves is left out."""
+    by = {}
+    for r in clock_rows:
+        for reading, (v, lo, hi) in (("lag", ("zeta_v_t0", "zeta_v_lo", "zeta_v_hi")),
+                                     ("relax", ("zeta_v_relax_t0", "zeta_v_relax_lo", "zeta_v_relax_hi"))):
+            if r.get(lo) is not None and r[lo] > 0:
+                by.setdefault(r["h_over_d"], {}).setdefault(reading, []).append((r[v], (r[hi] - r[lo]) / 2 / r[v]))
+    out = {}
+    for h, readings in by.items():
+        best = min(readings.values(), key=lambda vs: sum(w for _, w in vs) / len(vs))
+        out[h] = sum(v for v, _ in best) / len(best)
+    return out

@@ -1,0 +1,43 @@
+"""The thickness series' map read from its records (configs/sweeps/thickness_map.table; docs/clocks.md): its
+draws (catalog/draws.py regime_rows), their cells with the clocks they are tested to collapse on
+(analysis/thickness.py), and results/thickness/regime_map.csv. Pure: no YADE.
+"""
+import csv
+import io
+import os
+
+from analysis import thickness
+from catalog import clock_records
+from catalog.draws import regime_rows
+from configs import ROOT, load_params
+
+__all__ = ["TABLE", "CSV", "C_WAVE", "rows", "series_cells", "csv_text"]
+
+TABLE = os.path.join(ROOT, "configs", "sweeps", "thickness_map.table")
+CSV = os.path.join(ROOT, "results", "thickness", "regime_map.csv")
+C_WAVE = 1650.0   # m/s: the layer's phase speed at 48 d, 1 kHz (1.61-1.70 km/s; docs/results.md, "Mode III and the
+#                   layer's resonance"), the f h/c axis's c at every h until the wave clock is measured per h
+
+
+def rows():
+    """analysis/regimes.py rows of every recorded draw of the thickness series (48 d: the paper study's)."""
+    return regime_rows(None, [TABLE])
+
+
+def series_cells():
+    """analysis/thickness.py cells of the series with f zeta_v (zeta_v per h from results/clocks.csv's readings,
+    analysis/thickness.py zeta_by_h) and f h / c (C_WAVE)."""
+    p = load_params([], {"preset": "paper"})
+    zeta = thickness.zeta_by_h(clock_records.csv_rows())
+    return thickness.cells(rows(), zeta, p.t0, p.d, C_WAVE)
+
+
+def csv_text(cs):
+    """results/thickness/regime_map.csv's text of cells cs (analysis/thickness.py CELL_FIELDS, floats to 4
+    significant digits)."""
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=thickness.CELL_FIELDS, lineterminator="\n")
+    w.writeheader()
+    for c in cs:
+        w.writerow({k: ("%.4g" % v if isinstance(v, float) else v) for k, v in c.items() if k in thickness.CELL_FIELDS})
+    return buf.getvalue()

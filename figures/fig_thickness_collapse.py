@@ -1,0 +1,58 @@
+"""The thickness test of the map (docs/clocks.md): P(fail) and P(Mode III) of the thickness series' draws per
+h/d and frequency (95 % Wilson intervals), against f zeta_v(h) (left; zeta_v measured per h, results/clocks.csv)
+and against f h/c (right; c the 48 d phase speed until the wave clock is measured per h). The axis on which the
+thicknesses fall on one curve is the clock that sets the boundary. Draws results/thickness/regime_map.csv,
+written by yade_scripts/thickness_map.py from the records.
+
+Usage: /usr/bin/python3 figures/fig_thickness_collapse.py      -> figures/out/thickness_collapse.png
+"""
+import csv
+import os
+
+from common import ROOT, USED, Missing, plt, save, script  # noqa: E402 (common puts the repository on sys.path)
+
+CSV = os.path.join(ROOT, "results", "thickness", "regime_map.csv")
+
+
+def cells():
+    if not os.path.exists(CSV):
+        raise Missing("%s: run yade_scripts/thickness_map.py first" % os.path.relpath(CSV, ROOT))
+    with open(CSV) as f:
+        return [{k: (v if k == "modes" else float(v) if v not in ("", "nan") else float("nan")) for k, v in r.items()}
+                for r in csv.DictReader(f)]
+
+
+def main(preset=None):
+    cs = cells()
+    hs = sorted({c["h_over_d"] for c in cs})
+    fig, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharey=True)
+    for j, (xkey, xlabel) in enumerate((("f_zeta_v", r"$f\,\zeta_v(h)$ (measured $\zeta_v$)"),
+                                        ("f_h_over_c", r"$f\,h/c$ ($c$ = 1.65 km/s, the 48 d phase speed)"))):
+        for i, (p, label) in enumerate((("p_fail", "P(fail)"), ("p_III", "P(Mode III)"))):
+            ax = axes[i, j]
+            for k, h in enumerate(hs):
+                sel = sorted((c for c in cs if c["h_over_d"] == h and c[xkey] == c[xkey]), key=lambda c: c[xkey])
+                if not sel:
+                    continue
+                x = [c[xkey] for c in sel]
+                y = [c[p] for c in sel]
+                err = [[c[p] - c[p + "_lo"] for c in sel], [c[p + "_hi"] - c[p] for c in sel]]
+                ax.errorbar(x, y, yerr=err, fmt="o-", ms=4, capsize=2, color="C%d" % k, label="h = %d d" % h)
+            ax.set_xscale("log")
+            ax.set_ylim(-0.05, 1.05)
+            if j == 0:
+                ax.set_ylabel(label + " (95 % Wilson)")
+            if i == 1:
+                ax.set_xlabel(xlabel)
+    axes[0, 0].legend(fontsize=7)
+    if not any(c["f_zeta_v"] == c["f_zeta_v"] for c in cs):
+        axes[0, 0].text(0.5, 0.5, "no thickness with a resolved zeta_v yet", transform=axes[0, 0].transAxes,
+                        ha="center", fontsize=8)
+    fig.suptitle("Dry Protocol 1 without frequency scaling, h = %s d: which clock collapses the map?"
+                 % ", ".join("%d" % h for h in hs), fontsize=10)
+    USED.append(CSV)
+    save(fig, "thickness_collapse")
+
+
+if __name__ == "__main__":
+    script(main, "fig_thickness_collapse.py", ())
