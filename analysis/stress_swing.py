@@ -4,7 +4,7 @@ imposed amplitude, the forcing-frequency wave (analysis/momentum.py stress_wave)
 speed c and quality factor Q (column_fit), beside the Q the contact dashpot alone would give. Pure."""
 import numpy as np
 
-from analysis.momentum import PRE_FAILURE_CYCLES, column_fit, stress_swing, stress_wave
+from analysis.momentum import PRE_FAILURE_CYCLES, column_fit, column_over_window, stress_swing, stress_wave
 from configs.params import Params
 
 
@@ -63,3 +63,16 @@ def damped_column(attrs, prof, amp, phase):
     s = np.asarray(prof["y_centre"][-1], float) - attrs["y_bottom"]      # above the fixed wall's centre line
     p = Params({k: v for k, v in attrs["config"].items() if "." in k}, attrs.get("preset", ""), [])
     return column_fit(s, amp, phase, attrs["h0"], w) + (p.kn / (w * p.cn),)
+
+
+def steady_column(attrs, prof):
+    """The damped column (analysis/momentum.py column_over_window: c [m/s], Q, bottom/top ratio, profiles) of a
+    dry cyclic run's sigma'_yy over its steady window, with the quarter-wave frequency f_res = c / 4 h0 [Hz] and
+    the wave's phase lag across the layer, omega h0 / c [rad] (resolved from ~1 rad: WAVE_FMIN); None when the record ends before the window or the wave is not resolved."""
+    win = steady_window(attrs, prof)
+    if win is None or "sigma_yy" not in prof:
+        return None
+    fit = column_over_window(attrs, prof, *win)
+    if not np.isfinite(fit["c"]):
+        return None
+    return dict(fit, f_res=fit["c"] / (4.0 * attrs["h0"]), lag=2.0 * np.pi * attrs["h0"] / (fit["c"] * attrs["period"]))

@@ -12,9 +12,12 @@ from catalog.clock_tables import SIGMA_EFF
 from catalog.draws import load, summarize
 from configs import ROOT
 
-__all__ = ["summaries", "dry_lambda", "CSV", "CSV_FIELDS", "csv_rows", "csv_text"]
+__all__ = ["summaries", "dry_lambda", "CSV", "CSV_FIELDS", "MAP_TABLE", "csv_rows", "csv_text", "wave_fits",
+           "wave_by_packing"]
 
 CSV = os.path.join(ROOT, "results", "clocks.csv")
+MAP_TABLE = os.path.join(ROOT, "configs", "sweeps", "thickness_map.table")   # the thickness series' map: its
+#                                                                              >= 1 kHz rows give the wave clock
 CSV_FIELDS = ("h_over_d", "packing", "lambda_t0", "lambda_lo", "lambda_hi", "zeta_v_t0", "zeta_v_lo", "zeta_v_hi",
               "zeta_v_reading", "zeta_v_relax_t0", "zeta_v_relax_lo", "zeta_v_relax_hi", "zeta_v_eq16_t0", "f_res_hz", "Q")
 
@@ -38,6 +41,34 @@ def dry_lambda(packing=None):
     return fit_lambda([st["gamma_dot_t0"] for st in sts], [st["mu"] for st in sts], [st["mu_se"] for st in sts])
 
 
+def wave_fits():
+    """[(h/d, packing, f [Hz], analysis/stress_swing.py steady_column)] of the thickness series' sheared dry records
+    at >= WAVE_FMIN whose wave lags >= 1 rad across the layer (the wave clock: docs/clocks.md; 48 d: the paper
+    study's)."""
+    from analysis.stress_swing import WAVE_FMIN, steady_column
+    from catalog.draws import index
+    out = []
+    for path, c in index(None, replicates=True, table_list=[MAP_TABLE]):
+        if c["forcing.kind"] != "cyclic_sigma" or c["forcing.frequency"] < WAVE_FMIN or c["load.tau_over_sigma0"] == 0:
+            continue
+        attrs, s, prof = load(path)
+        fit = steady_column(attrs, prof)
+        if fit is not None and fit["lag"] >= 1.0:       # the wave resolved across the layer (WAVE_FMIN's rule, per h)
+            out.append((round(c["layer.h_over_d"]), int(c["layer.seed"]), c["forcing.frequency"], fit))
+    return out
+
+
+def wave_by_packing(fits):
+    """{(h/d, packing): (f [Hz], steady column)} of the frequency at which the bottom swings most against the top
+    (nearest the quarter-wave resonance, where the column's c and Q are best determined; far below it the
+    profile is nearly uniform and the fit's Q unbounded)."""
+    out = {}
+    for h, seed, f, fit in fits:
+        if (h, seed) not in out or fit["ratio"] > out[(h, seed)][1]["ratio"]:
+            out[(h, seed)] = (f, fit)
+    return out
+
+
 def csv_rows():
     """results/clocks.csv's rows: per thickness and packing of clocks_zeta.table (48 d: also clocks_lambda's
     packings), lambda where measured (its packing's fit, at 48 d), zeta_v by the phase lag of its longest run
@@ -53,11 +84,19 @@ def csv_rows():
         cur = by.get(key)
         if cur is None or (g and g["periods"] > cur[0]):
             by[key] = (g["periods"] if g else 0, e.p, summary)
+    wave = wave_by_packing(wave_fits())
+    for key in wave:
+        by.setdefault(key, (0, None, None))
     rows = []
     for (h, seed), (_, p, summary) in sorted(by.items()):
+        row = dict(h_over_d=h, packing=seed)
+        if (h, seed) in wave:
+            row.update(f_res_hz=wave[(h, seed)][1]["f_res"], Q=wave[(h, seed)][1]["Q"])
+        if summary is None:
+            rows.append(row)
+            continue
         g, r = summary.get("lag"), summary.get("relaxation")
         lam = dry_lambda(seed) if h == 48 else None
-        row = dict(h_over_d=h, packing=seed)
         if lam:
             row.update(lambda_t0=lam["lambda_t0"], lambda_lo=lam["lambda_lo"], lambda_hi=lam["lambda_hi"])
         if g:

@@ -390,6 +390,25 @@ def _accuracy_lines(preset):
     return out
 
 
+def clock_wave_lines():
+    """The wave clock per thickness and packing (catalog/clock_records.py wave_fits, wave_by_packing): the damped
+    column of the frequency nearest the resonance, and the exponent of f_res(h)."""
+    from analysis.clocks import power_law
+    fits = clock_records.wave_fits()
+    best = clock_records.wave_by_packing(fits)
+    out = ["| h/d | packing | f [Hz] | lag across the layer [rad] | bottom / top swing | c [m/s] | Q | f_res = c/4h0 [Hz] |",
+           "|---|---|---|---|---|---|---|---|"]
+    for (h, seed), (f, fit) in sorted(best.items()):
+        out.append("| %d | %d | %g | %.2f | %.2f | %.0f | %.1f | %.0f |" % (h, seed, f, fit["lag"], fit["ratio"], fit["c"],
+                                                                            fit["Q"], fit["f_res"]))
+    pts = [(h, fit["f_res"]) for (h, _), (_, fit) in best.items()]
+    if len({h for h, _ in pts}) >= 2 and len(pts) >= 3:
+        f = power_law(*zip(*pts))
+        out += ["", "f_res ~ h^b: **b = %.2f [%.2f, %.2f]** over %d packings at h/d = %s (a wave: b = -1; Eq. 16's "
+                "h^2 would be b = -2)" % (f["b"], f["b_lo"], f["b_hi"], f["n"], sorted({h for h, _ in pts}))]
+    return out
+
+
 def thickness_map_lines():
     """The thickness series' map (catalog/thickness_series.py; analysis/thickness.py cell_lines)."""
     from analysis.thickness import cell_lines
@@ -400,6 +419,7 @@ def thickness_map_lines():
 
 GENERATORS.update({
     "clocks:thickness_map": thickness_map_lines,
+    "clocks:wave": clock_wave_lines,
     "accuracy:small": lambda: _accuracy_lines("small"),
     "accuracy:paper": lambda: _accuracy_lines("paper"),
     "stability:matrix": stability_matrix_lines,

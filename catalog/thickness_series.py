@@ -13,7 +13,7 @@ from configs import ROOT, load_params
 
 __all__ = ["TABLE", "CSV", "C_WAVE", "rows", "series_cells", "csv_text"]
 
-TABLE = os.path.join(ROOT, "configs", "sweeps", "thickness_map.table")
+TABLE = clock_records.MAP_TABLE
 CSV = os.path.join(ROOT, "results", "thickness", "regime_map.csv")
 C_WAVE = 1650.0   # m/s: the layer's phase speed at 48 d, 1 kHz (1.61-1.70 km/s; docs/results.md, "Mode III and the
 #                   layer's resonance"), the f h/c axis's c at every h until the wave clock is measured per h
@@ -41,3 +41,4 @@ def csv_text(cs):
     for c in cs:
         w.writerow({k: ("%.4g" % v if isinstance(v, float) else v) for k, v in c.items() if k in thickness.CELL_FIELDS})
     return buf.getvalue()
+
