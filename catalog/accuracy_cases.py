@@ -20,6 +20,8 @@ from configs import ROOT, ConfigError, load_params
 __all__ = ["DT_REF", "scenes", "cases", "record_path", "read_record", "stale_rows", "case_hash"]
 
 DT_REF = 0.0375       # numerics.dt_over_tcrit of the dry reference (a quarter of the default 0.15)
+LONG_SCENE_LEFT_OUT = ("paper",)   # presets without the dry 10 Hz scene: at paper scale its reference cycle is
+#   7e5 steps (0.85 CPU-h for its five runs) for the knob the 1 kHz scene and the small preset resolve already
 
 
 def scenes(preset):
@@ -39,9 +41,11 @@ def cases(preset):
     out = [("dry_dt%g" % DT_REF, "dry", {"numerics.dt_over_tcrit": DT_REF}, None),
            ("dry_replicate", "dry", {"numerics.dt_over_tcrit": DT_REF * (1 + 1e-6)}, "dry_dt%g" % DT_REF)]
     out += [("dry_dt%g" % f, "dry", {"numerics.dt_over_tcrit": f}, "dry_dt%g" % DT_REF) for f in (0.3, 0.15, 0.075)]
-    out += [("dry10_dt%g" % DT_REF, "dry10", {"numerics.dt_over_tcrit": DT_REF}, None),
-            ("dry10_replicate", "dry10", {"numerics.dt_over_tcrit": DT_REF * (1 + 1e-6)}, "dry10_dt%g" % DT_REF)]
-    out += [("dry10_dt%g" % f, "dry10", {"numerics.dt_over_tcrit": f}, "dry10_dt%g" % DT_REF) for f in (0.3, 0.15, 0.075)]
+    if preset not in LONG_SCENE_LEFT_OUT:
+        out += [("dry10_dt%g" % DT_REF, "dry10", {"numerics.dt_over_tcrit": DT_REF}, None),
+                ("dry10_replicate", "dry10", {"numerics.dt_over_tcrit": DT_REF * (1 + 1e-6)}, "dry10_dt%g" % DT_REF)]
+        out += [("dry10_dt%g" % f, "dry10", {"numerics.dt_over_tcrit": f}, "dry10_dt%g" % DT_REF)
+                for f in (0.3, 0.15, 0.075)]
     out += [("wet_c1", "wet", {"fluid.coupling_interval": 1}, None),
             ("wet_replicate", "wet", {"fluid.coupling_interval": 1, "numerics.dt_over_tcrit": 0.15 * (1 + 1e-6)}, "wet_c1")]
     out += [("wet_c%d" % c, "wet", {"fluid.coupling_interval": c}, "wet_c1") for c in (2, 5, 10, 20, 33)]
