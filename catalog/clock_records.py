@@ -1,5 +1,5 @@
 """The clock study's records read back (docs/clocks.md): each clock table row's summary, the dry lambda fit,
-and results/clocks.csv, one row per thickness and packing (yade_scripts/clocks_csv.py writes it,
+and results/clocks.csv, one row per thickness and packing (yade_scripts/clock_results.py writes it,
 tests/test_clocks.py checks it is what the records give now). Pure: no YADE.
 """
 import csv

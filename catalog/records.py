@@ -19,7 +19,7 @@ import numpy as np
 from analysis.momentum import PRE_FAILURE_CYCLES   # periods before a cyclic run's onset kept at full profile density
 
 __all__ = ["RecordError", "MAX_SERIES", "MAX_PROFILES", "record_path", "write_record", "read_record",
-           "verify_record", "list_records", "write_csv", "write_json_record"]
+           "verify_record", "list_records", "write_csv", "write_json_record", "write_text"]
 
 MAX_SERIES = 1200        # rows: 1200 x ~20 series x 4-8 bytes: ~0.1 MB a record (results/ <= 40 MB)
 MAX_PROFILES = 150       # rows of (slab) profiles over the whole run, plus every row of the window below
@@ -188,3 +188,13 @@ def write_json_record(path, record, made_by, root):
         json.dump(record, f, indent=1, sort_keys=True)
     os.replace(path + ".part", path)
     return record
+
+
+def write_text(path, text, root):
+    """Write a generated results file (results/clocks.csv, results/thickness/regime_map.csv) atomically; returns
+    its path relative to root."""
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path + ".part", "w") as f:
+        f.write(text)
+    os.replace(path + ".part", path)
+    return os.path.relpath(path, root)

@@ -2,7 +2,7 @@
 h/d and frequency (95 % Wilson intervals), against f zeta_v(h) (left; zeta_v measured per h, results/clocks.csv)
 and against f h/c (right; c the 48 d phase speed until the wave clock is measured per h). The axis on which the
 thicknesses fall on one curve is the clock that sets the boundary. Draws results/thickness/regime_map.csv,
-written by yade_scripts/thickness_map.py from the records.
+written by yade_scripts/clock_results.py from the records.
 
 Usage: /usr/bin/python3 figures/fig_thickness_collapse.py      -> figures/out/thickness_collapse.png
 """
@@ -16,7 +16,7 @@ CSV = os.path.join(ROOT, "results", "thickness", "regime_map.csv")
 
 def cells():
     if not os.path.exists(CSV):
-        raise Missing("%s: run yade_scripts/thickness_map.py first" % os.path.relpath(CSV, ROOT))
+        raise Missing("%s: run yade_scripts/clock_results.py first" % os.path.relpath(CSV, ROOT))
     with open(CSV) as f:
         return [{k: (v if k == "modes" else float(v) if v not in ("", "nan") else float("nan")) for k, v in r.items()}
                 for r in csv.DictReader(f)]

@@ -121,11 +121,11 @@ def test_the_phase_lag_of_pure_noise_is_not_biased_away_from_zero():
 
 
 def test_results_clocks_csv_is_what_the_records_give_now():
-    """results/clocks.csv (yade_scripts/clocks_csv.py) matches the committed records: a record added or a
+    """results/clocks.csv (yade_scripts/clock_results.py) matches the committed records: a record added or a
     reading changed without writing the file again fails here."""
     from catalog.clock_records import CSV, csv_text
     from catalog.study import records_only
     with records_only():
         text = csv_text()
     with open(CSV) as f:
-        assert f.read() == text, "results/clocks.csv is stale: /usr/bin/python3 yade_scripts/clocks_csv.py"
+        assert f.read() == text, "results/clocks.csv is stale: /usr/bin/python3 yade_scripts/clock_results.py"

@@ -146,4 +146,4 @@ def test_results_thickness_regime_map_csv_is_what_the_records_give_now():
     with records_only():
         text = csv_text(series_cells())
     with open(CSV) as f:
-        assert f.read() == text, "results/thickness/regime_map.csv is stale: /usr/bin/python3 yade_scripts/thickness_map.py"
+        assert f.read() == text, "results/thickness/regime_map.csv is stale: /usr/bin/python3 yade_scripts/clock_results.py"
