@@ -92,13 +92,13 @@ def csv_rows():
         row = dict(h_over_d=h, packing=seed)
         if (h, seed) in wave:
             row.update(f_res_hz=wave[(h, seed)][1]["f_res"], Q=wave[(h, seed)][1]["Q"])
+        lam = dry_lambda(seed) if h == 48 else None
+        if lam:
+            row.update(lambda_t0=lam["lambda_t0"], lambda_lo=lam["lambda_lo"], lambda_hi=lam["lambda_hi"])
         if summary is None:
             rows.append(row)
             continue
         g, r = summary.get("lag"), summary.get("relaxation")
-        lam = dry_lambda(seed) if h == 48 else None
-        if lam:
-            row.update(lambda_t0=lam["lambda_t0"], lambda_lo=lam["lambda_lo"], lambda_hi=lam["lambda_hi"])
         if g:
             row.update(zeta_v_t0=g["zeta_v_t0"], zeta_v_lo=g["zeta_lo"], zeta_v_hi=g["zeta_hi"],
                        zeta_v_reading="phase lag, %d periods" % g["periods"])
