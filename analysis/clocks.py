@@ -197,11 +197,10 @@ def diffusion_lag(s, x):
     """Phase lag [rad] behind the wall of the diffusion transfer function sinh(k s)/sinh(k) at heights s [/h]
     for x = omega h^2 / D (k^2 = i x; x < 0 the mirror image, a lead)."""
     s = np.asarray(s, float)
-    k = np.sqrt(1j * abs(x)) if x else 0.0
     if abs(x) < 1e-9:
         return np.zeros_like(s)
-    lag = -np.angle(np.sinh(k * s) / np.sinh(k))
-    return np.sign(x) * lag
+    k = np.sqrt(1j * abs(x))
+    return np.sign(x) * -np.angle(np.sinh(k * s) / np.sinh(k))
 
 
 def _lag_fit(s, ratio):

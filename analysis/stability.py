@@ -43,17 +43,21 @@ def _pressure_problems(s, s0):
 
 def violations(attrs, s):
     """Every problem of a run (module docstring), mechanical and pressure, as one-line messages."""
-    out = _mechanical_problems(attrs, s)
-    return out if out and out[0].endswith("not finite") else out + _pressure_problems(s, attrs["config"]["load.sigma0"])
+    return _classified(attrs, s)[1]
 
 
 def classify(attrs, s):
     """(outcome, problems): outcome one of OUTCOMES (module docstring)."""
+    return _classified(attrs, s)
+
+
+def _classified(attrs, s):
     mech = _mechanical_problems(attrs, s)
-    if mech:
-        return "unstable", mech + ([] if mech[0].endswith("not finite") else
-                                   _pressure_problems(s, attrs["config"]["load.sigma0"]))
+    if mech and mech[0].endswith("not finite"):
+        return "unstable", mech
     pressure = _pressure_problems(s, attrs["config"]["load.sigma0"])
+    if mech:
+        return "unstable", mech + pressure
     if not pressure:
         return "stable", []
     if "sigma_n" in s and np.max(np.asarray(s["P_mean"]) - np.asarray(s["sigma_n"])) >= 0:

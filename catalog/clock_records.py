@@ -2,12 +2,11 @@
 and results/clocks.csv, one row per thickness and packing (yade_scripts/clock_results.py writes it,
 tests/test_clocks.py checks it is what the records give now). Pure: no YADE.
 """
-import csv
-import io
 import os
 
 from analysis.clocks import fit_lambda
 from analysis.timescales import zeta_v
+from catalog import records
 from catalog.clock_tables import SIGMA_EFF
 from catalog.draws import load, summarize
 from configs import ROOT
@@ -112,10 +111,5 @@ def csv_rows():
 
 
 def csv_text(rows=None):
-    """The CSV file's text (3 significant digits of every float)."""
-    buf = io.StringIO()
-    w = csv.DictWriter(buf, fieldnames=CSV_FIELDS, lineterminator="\n")
-    w.writeheader()
-    for r in csv_rows() if rows is None else rows:
-        w.writerow({k: ("%.4g" % v if isinstance(v, float) else v) for k, v in r.items()})
-    return buf.getvalue()
+    """The CSV file's text (4 significant digits of every float)."""
+    return records.csv_text(CSV_FIELDS, csv_rows() if rows is None else rows)

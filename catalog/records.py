@@ -19,7 +19,7 @@ import numpy as np
 from analysis.momentum import PRE_FAILURE_CYCLES   # periods before a cyclic run's onset kept at full profile density
 
 __all__ = ["RecordError", "MAX_SERIES", "MAX_PROFILES", "record_path", "write_record", "read_record",
-           "verify_record", "list_records", "write_csv", "write_json_record", "write_text"]
+           "verify_record", "list_records", "write_csv", "write_json_record", "write_text", "csv_text"]
 
 MAX_SERIES = 1200        # rows: 1200 x ~20 series x 4-8 bytes: ~0.1 MB a record (results/ <= 40 MB)
 MAX_PROFILES = 150       # rows of (slab) profiles over the whole run, plus every row of the window below
@@ -198,3 +198,15 @@ def write_text(path, text, root):
         f.write(text)
     os.replace(path + ".part", path)
     return os.path.relpath(path, root)
+
+
+def csv_text(fields, rows, fmt="%.4g"):
+    """The text of a CSV of rows (dicts) over fields, floats formatted with fmt (the generated results tables:
+    results/clocks.csv, results/thickness/regime_map.csv)."""
+    import io
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=fields, lineterminator="\n")
+    w.writeheader()
+    for r in rows:
+        w.writerow({k: (fmt % v if isinstance(v, float) else v) for k, v in r.items() if k in fields})
+    return buf.getvalue()

@@ -2,12 +2,10 @@
 draws (catalog/draws.py regime_rows), their cells with the clocks they are tested to collapse on
 (analysis/thickness.py), and results/thickness/regime_map.csv. Pure: no YADE.
 """
-import csv
-import io
 import os
 
 from analysis import thickness
-from catalog import clock_records
+from catalog import clock_records, records
 from catalog.draws import regime_rows
 from configs import ROOT, load_params
 
@@ -33,12 +31,5 @@ def series_cells():
 
 
 def csv_text(cs):
-    """results/thickness/regime_map.csv's text of cells cs (analysis/thickness.py CELL_FIELDS, floats to 4
-    significant digits)."""
-    buf = io.StringIO()
-    w = csv.DictWriter(buf, fieldnames=thickness.CELL_FIELDS, lineterminator="\n")
-    w.writeheader()
-    for c in cs:
-        w.writerow({k: ("%.4g" % v if isinstance(v, float) else v) for k, v in c.items() if k in thickness.CELL_FIELDS})
-    return buf.getvalue()
-
+    """results/thickness/regime_map.csv's text of cells cs (analysis/thickness.py CELL_FIELDS)."""
+    return records.csv_text(thickness.CELL_FIELDS, cs)
