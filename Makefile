@@ -24,7 +24,7 @@ $(NATIVE): engines/native/porefluid.cpp
 	g++ -O3 -Wall -shared -std=c++17 -fPIC $$($(PY) -m pybind11 --includes) $< -o $@.tmp && mv $@.tmp $@   # atomic: running jobs keep theirs
 
 demo: build    ## short real dry cyclic scene at preset small: one HDF5 run file and one PNG
-	$(YADE) -n -x yade_scripts/run.py configs/dry_cyclic.toml preset=$(PRESET) forcing.frequency=1 \
+	$(YADE) -n -x yade_scripts/run.py configs/dry_cyclic.toml preset=$(PRESET) forcing.frequency=10 \
 	    forcing.cycles=2 output.name=demo_dry output.overwrite=true
 	$(PY) figures/fig_demo.py run=runs/demo_dry.h5 out=figures/out/demo_dry.png
 

@@ -6,10 +6,11 @@ quarter-wave resonance's clock). Pure: rows are analysis/regimes.py rows (with h
 """
 import math
 
+from analysis.clocks import power_law
 from analysis.failure import MEAN_LOAD_SLIDE
 from analysis.regimes import SHORT, MODES, steady_outcome, wilson
 
-__all__ = ["CELL_FIELDS", "cells", "cell_lines", "zeta_by_h"]
+__all__ = ["CELL_FIELDS", "cells", "cell_lines", "zeta_by_h", "boundaries", "boundary_exponents", "boundary_lines"]
 
 CELL_FIELDS = ("h_over_d", "frequency", "draws", "p_fail", "p_fail_lo", "p_fail_hi", "p_III", "p_III_lo", "p_III_hi",
                "p_after_first", "p_after_first_lo", "p_after_first_hi", "modes", "vmax_rate_median",
@@ -25,7 +26,7 @@ def cells(rows, zeta_t0=None, t0=None, d=None, c=None):
     """Per (h/d, frequency) of dry cyclic rows: draws, P(fail) (any mode but non-failure, a mean-load slide
     included), P(III), P(fail after the first cycle) (analysis/regimes.py steady_outcome; over the draws that can
     tell), the modes, the median max windowed rate and first-cycle rate [V*], and where given the clocks:
-    zeta_t0 {h/d: zeta_v [t0]} and t0 [s] give f zeta_v; d [m] and c [m/s] give f h / c."""
+    zeta_t0 {h/d: zeta_v [t0]} and t0 [s] give f zeta_v; d [m] and c (m/s, or {h/d: m/s}) give f h / c."""
     groups = {}
     for r in rows:
         if r["protocol"] == "dry" and not r["tau0"]:
@@ -44,7 +45,7 @@ def cells(rows, zeta_t0=None, t0=None, d=None, c=None):
                    vmax_rate_median=_median(r["vmax_rate"] for r in group if r["mode"] != MEAN_LOAD_SLIDE),
                    first_cycle_vmax_median=_median(r["first_cycle_vmax"] for r in group),
                    f_zeta_v=f * zeta_t0[h] * t0 if zeta_t0 and h in zeta_t0 and t0 else float("nan"),
-                   f_h_over_c=f * h * d / c if d and c else float("nan"))
+                   f_h_over_c=f * h * d / (c.get(h, math.nan) if isinstance(c, dict) else c) if d and c else math.nan)
         row["p_fail_lo"], row["p_fail_hi"] = wilson(k_fail, n)
         row["p_III_lo"], row["p_III_hi"] = wilson(k3, n)
         row["p_after_first_lo"], row["p_after_first_hi"] = wilson(k_after, len(told)) if told else (math.nan, math.nan)
@@ -82,4 +83,74 @@ def zeta_by_h(clock_rows):
     for h, readings in by.items():
         best = min(readings.values(), key=lambda vs: sum(w for _, w in vs) / len(vs))
         out[h] = sum(v for v, _ in best) / len(best)
+    return out
+
+
+def _bracket(fs, i):
+    """(lo, hi) [Hz] of the i-th of sorted frequencies fs: the geometric midpoints to its neighbours (itself
+    at an end of the set), the range a boundary found at fs[i] can lie in."""
+    lo = math.sqrt(fs[i - 1] * fs[i]) if i > 0 else fs[i]
+    hi = math.sqrt(fs[i] * fs[i + 1]) if i + 1 < len(fs) else fs[i]
+    return lo, hi
+
+
+def boundaries(cs):
+    """The map's two features per thickness, read off cells cs by stated rules: "III", the frequency where
+    P(III) is largest (the lowest of ties; none where no draw is Mode III), and "minimum", the frequency of the
+    smallest median max windowed rate (the response minimum); each with its bracket (_bracket), whether it
+    lies at an end of the frequencies run (``edge``: not bracketed, the feature may lie beyond) and the
+    dimensionless frequencies of that cell. [{h_over_d, boundary, f, f_lo, f_hi, value, edge, f_zeta_v,
+    f_h_over_c}]"""
+    out = []
+    for h in sorted({c["h_over_d"] for c in cs}):
+        row = sorted((c for c in cs if c["h_over_d"] == h), key=lambda c: c["frequency"])
+        fs = [c["frequency"] for c in row]
+        picks = []
+        if max(c["p_III"] for c in row) > 0:
+            picks.append(("III", max(range(len(row)), key=lambda i: (row[i]["p_III"], -fs[i])), "p_III"))
+        rates = [(c["vmax_rate_median"], i) for i, c in enumerate(row) if c["vmax_rate_median"] == c["vmax_rate_median"]]
+        if rates:
+            picks.append(("minimum", min(rates)[1], "vmax_rate_median"))
+        for name, i, key in picks:
+            lo, hi = _bracket(fs, i)
+            out.append(dict(h_over_d=h, boundary=name, f=fs[i], f_lo=lo, f_hi=hi, value=row[i][key],
+                            edge=i in (0, len(fs) - 1), f_zeta_v=row[i]["f_zeta_v"], f_h_over_c=row[i]["f_h_over_c"]))
+    return out
+
+
+def boundary_exponents(bs):
+    """{boundary: analysis/clocks.py power_law of its frequency against h/d} over the thicknesses where it is
+    found inside its frequencies (not at an edge; at least three), with the bracket's spread beside it:
+    b_bracket_lo/hi, the exponents of the brackets' lower and upper ends (how far the frequency grid alone lets
+    the exponent move)."""
+    out = {}
+    for name in sorted({b["boundary"] for b in bs}):
+        sel = [b for b in bs if b["boundary"] == name and not b["edge"]]
+        if len({b["h_over_d"] for b in sel}) < 3:
+            continue
+        hs = [b["h_over_d"] for b in sel]
+        fit = power_law(hs, [b["f"] for b in sel])
+        fit.update(hs=hs, b_bracket_lo=power_law(hs, [b["f_lo"] for b in sel])["b"],
+                   b_bracket_hi=power_law(hs, [b["f_hi"] for b in sel])["b"])
+        out[name] = fit
+    return out
+
+
+def boundary_lines(bs, zeta_exponents=()):
+    """Markdown of boundaries() and their exponents, beside the clocks' own exponents of h: the wave's -1 and
+    zeta_exponents [(reading, b)] of zeta_v (a boundary set by T ~ zeta_v moves as h^-b)."""
+    out = ["| h/d | feature | f [Hz] | bracket [Hz] | value | f ζv | f h/c |", "|---|---|---|---|---|---|---|"]
+    for b in bs:
+        out.append("| %d | %s | %g | %s | %.2g | %s | %s |" % (
+            b["h_over_d"], "Mode III (largest P(III))" if b["boundary"] == "III" else "response minimum",
+            b["f"], "at the end of the set run" if b["edge"] else "%.3g-%.3g" % (b["f_lo"], b["f_hi"]), b["value"],
+            "-" if b["f_zeta_v"] != b["f_zeta_v"] else "%.3g" % b["f_zeta_v"],
+            "-" if b["f_h_over_c"] != b["f_h_over_c"] else "%.3g" % b["f_h_over_c"]))
+    out.append("")
+    clocks = "; ".join(["the wave clock: -1"] + ["zeta_v by the %s: %.2f" % (r, -b) for r, b in zeta_exponents])
+    for name, fit in boundary_exponents(bs).items():
+        out.append("%s: f ~ h^b, **b = %.2f [%.2f, %.2f]** over h/d = %s (the frequency grid alone: %.2f to %.2f); "
+                   "a boundary set by a clock moves as h^-(its exponent): %s" % (
+                       "Mode III" if name == "III" else "the response minimum", fit["b"], fit["b_lo"], fit["b_hi"],
+                       fit["hs"], min(fit["b_bracket_lo"], fit["b_bracket_hi"]), max(fit["b_bracket_lo"], fit["b_bracket_hi"]), clocks))
     return out

@@ -20,6 +20,10 @@ from configs import ROOT, ConfigError, load_params
 __all__ = ["DT_REF", "scenes", "cases", "record_path", "read_record", "stale_rows", "case_hash"]
 
 DT_REF = 0.0375       # numerics.dt_over_tcrit of the dry reference (a quarter of the default 0.15)
+# the scenes keep the h^2 frequency scaling they were measured with (at the small preset 1 kHz and 10 Hz are
+# simulated at 9 kHz and 90 Hz): an accuracy scene is defined by its simulated cycle, whatever the preset's
+# own scaling (docs/choices.md, "Frequencies of smaller layers"); at paper scale the scaling is the identity
+SCENE_SCALING = True
 LONG_SCENE_LEFT_OUT = ("paper",)   # presets without the dry 10 Hz scene: at paper scale its reference cycle is
 #   7e5 steps (0.85 CPU-h for its five runs) for the knob the 1 kHz scene and the small preset resolve already
 
@@ -27,7 +31,7 @@ LONG_SCENE_LEFT_OUT = ("paper",)   # presets without the dry 10 Hz scene: at pap
 def scenes(preset):
     """{scene: (protocol file, overrides)} of the study at a preset."""
     common = {"preset": preset, "load.tau_over_sigma0": 0.0, "start.kind": "ramp", "forcing.frequency": 1000.0,
-              "forcing.cycles": 1.0, "output.min_sample_t0": 1.0}
+              "forcing.cycles": 1.0, "output.min_sample_t0": 1.0, "forcing.frequency_scaling": SCENE_SCALING}
     dry = {"forcing.mean_over_sigma0": 1.0, "forcing.amplitude_over_sigma0": 0.07, "forcing.ramp_t0": 0.0,
            "forcing.failure_threshold_over_sigma0": 0.0}
     return {"dry": ("dry_cyclic.toml", dict(common, **dry)),

@@ -11,7 +11,7 @@ from catalog.clock_tables import SIGMA_EFF
 from catalog.draws import load, summarize
 from configs import ROOT
 
-__all__ = ["summaries", "dry_lambda", "CSV", "CSV_FIELDS", "MAP_TABLE", "csv_rows", "csv_text", "wave_fits",
+__all__ = ["summaries", "dry_lambda", "zeta_exponents", "wave_speed_by_h", "CSV", "CSV_FIELDS", "MAP_TABLE", "csv_rows", "csv_text", "wave_fits",
            "wave_by_packing"]
 
 CSV = os.path.join(ROOT, "results", "clocks.csv")
@@ -38,6 +38,37 @@ def dry_lambda(packing=None):
     if len(sts) < 3:
         return None
     return fit_lambda([st["gamma_dot_t0"] for st in sts], [st["mu"] for st in sts], [st["mu_se"] for st in sts])
+
+
+def zeta_exponents():
+    """{reading: analysis/clocks.py power_law of zeta_v against h/d, with ``hs``}, for each of the two readings
+    of clocks_zeta.table's runs (the phase lag, the stacked relaxation: zeta_v = 4 tau1) over the runs whose
+    interval excludes zero, where they span two thicknesses and three runs."""
+    from analysis.clocks import power_law
+    pts = {"phase lag": [], "stacked relaxation": []}
+    for e, summary in summaries("clocks_zeta.table"):
+        if summary is None:
+            continue
+        r, g = summary.get("relaxation"), summary.get("lag")
+        if g and g["zeta_lo"] > 0:
+            pts["phase lag"].append((e.p.layer.h_over_d, g["zeta_v_t0"]))
+        if r and r["tau1_lo"] > 0:
+            pts["stacked relaxation"].append((e.p.layer.h_over_d, 4 * r["tau1_t0"]))
+    out = {}
+    for reading, hz in pts.items():
+        if len({h for h, _ in hz}) >= 2 and len(hz) >= 3:
+            out[reading] = dict(power_law(*zip(*hz)), hs=sorted({round(h) for h, _ in hz}))
+    return out
+
+
+def wave_speed_by_h(best=None):
+    """{h/d: c [m/s]}: the damped column's wave speed per thickness, the mean over its packings of
+    wave_by_packing (``best``: its result, if at hand)."""
+    best = wave_by_packing(wave_fits()) if best is None else best
+    by = {}
+    for (h, _), (_, fit) in best.items():
+        by.setdefault(h, []).append(fit["c"])
+    return {h: sum(cs) / len(cs) for h, cs in by.items()}
 
 
 def wave_fits():

@@ -15,7 +15,7 @@ from catalog import clock_records
 from catalog.draws import WET_PAIRS, index, load, per_frequency, regime_rows, summarize, threshold_groups
 from configs import ROOT, ConfigError
 from physics.forcing import DRY_CYCLE, WET_CYCLE
-from physics.paper import MODE_BANDS_HZ
+from physics.paper import LAMBDA_T0, MODE_BANDS_HZ
 
 __all__ = ["threshold_lines", "dt_check_lines", "closure_lines", "map_lines", "cost_lines", "verdict_lines",
            "GENERATORS", "generate"]
@@ -28,14 +28,14 @@ def _fmt(m, s, n, f="%.3f"):
 def threshold_lines(preset):
     """The quasi-static thresholds over packings: per preparation and protocol, mean ± std (packings)."""
     groups, missing = threshold_groups(preset)
-    out = ["| preparation | walls | damping | protocol | packings | phi0 | first slip | continuous sliding "
-           "| phi at sliding | arrested slips |", "|---|---|---|---|---|---|---|---|---|---|"]
+    out = ["| preparation | walls | damping | protocol | ramp rate simulated | packings | phi0 | first slip "
+           "| continuous sliding | phi at sliding | arrested slips |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     for key in sorted(groups):
         rows = groups[key]
         cells = [_fmt(*spread([r[k] for r in rows]), f=f) for k, f in
                  (("phi0", "%.4f"), ("first", "%.3f"), ("sliding", "%.3f"), ("phi_sliding", "%.4f"),
                   ("arrested_slips", "%.1f"))]
-        out.append("| %s | %s | %s | %s | %d | %s |" % (key + (len(rows), " | ".join(cells))))
+        out.append("| %s | %s | %s | %s | %s | %d | %s |" % (key + (len(rows), " | ".join(cells))))
     out += ["", "per packing (first slip / continuous sliding, sigma'_n/sigma0):", ""]
     for key in sorted(groups):
         out.append("- %s: " % " ".join(key) + ", ".join(
@@ -100,7 +100,10 @@ def closure_lines(preset):
 
 def map_lines(preset):
     """The map beside the paper's (analysis/regimes.py paper_map)."""
-    return regimes.paper_map(regime_rows(preset))
+    rows = regime_rows(preset)
+    if not regimes.map_rows(rows):
+        return ["(no draw of the study recorded yet: /usr/bin/python3 yade_scripts/sweep_status.py preset=%s)" % preset]
+    return regimes.paper_map(rows)
 
 
 def cost_lines(preset):
@@ -148,7 +151,7 @@ def verdict_lines(preset="paper"):
     wet_kilo = _p(rs, ("III",), 1000.0, 1000.0, "wet", "i")
     tau0 = [r for r in regimes.map_rows(rs) if r["tau0"]]
     groups, _ = threshold_groups(preset)
-    gf = {k[3]: v for k, v in groups.items() if k[0] == "granfrix" and k[1] == "alternating" and k[2] == "coefficient"}
+    gf = {k[3]: v for k, v in groups.items() if k[:3] == ("granfrix", "alternating", "coefficient") and k[4] == "x1"}
     phi0 = spread([r["phi0"] for r in gf["dry"]])
     sl = {p: spread([r["sliding"] for r in gf[p]]) for p in ("dry", "wet")}
     dphi = [r["phi_f"] - r["phi0"] for r in regimes.map_rows(rs) if r["mode"] in fails and not r["tau0"]
@@ -244,8 +247,8 @@ def clock_lambda_lines():
         f = fit_lambda([r[1]["gamma_dot_t0"] for r in rs], [r[1]["mu"] for r in rs], [r[1]["mu_se"] for r in rs])
         out.append("")
         out.append("%s, %d runs: mu_k = %.3f [%.3f, %.3f], **lambda = %.0f t0 [%.0f, %.0f]** (the paper's Table 1: "
-                   "232.5 t0)" % (proto, f["n"], f["mu_k"], f["mu_k_lo"], f["mu_k_hi"], f["lambda_t0"], f["lambda_lo"],
-                                  f["lambda_hi"]))
+                   "%g t0)" % (proto, f["n"], f["mu_k"], f["mu_k_lo"], f["mu_k_hi"], f["lambda_t0"], f["lambda_lo"],
+                               f["lambda_hi"], LAMBDA_T0))
     if left:
         out += ["", "(%d runs of the table not recorded yet: yade_scripts/sweep_status.py "
                 "configs/sweeps/clocks_lambda.table)" % left]
@@ -257,13 +260,12 @@ def clock_zeta_lines():
     lag behind the wall's square wave (periodic_lag) and the stacked relaxation (relaxation, zeta_v = 4 tau1);
     beside Eq. 16 with the measured dry lambda; the exponent of zeta_v(h) over the runs whose lag interval
     excludes zero."""
-    from analysis.clocks import power_law
     from analysis.timescales import zeta_v
     from catalog.clock_tables import SIGMA_EFF
     lam = clock_records.dry_lambda()
     out = ["| h/d | packing | step [t0] | periods | zeta_v, phase lag [t0] (95 %) | zeta_v = 4 tau1, stacked [t0] (95 %) "
            "| Eq. 16, measured lambda [t0] |", "|---|---|---|---|---|---|---|"]
-    pts, left = [], 0
+    left = 0
     for e, summary in clock_records.summaries("clocks_zeta.table"):
         if summary is None:
             left += 1
@@ -280,17 +282,9 @@ def clock_zeta_lines():
         out.append("| %d | %d | %.0f | %s | %s | %s | %s |" % (
             round(p.layer.h_over_d), p.layer.seed, p.forcing.velocity_period_t0 / 2, g["periods"] if g else "-",
             lagged, stacked, eq16))
-        if g and g["zeta_lo"] > 0:
-            pts.append(("phase lag", p.layer.h_over_d, g["zeta_v_t0"]))
-        if r and r["tau1_lo"] > 0:
-            pts.append(("stacked relaxation", p.layer.h_over_d, 4 * r["tau1_t0"]))
-    for reading in ("phase lag", "stacked relaxation"):
-        hz = [(h, z) for rd, h, z in pts if rd == reading]
-        if len({h for h, _ in hz}) >= 2 and len(hz) >= 3:
-            f = power_law(*zip(*hz))
-            out += ["", "zeta_v ~ h^b by the %s: **b = %.2f [%.2f, %.2f]** over the %d runs whose interval excludes "
-                    "zero, at h/d = %s (Eq. 16: b = 2)" % (reading, f["b"], f["b_lo"], f["b_hi"], f["n"],
-                                                          sorted({round(h) for h, _ in hz}))]
+    for reading, f in clock_records.zeta_exponents().items():
+        out += ["", "zeta_v ~ h^b by the %s: **b = %.2f [%.2f, %.2f]** over the %d runs whose interval excludes "
+                "zero, at h/d = %s (Eq. 16: b = 2)" % (reading, f["b"], f["b_lo"], f["b_hi"], f["n"], f["hs"])]
     if lam:
         out += ["", "Eq. 16's lambda: the dry fit of clocks_lambda.table, %.0f t0 [%.0f, %.0f]; sigma'_n = %g sigma0, "
                 "phi the run's steady porosity" % (lam["lambda_t0"], lam["lambda_lo"], lam["lambda_hi"], SIGMA_EFF)]
@@ -409,6 +403,51 @@ def clock_wave_lines():
     return out
 
 
+def thickness_boundary_lines():
+    """The map's features per thickness and their exponents of h beside the clocks' (analysis/thickness.py
+    boundaries, boundary_lines; catalog/clock_records.py zeta_exponents)."""
+    from analysis.thickness import boundaries, boundary_lines
+    from catalog.thickness_series import series_cells
+    bs = boundaries(series_cells())
+    if not bs:
+        return ["(no draw of configs/sweeps/thickness_map.table recorded yet)"]
+    return boundary_lines(bs, [(r, f["b"]) for r, f in clock_records.zeta_exponents().items()])
+
+
+def granfrix_lambda_lines():
+    """lambda by the authors' code beside this project's (results/clocks/granfrix_lambda_s*.json, written by
+    yade_scripts/granfrix_lambda.py): per rate the steady window's mu, then both fits."""
+    import glob
+    import json
+    paths = sorted(glob.glob(os.path.join(ROOT, "results", "clocks", "granfrix_lambda_s*.json")))
+    if not paths:
+        return ["(not measured yet: /usr/bin/python3 yade_scripts/granfrix_lambda.py exe=...)"]
+    out = ["| code | packing | I | gamma_dot [1/t0] | steady from [t0] | strain | mu (± se) | phi |", "|---|---|---|---|---|---|---|---|"]
+    fits = []
+    for path in paths:
+        with open(path) as fh:
+            rec = json.load(fh)
+        for r in sorted(rec["rows"], key=lambda r: r["target_inertial"]):
+            st = r["steady"]
+            if st is None:
+                out.append("| GranFrix %s | %d | %g | - | no steady window | | | |" % (rec["code_commit"], rec["seed"], r["target_inertial"]))
+                continue
+            out.append("| GranFrix %s | %d | %.2g | %.3g | %.0f | %.2f | %.3f ± %.3f | %.4f |" % (
+                rec["code_commit"], rec["seed"], st["inertial"], st["gamma_dot_t0"], st["start_t0"], st["strain"],
+                st["mu"], st["mu_se"], st["phi"]))
+        fits.append((rec["seed"], rec["fit"], rec["cpu_seconds"]))
+    ours = clock_records.dry_lambda()
+    for seed, fit, cpu in fits:
+        out += ["", "GranFrix, packing %d, %d rates: mu_k = %.3f [%.3f, %.3f], **lambda = %.0f t0 [%.0f, %.0f]** (%.0f CPU-s)"
+                % (seed, fit["n"], fit["mu_k"], fit["mu_k_lo"], fit["mu_k_hi"], fit["lambda_t0"], fit["lambda_lo"],
+                   fit["lambda_hi"], cpu)]
+    if ours:
+        out += ["", "this project, dry, %d runs on 3 packings: mu_k = %.3f [%.3f, %.3f], lambda = %.0f t0 [%.0f, %.0f]; "
+                "the paper's Table 1: %g t0" % (ours["n"], ours["mu_k"], ours["mu_k_lo"], ours["mu_k_hi"],
+                                                ours["lambda_t0"], ours["lambda_lo"], ours["lambda_hi"], LAMBDA_T0)]
+    return out
+
+
 def thickness_map_lines():
     """The thickness series' map (catalog/thickness_series.py; analysis/thickness.py cell_lines)."""
     from analysis.thickness import cell_lines
@@ -419,6 +458,8 @@ def thickness_map_lines():
 
 GENERATORS.update({
     "clocks:thickness_map": thickness_map_lines,
+    "clocks:boundaries": thickness_boundary_lines,
+    "clocks:granfrix": granfrix_lambda_lines,
     "clocks:wave": clock_wave_lines,
     "accuracy:small": lambda: _accuracy_lines("small"),
     "accuracy:paper": lambda: _accuracy_lines("paper"),

@@ -18,7 +18,7 @@ from configs import ROOT, load_params
 from physics.forcing import DRY_CYCLE, DRY_RAMP, WET_CYCLE, is_hold, is_ramp
 from physics.paper import PAIRS as WET_PAIRS   # Delta P / sigma0 of the two pairs
 
-__all__ = ["INJECTION_RATE", "EXCLUDED", "USED", "UNDERSAMPLED", "GAPS", "Missing", "tables", "index", "find", "regime_rows", "threshold_groups", "delay_pairs", "twins",
+__all__ = ["INJECTION_RATE", "EXCLUDED", "USED", "UNDERSAMPLED", "GAPS", "Missing", "tables", "index", "find", "regime_rows", "threshold_groups", "ramp_time_scale", "pinned_scaling", "delay_pairs", "twins",
            "other_run_costs",
            "per_frequency", "load", "summarize", "require", "dry_wet"]
 
@@ -48,16 +48,31 @@ def tables(preset, replicates=False):
     return [t for t in found if replicates or not t.endswith(EXCLUDED)]
 
 
-def index(preset, replicates=False, slid=False, table_list=None):
+def pinned_scaling(p):
+    """True when Params p, a table row's, simulates its frequencies at another scale than its preset does now:
+    a comparison pinned to the frequency scaling it was run with (the small preset's h^2-scaled tables,
+    docs/choices.md). Such a row is not a draw of the preset's study."""
+    if p.preset not in _PRESET_SCALE:
+        _PRESET_SCALE[p.preset] = load_params(preset=p.preset).time_scale
+    return abs(p.time_scale - _PRESET_SCALE[p.preset]) > 1e-12
+
+
+_PRESET_SCALE = {}
+
+
+def index(preset, replicates=False, slid=False, table_list=None, pinned=False):
     """[(path, config)] of every job of the study with a record or a complete run file (config: the
     resolved keys, ``preset``, ``study_tables``: the tables that name the run, and ``undersampled``: its
     record samples sparser than its row asks now, catalog/study.py, to be run again); unreadable records
     raise Missing naming the path. With ``slid``: instead, the jobs whose start slid at the mean load, each
-    with its hold's record or run file (catalog/mean_load_slide.py; no cycle of theirs to draw)."""
+    with its hold's record or run file (catalog/mean_load_slide.py; no cycle of theirs to draw). Rows pinned
+    to another frequency scaling than their preset's (pinned_scaling) are left out unless ``pinned``."""
     out, by_src = [], {}
     for e in entries(table_list or tables(preset, replicates), ROOT, os.environ.get("GOUGE_RESULTS")):
         if e.status == "damaged record":
             raise Missing("unreadable: " + e.error)
+        if not pinned and pinned_scaling(e.p):
+            continue
         src = e.slid_source if slid else e.source()
         if src is None:
             continue
@@ -228,9 +243,19 @@ def delay_pairs(preset, runs=None, study=None):
     return out + [("the study's loads", main_["dry 1 Hz"], main_["wet 1 Hz"])]
 
 
+def ramp_time_scale(config):
+    """The factor a run's rates and frequencies were simulated at, from its recorded flat config:
+    (forcing.h_ref_over_d / layer.h_over_d)^2 under forcing.frequency_scaling, else 1 (Params.time_scale)."""
+    if not config.get("forcing.frequency_scaling", False):
+        return 1.0
+    return (config["forcing.h_ref_over_d"] / config["layer.h_over_d"]) ** 2
+
+
 def threshold_groups(preset):
-    """({(prep.kind, layer.walls, grains.restitution_match, "dry" | "wet"): [thresholds_of a packing's ramp, with
-    its seed]}, the count of threshold rows not done yet) of a preset's thresholds and prepcompare tables."""
+    """({(prep.kind, layer.walls, grains.restitution_match, "dry" | "wet", "x<s>"): [thresholds_of a packing's ramp,
+    with its seed]}, the count of threshold rows not done yet) of a preset's thresholds and prepcompare tables;
+    s is the factor its ramp rate was simulated at (ramp_time_scale: 9 for the small preset's ramps made under
+    the h^2 frequency scaling, docs/choices.md)."""
     from analysis.thresholds import thresholds_of
     tables = [os.path.join(ROOT, "configs", "sweeps", "%s_%s.table" % (preset, n)) for n in ("thresholds", "prepcompare")]
     groups, missing = {}, 0
@@ -242,7 +267,7 @@ def threshold_groups(preset):
         a, s, _ = load(src)
         c = a["config"]
         key = (c["prep.kind"], c["layer.walls"], c.get("grains.restitution_match", "coefficient"),
-               "dry" if c["forcing.kind"] == DRY_RAMP else "wet")
+               "dry" if c["forcing.kind"] == DRY_RAMP else "wet", "x%g" % ramp_time_scale(c))
         r = thresholds_of(a, s)
         r["seed"] = c["layer.seed"]
         groups.setdefault(key, []).append(r)

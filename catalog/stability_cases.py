@@ -18,7 +18,9 @@ __all__ = ["CASES", "RECORD", "SCAN", "SCAN_RECORD", "resolve", "case_hash", "st
 
 RECORD = os.path.join(ROOT, "results", "stability", "matrix.json")
 WET = ("wet_cyclic.toml", {"preset": "small", "forcing.frequency": 100.0, "forcing.cycles": 3.0,
-                           "forcing.ramp_t0": 500.0})
+                           "forcing.ramp_t0": 500.0, "forcing.frequency_scaling": True})
+#   simulated at 900 Hz: the cases keep the h^2 frequency scaling they were measured with (docs/choices.md,
+#   "Frequencies of smaller layers"); a stability case is defined by its simulated forcing
 DRY = ("dry_cyclic.toml", dict(WET[1]))
 PAPER_DRY = {"preset": "paper", "forcing.cycles": 5.0, "forcing.ramp_t0": 500.0}
 UNDRAINED_OK = {"layer.walls": "uniform", "fluid.drag": "consistent", "fluid.coupling_interval": 8}

@@ -14,7 +14,7 @@ __all__ = ["TABLE", "CSV", "C_WAVE", "rows", "series_cells", "csv_text"]
 TABLE = clock_records.MAP_TABLE
 CSV = os.path.join(ROOT, "results", "thickness", "regime_map.csv")
 C_WAVE = 1650.0   # m/s: the layer's phase speed at 48 d, 1 kHz (1.61-1.70 km/s; docs/results.md, "Mode III and the
-#                   layer's resonance"), the f h/c axis's c at every h until the wave clock is measured per h
+#                   layer's resonance"), the f h/c axis's c at a thickness whose wave clock is not measured
 
 
 def rows():
@@ -24,10 +24,14 @@ def rows():
 
 def series_cells():
     """analysis/thickness.py cells of the series with f zeta_v (zeta_v per h from results/clocks.csv's readings,
-    analysis/thickness.py zeta_by_h) and f h / c (C_WAVE)."""
+    analysis/thickness.py zeta_by_h) and f h / c (c per h: the wave clock's, catalog/clock_records.py
+    wave_speed_by_h, else C_WAVE)."""
     p = load_params([], {"preset": "paper"})
     zeta = thickness.zeta_by_h(clock_records.csv_rows())
-    return thickness.cells(rows(), zeta, p.t0, p.d, C_WAVE)
+    rs = rows()
+    c = {round(r["h_over_d"]): C_WAVE for r in rs}
+    c.update(clock_records.wave_speed_by_h())
+    return thickness.cells(rs, zeta, p.t0, p.d, c)
 
 
 def csv_text(cs):

@@ -23,10 +23,10 @@ def main(preset):
         for key, rows in sorted(groups.items()):
             if key[3] != proto:
                 continue
-            label = " ".join(key[:3])
-            c = COLOURS.get(label, "k")
-            ax.plot([r["phi0"] for r in rows], [r["first"] or float("nan") for r in rows], "o", mfc="none", color=c)
-            ax.plot([r["phi0"] for r in rows], [r["sliding"] or float("nan") for r in rows], "o", color=c, label=label)
+            label = " ".join(key[:3]) + ("" if key[4] == "x1" else ", ramp " + key[4])
+            c, m = COLOURS.get(" ".join(key[:3]), "k"), "o" if key[4] == "x1" else "s"   # squares: a scaled ramp
+            ax.plot([r["phi0"] for r in rows], [r["first"] or float("nan") for r in rows], m, mfc="none", color=c)
+            ax.plot([r["phi0"] for r in rows], [r["sliding"] or float("nan") for r in rows], m, color=c, label=label)
         ax.axhspan(*SIGMA_FAIL_OVER_SIGMA0, color="0.85", zorder=0)
         ax.axvline(PHI0, color="0.6", ls="--", lw=0.8)
         ax.set(xlabel=r"$\phi_0$", title="%s, preset %s" % (proto, preset))

@@ -129,3 +129,61 @@ def test_results_clocks_csv_is_what_the_records_give_now():
         text = csv_text()
     with open(CSV) as f:
         assert f.read() == text, "results/clocks.csv is stale: /usr/bin/python3 yade_scripts/clock_results.py"
+
+
+def _cell(h, f, p3, rate):
+    return dict(h_over_d=h, frequency=f, p_III=p3, vmax_rate_median=rate, f_zeta_v=float("nan"), f_h_over_c=f * h / 1e4)
+
+
+def test_a_mode_iii_band_that_moves_as_one_over_h_gives_the_wave_exponent():
+    """Synthetic cells whose Mode III band sits at f = 48 kHz d / h and whose response minimum sits at
+    f = 25 Hz (48/h)^2 (both inside their frequency sets): the rules find them and their exponents are -1
+    and -2; a minimum at the end of the set is flagged and left out of the fit."""
+    from analysis.thickness import boundaries, boundary_exponents
+    cs = []
+    for h in (16, 24, 48, 64):
+        f3, fmin = 1000.0 * 48 / h, 25.0 * (48 / h) ** 2
+        for k in (-2, -1, 0, 1, 2):
+            cs.append(_cell(h, f3 * 2.0 ** k, 1.0 if k == 0 else 0.0, 1.0))
+            cs.append(_cell(h, fmin * 2.0 ** k, 0.0, 1e-4 * (1 + abs(k))))
+    bs = boundaries(cs)
+    got = {(b["h_over_d"], b["boundary"]): b for b in bs}
+    assert got[(24, "III")]["f"] == pytest.approx(2000.0) and not got[(24, "III")]["edge"]
+    assert got[(24, "minimum")]["f"] == pytest.approx(100.0)
+    assert got[(24, "III")]["f_lo"] < 2000.0 < got[(24, "III")]["f_hi"]
+    ex = boundary_exponents(bs)
+    assert ex["III"]["b"] == pytest.approx(-1.0, abs=1e-9) and ex["minimum"]["b"] == pytest.approx(-2.0, abs=1e-9)
+    edge = boundaries([_cell(32, f, 0.0, 1e-4 * f) for f in (30.0, 100.0, 500.0)])
+    assert edge[0]["boundary"] == "minimum" and edge[0]["edge"] and edge[0]["f"] == 30.0
+    assert boundary_exponents(edge) == {}
+
+
+def test_granfrix_inputs_carry_this_projects_load_and_grains(tmp_path):
+    """presy is sigma/E (GranFrix loads each wall grain with presy pi r^2, as the project's wall force), the
+    wall velocity is in V*, and the shear run's series read back in SI with tau/sigma = the force ratio."""
+    from catalog import granfrix
+    from configs import ROOT, load_params
+    p = load_params([ROOT + "/configs/dry_velocity.toml"], {"preset": "paper"})
+    prep = dict(line.split(" ", 1) for line in granfrix.prep_input(p).splitlines())
+    assert float(prep["presy"]) == pytest.approx(p.load.sigma0 / p.grains.E)
+    assert float(prep["boxx"]) == float(prep["boxfy"]) == p.layer.h_over_d and prep["friction"] == "%g" % p.grains.mu_g
+    shear = dict(line.split(" ", 1) for line in granfrix.shear_input(p, 0.01, 0.75 * p.load.sigma0, 1000.0).splitlines())
+    assert shear["ib"] == "0 2 -1 -1" and float(shear["fb"].split()[1]) == pytest.approx(0.01)
+    assert int(shear["nstep"]) == int(np.ceil(1000.0 / granfrix.DT_T0))
+    t = np.arange(5.0)
+    np.savetxt(tmp_path / "topfriction.out", np.c_[t, -0.3 * np.ones(5), np.zeros(5), np.ones(5), 0.01 * np.ones(5),
+                                                    np.zeros(5), 0.01 * np.ones(5)])
+    np.savetxt(tmp_path / "dilatation.out", np.c_[t, 48.0 * np.ones(5)])
+    np.savetxt(tmp_path / "porosity.out", np.c_[t, 0.19 * np.ones(5), 0.19 * np.ones(5)])
+    s = granfrix.read_shear(str(tmp_path), p, 7.5e6)
+    assert np.allclose(s["tau"] / s["sigma"], 0.3) and s["sigma"][0] == pytest.approx(7.5e6)
+    assert s["x"][-1] == pytest.approx(0.04 * p.d) and s["t"][-1] == pytest.approx(4 * p.t0)
+
+
+def test_a_row_pinned_to_the_h2_scaling_is_not_a_draw_of_the_small_study():
+    from catalog.draws import pinned_scaling
+    from configs import ROOT, load_params
+    files = [ROOT + "/configs/dry_cyclic.toml"]
+    assert pinned_scaling(load_params(files, {"preset": "small", "forcing.frequency_scaling": True}))
+    assert not pinned_scaling(load_params(files, {"preset": "small"}))
+    assert not pinned_scaling(load_params(files, {"preset": "paper", "forcing.frequency_scaling": False}))  # x1 either way

@@ -20,9 +20,18 @@ def test_paper_preset_matches_table1():
     assert math.sqrt(p.mass_mean / p.kn) == pytest.approx(p.t0)
 
 
-def test_small_preset_scales_frequency_by_h_squared():
-    p = load_params([ROOT + "/configs/dry_cyclic.toml"], {"preset": "small", "forcing.frequency": 10.0})
-    assert p.f_sim == pytest.approx(10.0 * (48 / 16) ** 2)
+def test_frequency_scaling_is_h_squared_where_on_and_the_small_preset_runs_frequencies_as_given():
+    """The small preset is the thickness series' 16 d layer at its own frequencies (docs/choices.md); the
+    base's scaling f (h_ref/h)^2 stays for the tiny test preset and the pinned comparisons."""
+    small = load_params([ROOT + "/configs/dry_cyclic.toml"], {"preset": "small", "forcing.frequency": 10.0})
+    assert small.f_sim == 10.0 and small.time_scale == 1.0
+    h16 = load_params([ROOT + "/configs/dry_cyclic.toml"], {"preset": "h16", "forcing.frequency": 10.0})
+    assert small.flat == h16.flat                   # the same physics: only the run names' preset differs
+    tiny = load_params([ROOT + "/configs/dry_cyclic.toml"], {"preset": "tiny", "forcing.frequency": 10.0})
+    assert tiny.f_sim == pytest.approx(10.0 * (48 / 8) ** 2)
+    pinned = load_params([ROOT + "/configs/dry_cyclic.toml"], {"preset": "small", "forcing.frequency": 10.0,
+                                                               "forcing.frequency_scaling": True})
+    assert pinned.f_sim == pytest.approx(10.0 * (48 / 16) ** 2)
 
 
 @pytest.mark.parametrize("preset", ["small", "paper"])
