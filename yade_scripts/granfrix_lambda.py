@@ -32,10 +32,15 @@ def record_path(seed):
 
 
 def _run(exe, run_dir, text, name, start=None):
-    """Run GranFrix on input ``text`` in run_dir unless it finished there before (the CPU seconds it took);
-    start: a packing's restart file, copied in as the run's ``start``."""
+    """Run GranFrix on input ``text`` in run_dir unless it finished there before; the CPU seconds it took (kept
+    in run_dir/cpu_seconds, so a reused run still counts its cost); start: a packing's restart file, copied in as
+    the run's ``start``."""
+    cost = os.path.join(run_dir, "cpu_seconds")
     if granfrix.finished(run_dir):
-        return 0.0
+        if not os.path.exists(cost):
+            return float("nan")         # finished by a version of this driver that did not keep its cost
+        with open(cost) as f:
+            return float(f.read())
     os.makedirs(run_dir, exist_ok=True)
     with open(os.path.join(run_dir, name), "w") as f:
         f.write(text)
@@ -45,7 +50,10 @@ def _run(exe, run_dir, text, name, start=None):
     with open(os.path.join(run_dir, name)) as inp, open(os.path.join(run_dir, "out.log"), "w") as log:
         subprocess.run([exe], stdin=inp, stdout=log, stderr=subprocess.STDOUT, cwd=run_dir, check=True)
     after = os.times()
-    return (after.children_user + after.children_system) - (before.children_user + before.children_system)
+    seconds = (after.children_user + after.children_system) - (before.children_user + before.children_system)
+    with open(cost, "w") as f:
+        f.write("%.1f\n" % seconds)
+    return seconds
 
 
 def main(argv):
