@@ -11,12 +11,14 @@ from catalog.clock_tables import SIGMA_EFF
 from catalog.draws import load, summarize
 from configs import ROOT
 
-__all__ = ["summaries", "dry_lambda", "zeta_exponents", "wave_speed_by_h", "CSV", "CSV_FIELDS", "MAP_TABLE", "csv_rows", "csv_text", "wave_fits",
+__all__ = ["summaries", "dry_lambda", "zeta_exponents", "wave_speed_by_h", "CSV", "CSV_FIELDS", "MAP_TABLE", "RESONANCE_TABLE", "MAP_TABLES", "csv_rows", "csv_text", "wave_fits",
            "wave_by_packing"]
 
 CSV = os.path.join(ROOT, "results", "clocks.csv")
 MAP_TABLE = os.path.join(ROOT, "configs", "sweeps", "thickness_map.table")   # the thickness series' map: its
 #                                                                              >= 1 kHz rows give the wave clock
+RESONANCE_TABLE = os.path.join(ROOT, "configs", "sweeps", "thickness_resonance.table")   # its Mode III test rows
+MAP_TABLES = [MAP_TABLE, RESONANCE_TABLE]   # the series' draws: both tables
 CSV_FIELDS = ("h_over_d", "packing", "lambda_t0", "lambda_lo", "lambda_hi", "zeta_v_t0", "zeta_v_lo", "zeta_v_hi",
               "zeta_v_reading", "zeta_v_relax_t0", "zeta_v_relax_lo", "zeta_v_relax_hi", "zeta_v_eq16_t0", "f_res_hz", "Q")
 
@@ -78,7 +80,7 @@ def wave_fits():
     from analysis.stress_swing import WAVE_FMIN, steady_column
     from catalog.draws import index
     out = []
-    for path, c in index(None, replicates=True, table_list=[MAP_TABLE]):
+    for path, c in index(None, replicates=True, table_list=[t for t in MAP_TABLES if os.path.exists(t)]):
         if c["forcing.kind"] != "cyclic_sigma" or c["forcing.frequency"] < WAVE_FMIN or c["load.tau_over_sigma0"] == 0:
             continue
         attrs, s, prof = load(path)

@@ -23,7 +23,7 @@ from catalog.study import entries
 from configs import ROOT
 
 __all__ = ["THICKNESSES", "PRESET_OF_H", "LAMBDA_INERTIAL", "LAMBDA_STRAIN", "STEP_INERTIAL", "STEP_STRAIN",
-           "ZETA_HALVES", "ZETA_SCALED", "ZETA_SCALED_HALVES", "zeta_half_t0", "MAP_FREQS", "velocity_over_vstar", "lambda_rows", "zeta_rows", "map_rows", "measured_thresholds"]
+           "ZETA_HALVES", "ZETA_SCALED", "ZETA_SCALED_HALVES", "zeta_half_t0", "MAP_FREQS", "RESONANCE_FREQS", "velocity_over_vstar", "lambda_rows", "zeta_rows", "map_rows", "measured_thresholds"]
 
 THICKNESSES = (16, 24, 32, 48, 64)                         # h/d of the series (issue: 16, 24, 32, 48, 64 d)
 PRESET_OF_H = {16: "h16", 24: "h24", 32: "h32", 48: "paper", 64: "h64"}   # configs/presets.toml
@@ -54,6 +54,13 @@ MAP_FREQS = {16: (100, 500, 1000, 2000, 5000, 10000), 24: (100, 500, 1000, 2000,
 # the response minimum and of the Mode III onset at that h: the paper's zeta_v (25 Hz at 48 d, x (48/h)^2) and
 # the quarter-wave resonance (970 Hz at 48 d, x 48/h; docs/results.md "Mode III"); 48 d uses the paper study's
 # frequencies, so that its records are those cells' draws
+RESONANCE_FREQS = {16: (3000,), 32: (1500,), 64: (750,)}
+# Hz: the Mode III test. Mode III came where the map's frequency lay just above the measured quarter-wave
+# resonance (f / f_res = 1.14 at 24 d, 2 kHz, and at 48 d, 1 kHz: 3 of 3 draws each; docs/clocks.md, "The wave
+# clock"), and not at 32 d, whose 1 and 2 kHz lie at 0.72 and 1.45 f_res, nor at 2-6 f_res at 24 and 48 d
+# (5 and 10 kHz at 24 d: 3 I each; 5 kHz at 48 d: I); at 16 d one draw of three was Mode III at each of 2, 5 and
+# 10 kHz (0.8, 2 and 4 f_res). So the prediction, written before these rows ran: Mode III at f = 1.14 f_res, with f_res = 880 Hz x 48/h (the 48 d
+# mean; f_res ~ h^-0.98): 3.0 kHz at 16 d (where 2 kHz, 0.8 f_res, gave 1 of 3), 1.5 kHz at 32 d, 750 Hz at 64 d
 MAP_PACKINGS = (1, 2, 3)
 PREP = "configs/prep/granfrix.toml"
 SWEEPS = os.path.join(ROOT, "configs", "sweeps")
@@ -124,16 +131,18 @@ def zeta_rows(p):
     return rows
 
 
-def map_rows(thresholds, duration_keys, margin, amplitude):
-    """The thickness series' map: dry Protocol 1 at MAP_FREQS[h] on MAP_PACKINGS, loads by the study's rule
-    (trough ``margin`` above the packing's continuous-sliding threshold, amplitude ``amplitude``).
-    thresholds: {(h, seed): sigma'/sigma0}; duration_keys(preset, f) -> the study's duration and step keys."""
+def map_rows(thresholds, duration_keys, margin, amplitude, freqs=None):
+    """The thickness series' map: dry Protocol 1 at freqs[h] (default MAP_FREQS; RESONANCE_FREQS for the
+    Mode III test) on MAP_PACKINGS, loads by the study's rule (trough ``margin`` above the packing's
+    continuous-sliding threshold, amplitude ``amplitude``). thresholds: {(h, seed): sigma'/sigma0};
+    duration_keys(preset, f) -> the study's duration and step keys."""
+    freqs = MAP_FREQS if freqs is None else freqs
     rows = []
-    for h in THICKNESSES:
+    for h in (h for h in THICKNESSES if h in freqs):
         preset = PRESET_OF_H[h]
         for seed in MAP_PACKINGS:
             thr = thresholds[(h, seed)]
-            for f in MAP_FREQS[h]:
+            for f in freqs[h]:
                 row = {"description": "dry_s%d_r0_f%g" % (seed, f) if h == 48 else "h%d_dry_s%d_f%g" % (h, seed, f),
                        "config": "configs/dry_cyclic.toml,%s" % PREP, "preset": preset,
                        "forcing.mean_over_sigma0": round(thr + margin + amplitude, 4),

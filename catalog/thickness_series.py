@@ -18,8 +18,9 @@ C_WAVE = 1650.0   # m/s: the layer's phase speed at 48 d, 1 kHz (1.61-1.70 km/s;
 
 
 def rows():
-    """analysis/regimes.py rows of every recorded draw of the thickness series (48 d: the paper study's)."""
-    return regime_rows(None, [TABLE])
+    """analysis/regimes.py rows of every recorded draw of the thickness series, its map's and its Mode III test's
+    (48 d: the paper study's)."""
+    return regime_rows(None, [t for t in clock_records.MAP_TABLES if os.path.exists(t)])
 
 
 def series_cells():

@@ -4,7 +4,9 @@
 - configs/sweeps/clocks_zeta.table: velocity steps at h = 16-64 d (the momentum diffusion time zeta_v);
 - configs/sweeps/thickness_map.table: dry Protocol 1 at each h, loads by the study's rule from the dry
   thresholds of configs/sweeps/thickness_thresholds.table (h = 16, 24, 32, 64 d; a fixed table) and
-  paper_thresholds.table (48 d), written once every one is measured.
+  paper_thresholds.table (48 d), written once every one is measured;
+- configs/sweeps/thickness_resonance.table: the same rows at the frequencies of the Mode III test
+  (catalog/clock_tables.py RESONANCE_FREQS), read with the map's.
 
 Usage: /usr/bin/python3 yade_scripts/make_clock_tables.py [margin=0.02]
 Needs no YADE. Then: yade_scripts/sweep_status.py configs/sweeps/clocks_lambda.table (cost bound, lines left).
@@ -45,6 +47,10 @@ def main(argv):
     print(write_table(os.path.join(SWEEPS, "thickness_map.table"), rows,
                       "dry Protocol 1 at h/d = %s, trough %g sigma0 above each packing's threshold, amplitude %g"
                       % (list(ct.THICKNESSES), o.margin, PAIRS["i"]), ROOT, GENERATOR))
+    rows = ct.map_rows(thr, keys, o.margin, PAIRS["i"], ct.RESONANCE_FREQS)
+    print(write_table(os.path.join(SWEEPS, "thickness_resonance.table"), rows,
+                      "the Mode III test: the map's rows at 1.14 f_res predicted per h, %s Hz (catalog/clock_tables.py "
+                      "RESONANCE_FREQS)" % ct.RESONANCE_FREQS, ROOT, GENERATOR))
 
 
 if __name__ == "__main__":
