@@ -33,9 +33,11 @@ def summaries(table):
 
 def dry_lambda(packing=None):
     """The dry fit mu = mu_k + lambda gamma_dot (analysis/clocks.py fit_lambda) of the recorded clocks_lambda.table
-    runs, of one packing or all (the dt check row left out), or None with fewer than 3 runs."""
+    runs, of one packing or all (the check rows left out: clock_tables.lambda_check), or None with fewer than 3
+    runs."""
+    from catalog.clock_tables import lambda_check
     sts = [summary["steady"] for e, summary in summaries("clocks_lambda.table")
-           if summary and summary.get("steady") and not e.p.wet and "dt0.15" not in e.description
+           if summary and summary.get("steady") and not e.p.wet and not lambda_check(e.description)
            and (packing is None or e.p.layer.seed == packing)]
     if len(sts) < 3:
         return None

@@ -23,7 +23,7 @@ from catalog.study import entries
 from configs import ROOT
 
 __all__ = ["THICKNESSES", "PRESET_OF_H", "LAMBDA_INERTIAL", "LAMBDA_STRAIN", "STEP_INERTIAL", "STEP_STRAIN",
-           "ZETA_HALVES", "ZETA_SCALED", "ZETA_SCALED_HALVES", "zeta_half_t0", "MAP_FREQS", "RESONANCE_FREQS", "velocity_over_vstar", "lambda_rows", "zeta_rows", "map_rows", "measured_thresholds"]
+           "ZETA_HALVES", "ZETA_SCALED", "ZETA_SCALED_HALVES", "zeta_half_t0", "MAP_FREQS", "RESONANCE_FREQS", "velocity_over_vstar", "lambda_rows", "lambda_check", "REBOUND_INERTIAL", "LAMBDA_CHECKS", "zeta_rows", "map_rows", "measured_thresholds"]
 
 THICKNESSES = (16, 24, 32, 48, 64)                         # h/d of the series (issue: 16, 24, 32, 48, 64 d)
 PRESET_OF_H = {16: "h16", 24: "h24", 32: "h32", 48: "paper", 64: "h64"}   # configs/presets.toml
@@ -32,6 +32,9 @@ LAMBDA_STRAIN = 1.5        # shear strain of each run: the start's dilation tran
 LAMBDA_PACKINGS = (1, 2, 3)                                 # dry; the wet runs on the first
 SLOW_I, SLOW_DT = 3e-3, 0.3    # up to this I, dt = 0.3 t_crit (gentle contacts, as the cyclic runs up to 10 Hz:
 #                                docs/choices.md "time step"); faster runs keep base.toml's 0.15, and one row checks it
+REBOUND_INERTIAL = (3e-2, 1e-1)   # the rates where GranFrix's mu rises above this code's (docs/clocks.md, "GranFrix"),
+#   run again with grains.restitution_match = "rebound": whether the damping match (docs/contact_law.md) is why
+LAMBDA_CHECKS = {"dt0.15": "dt 0.15", "rebound": "rebound-matched damping"}   # row suffix: check, not in the fit
 STEP_INERTIAL = (3e-3, 1e-2)   # I before and after the velocity step (the lambda range's middle)
 STEP_STRAIN = 1.0              # shear strain of steady sliding before the step
 ZETA_HALVES = 6                # steps up and down after the steady sliding (forcing.velocity_period_t0), stacked
@@ -80,6 +83,7 @@ def _velocity_row(p, h, inertial, strain, proto, seed, tag, extra=None):
            "layer.seed": seed, "forcing.velocity_over_vstar": float("%.4g" % v),
            "forcing.duration": float("%.4g" % (strain * h / v * p.t0)),
            "numerics.dt_over_tcrit": SLOW_DT if inertial <= SLOW_I else 0.15}
+    row["grains.restitution_match"] = p.grains.restitution_match   # the damping check's column: the base's value
     row.update(extra or {})
     return row
 
@@ -96,7 +100,16 @@ def lambda_rows(p):
     rows.append(_velocity_row(p, 48, SLOW_I, LAMBDA_STRAIN, "dry_velocity.toml", LAMBDA_PACKINGS[0],
                               "lambda_dry_s%d_I%g_dt0.15" % (LAMBDA_PACKINGS[0], SLOW_I),
                               {"numerics.dt_over_tcrit": 0.15}))
+    for seed in LAMBDA_PACKINGS:
+        for i in REBOUND_INERTIAL:
+            rows.append(_velocity_row(p, 48, i, LAMBDA_STRAIN, "dry_velocity.toml", seed,
+                                      "lambda_dry_s%d_I%g_rebound" % (seed, i), {"grains.restitution_match": "rebound"}))
     return rows
+
+
+def lambda_check(description):
+    """The check a clocks_lambda.table row is (LAMBDA_CHECKS' label), or "" for a row of the fit."""
+    return next((label for tag, label in LAMBDA_CHECKS.items() if description.endswith("_" + tag)), "")
 
 
 def zeta_half_t0(h):

@@ -225,6 +225,7 @@ def clock_lambda_lines():
     """Steady sliding at imposed wall velocities (configs/sweeps/clocks_lambda.table): mu per run and the fit
     mu = mu_k + lambda gamma_dot per protocol (analysis/clocks.py)."""
     from analysis.clocks import fit_lambda
+    from catalog.clock_tables import lambda_check
     rows, left = {}, 0
     for e, summary in clock_records.summaries("clocks_lambda.table"):
         if summary is None:
@@ -232,14 +233,14 @@ def clock_lambda_lines():
             continue
         st = summary.get("steady")
         if st:
-            key = ("wet" if e.p.wet else "dry", e.p.numerics.dt_over_tcrit == 0.15 and "dt0.15" in e.description)
+            key = ("wet" if e.p.wet else "dry", lambda_check(e.description))
             rows.setdefault(key, []).append((e.p.layer.seed, st))
     out = ["| protocol | packing | I | gamma_dot [1/t0] | steady from [t0] | strain | mu (± se) | phi |",
            "|---|---|---|---|---|---|---|---|"]
     for (proto, check), rs in sorted(rows.items()):
         for seed, st in sorted(rs, key=lambda r: (r[0], r[1]["gamma_dot_t0"])):
             out.append("| %s%s | %d | %.2g | %.3g | %.0f | %.2f | %.3f ± %.3f | %.4f |" % (
-                proto, " (dt 0.15)" if check else "", seed, st["inertial"], st["gamma_dot_t0"],
+                proto, " (%s)" % check if check else "", seed, st["inertial"], st["gamma_dot_t0"],
                 st["start_t0"], st["strain"], st["mu"], st["mu_se"], st["phi"]))
     for (proto, check), rs in sorted(rows.items()):
         if check or len(rs) < 3:
