@@ -44,10 +44,12 @@ def _cells(p):
 def prep_input(p):
     """gran.init of a GranFrix packing of Params p's layer (h, l, seed, sigma0, the granfrix preparation's
     fill porosity, box ratio and settling acceleration): grains poured and settled with both walls fixed,
-    then the top wall set onto them under sigma0 (GranLayer.f90 set_phi)."""
+    then the top wall set onto them under sigma0 (GranLayer.f90 set_phi). The seed is written negative: its
+    generator (generate.f90 rand1, Numerical Recipes' ran1) starts from max(-seed, 1), so every positive seed
+    gives seed 1's packing."""
     h = p.layer.h_over_d
     lines = ["title init", "nstep %d" % PREP_STEPS, "iprint 1000000000", "iprintf 1000", "irstart 0",
-             "ifill -1", "seed %d" % p.layer.seed, "boxx %g" % (p.layer.l_over_h * h),
+             "ifill -1", "seed %d" % -p.layer.seed, "boxx %g" % (p.layer.l_over_h * h),
              "boxy %g" % (p.prep.box_ratio * h), "boxfy %g" % h, "phigoal %g" % p.prep.fill_porosity,
              "ib 0 0 -1 -1", "presy %.6g" % (p.load.sigma0 / p.grains.E), "gy %g" % -p.prep.settle_accel]
     return "\n".join(lines + _grains(p) + _cells(p)) + "\n"

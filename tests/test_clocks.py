@@ -167,6 +167,7 @@ def test_granfrix_inputs_carry_this_projects_load_and_grains(tmp_path):
     prep = dict(line.split(" ", 1) for line in granfrix.prep_input(p).splitlines())
     assert float(prep["presy"]) == pytest.approx(p.load.sigma0 / p.grains.E)
     assert float(prep["boxx"]) == float(prep["boxfy"]) == p.layer.h_over_d and prep["friction"] == "%g" % p.grains.mu_g
+    assert int(prep["seed"]) == -p.layer.seed        # ran1 seeds from max(-seed, 1): a positive seed is always 1
     shear = dict(line.split(" ", 1) for line in granfrix.shear_input(p, 0.01, 0.75 * p.load.sigma0, 1000.0).splitlines())
     assert shear["ib"] == "0 2 -1 -1" and float(shear["fb"].split()[1]) == pytest.approx(0.01)
     assert int(shear["nstep"]) == int(np.ceil(1000.0 / granfrix.DT_T0))
