@@ -27,7 +27,7 @@ def main(preset=None):
     hs = sorted({c["h_over_d"] for c in cs})
     fig, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharey=True)
     for j, (xkey, xlabel) in enumerate((("f_zeta_v", r"$f\,\zeta_v(h)$ (measured $\zeta_v$)"),
-                                        ("f_h_over_c", r"$f\,h/c$ ($c$ = 1.65 km/s, the 48 d phase speed)"))):
+                                        ("f_h_over_c", r"$f\,h/c$ ($c$: the wave clock's, per $h$)"))):
         for i, (p, label) in enumerate((("p_fail", "P(fail)"), ("p_III", "P(Mode III)"))):
             ax = axes[i, j]
             for k, h in enumerate(hs):
