@@ -86,6 +86,10 @@ def zeta_by_h(clock_rows):
     return out
 
 
+FEATURES = {"III": "Mode III (largest P(III))", "minimum": "response minimum",
+            "steady": "failing after the first cycle (P >= 1/2) from"}
+
+
 def _bracket(fs, i):
     """(lo, hi) [Hz] of the i-th of sorted frequencies fs: the geometric midpoints to its neighbours (itself
     at an end of the set), the range a boundary found at fs[i] can lie in."""
@@ -96,8 +100,10 @@ def _bracket(fs, i):
 
 def boundaries(cs):
     """The map's two features per thickness, read off cells cs by stated rules: "III", the frequency where
-    P(III) is largest (the lowest of ties; none where no draw is Mode III), and "minimum", the frequency of the
-    smallest median max windowed rate (the response minimum); each with its bracket (_bracket), whether it
+    P(III) is largest (the lowest of ties; none where no draw is Mode III), "minimum", the frequency of the
+    smallest median max windowed rate (the response minimum), and "steady", the lowest frequency at which at
+    least half the draws that can tell still fail after the first cycle (the map's second reading: where the
+    layer stops shaking down); each with its bracket (_bracket), whether it
     lies at an end of the frequencies run (``edge``: not bracketed, the feature may lie beyond) and the
     dimensionless frequencies of that cell. [{h_over_d, boundary, f, f_lo, f_hi, value, edge, f_zeta_v,
     f_h_over_c}]"""
@@ -111,6 +117,9 @@ def boundaries(cs):
         rates = [(c["vmax_rate_median"], i) for i, c in enumerate(row) if c["vmax_rate_median"] == c["vmax_rate_median"]]
         if rates:
             picks.append(("minimum", min(rates)[1], "vmax_rate_median"))
+        steady = [i for i, c in enumerate(row) if c["p_after_first"] >= 0.5]
+        if steady:
+            picks.append(("steady", steady[0], "p_after_first"))
         for name, i, key in picks:
             lo, hi = _bracket(fs, i)
             out.append(dict(h_over_d=h, boundary=name, f=fs[i], f_lo=lo, f_hi=hi, value=row[i][key],
@@ -142,7 +151,7 @@ def boundary_lines(bs, zeta_exponents=()):
     out = ["| h/d | feature | f [Hz] | bracket [Hz] | value | f ζv | f h/c |", "|---|---|---|---|---|---|---|"]
     for b in bs:
         out.append("| %d | %s | %g | %s | %.2g | %s | %s |" % (
-            b["h_over_d"], "Mode III (largest P(III))" if b["boundary"] == "III" else "response minimum",
+            b["h_over_d"], FEATURES[b["boundary"]],
             b["f"], "at the end of the set run" if b["edge"] else "%.3g-%.3g" % (b["f_lo"], b["f_hi"]), b["value"],
             "-" if b["f_zeta_v"] != b["f_zeta_v"] else "%.3g" % b["f_zeta_v"],
             "-" if b["f_h_over_c"] != b["f_h_over_c"] else "%.3g" % b["f_h_over_c"]))
@@ -151,6 +160,6 @@ def boundary_lines(bs, zeta_exponents=()):
     for name, fit in boundary_exponents(bs).items():
         out.append("%s: f ~ h^b, **b = %.2f [%.2f, %.2f]** over h/d = %s (the frequency grid alone: %.2f to %.2f); "
                    "a boundary set by a clock moves as h^-(its exponent): %s" % (
-                       "Mode III" if name == "III" else "the response minimum", fit["b"], fit["b_lo"], fit["b_hi"],
+                       FEATURES[name], fit["b"], fit["b_lo"], fit["b_hi"],
                        fit["hs"], min(fit["b_bracket_lo"], fit["b_bracket_hi"]), max(fit["b_bracket_lo"], fit["b_bracket_hi"]), clocks))
     return out

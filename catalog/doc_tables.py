@@ -404,6 +404,25 @@ def clock_wave_lines():
     return out
 
 
+CLOCK_TABLES = ("clocks_lambda", "clocks_zeta", "thickness_thresholds", "thickness_map", "thickness_resonance")
+
+
+def clock_status_lines():
+    """Where the clock study stands, from the committed records alone: per table, its rows with a record
+    (or whose start slid at the mean load, its record too) and the worst-case CPU-h of the others
+    (catalog/study.py Entry.max_cpu_hours, starts counted once)."""
+    from catalog.mean_load_slide import slid_source
+    from catalog.study import entries
+    out = ["| table | rows | recorded | worst case of the rest [CPU-h] |", "|---|---|---|---|"]
+    for stem in CLOCK_TABLES:
+        rows = entries([os.path.join(ROOT, "configs", "sweeps", stem + ".table")], ROOT)
+        left = [e for e in rows if e.source() is None and not (e.hold_record and slid_source(None, e.hold_record))]
+        starts = set()
+        out.append("| %s | %d | %d | %.1f |" % (stem, len(rows), len(rows) - len(left),
+                                                sum(e.max_cpu_hours(starts) for e in left)))
+    return out
+
+
 def thickness_boundary_lines():
     """The map's features per thickness and their exponents of h beside the clocks' (analysis/thickness.py
     boundaries, boundary_lines; catalog/clock_records.py zeta_exponents)."""
@@ -415,19 +434,23 @@ def thickness_boundary_lines():
     return boundary_lines(bs, [(r, f["b"]) for r, f in clock_records.zeta_exponents().items()])
 
 
+def _json(path):
+    import json
+    with open(path) as fh:
+        return json.load(fh)
+
+
 def granfrix_lambda_lines():
     """lambda by the authors' code beside this project's (results/clocks/granfrix_lambda_s*.json, written by
     yade_scripts/granfrix_lambda.py): per rate the steady window's mu, then both fits."""
     import glob
-    import json
     paths = sorted(glob.glob(os.path.join(ROOT, "results", "clocks", "granfrix_lambda_s*.json")))
     if not paths:
         return ["(not measured yet: /usr/bin/python3 yade_scripts/granfrix_lambda.py exe=...)"]
     out = ["| code | packing | I | gamma_dot [1/t0] | steady from [t0] | strain | mu (± se) | phi |", "|---|---|---|---|---|---|---|---|"]
     fits = []
     for path in paths:
-        with open(path) as fh:
-            rec = json.load(fh)
+        rec = _json(path)
         for r in sorted(rec["rows"], key=lambda r: r["target_inertial"]):
             st = r["steady"]
             if st is None:
@@ -438,6 +461,13 @@ def granfrix_lambda_lines():
                 st["mu"], st["mu_se"], st["phi"]))
         fits.append((rec["seed"], rec["fit"], rec["cpu_seconds"]))
     ours = clock_records.dry_lambda()
+    pooled = [st for path in paths for st in (r["steady"] for r in _json(path)["rows"]) if st]
+    if len(fits) > 1:
+        from analysis.clocks import fit_lambda
+        fit = fit_lambda([st["gamma_dot_t0"] for st in pooled], [st["mu"] for st in pooled], [st["mu_se"] for st in pooled])
+        out += ["", "GranFrix, %d runs on %d packings: mu_k = %.3f [%.3f, %.3f], **lambda = %.0f t0 [%.0f, %.0f]**"
+                % (fit["n"], len(fits), fit["mu_k"], fit["mu_k_lo"], fit["mu_k_hi"], fit["lambda_t0"], fit["lambda_lo"],
+                   fit["lambda_hi"])]
     for seed, fit, cpu in fits:
         out += ["", "GranFrix, packing %d, %d rates: mu_k = %.3f [%.3f, %.3f], **lambda = %.0f t0 [%.0f, %.0f]** (%.0f CPU-s)"
                 % (seed, fit["n"], fit["mu_k"], fit["mu_k_lo"], fit["mu_k_hi"], fit["lambda_t0"], fit["lambda_lo"],
@@ -460,6 +490,7 @@ def thickness_map_lines():
 GENERATORS.update({
     "clocks:thickness_map": thickness_map_lines,
     "clocks:boundaries": thickness_boundary_lines,
+    "clocks:status": clock_status_lines,
     "clocks:granfrix": granfrix_lambda_lines,
     "clocks:wave": clock_wave_lines,
     "accuracy:small": lambda: _accuracy_lines("small"),

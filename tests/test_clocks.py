@@ -131,8 +131,9 @@ def test_results_clocks_csv_is_what_the_records_give_now():
         assert f.read() == text, "results/clocks.csv is stale: /usr/bin/python3 yade_scripts/clock_results.py"
 
 
-def _cell(h, f, p3, rate):
-    return dict(h_over_d=h, frequency=f, p_III=p3, vmax_rate_median=rate, f_zeta_v=float("nan"), f_h_over_c=f * h / 1e4)
+def _cell(h, f, p3, rate, p_after=float("nan")):
+    return dict(h_over_d=h, frequency=f, p_III=p3, vmax_rate_median=rate, p_after_first=p_after,
+                f_zeta_v=float("nan"), f_h_over_c=f * h / 1e4)
 
 
 def test_a_mode_iii_band_that_moves_as_one_over_h_gives_the_wave_exponent():
@@ -156,6 +157,10 @@ def test_a_mode_iii_band_that_moves_as_one_over_h_gives_the_wave_exponent():
     edge = boundaries([_cell(32, f, 0.0, 1e-4 * f) for f in (30.0, 100.0, 500.0)])
     assert edge[0]["boundary"] == "minimum" and edge[0]["edge"] and edge[0]["f"] == 30.0
     assert boundary_exponents(edge) == {}
+    steady = boundaries([_cell(48, f, 0.0, 1.0, p) for f, p in ((10.0, 0.0), (30.0, float("nan")), (100.0, 1.0),
+                                                                (500.0, 0.5))])
+    onset = [b for b in steady if b["boundary"] == "steady"][0]
+    assert onset["f"] == 100.0 and not onset["edge"]        # the lowest with P(fail after the first cycle) >= 1/2
 
 
 def test_granfrix_inputs_carry_this_projects_load_and_grains(tmp_path):
