@@ -15,6 +15,7 @@ from catalog import records
 from catalog.runfile import read_run
 from catalog.study import entries, study_tables
 from configs import ROOT, load_params
+from configs.params import time_scale_of
 from physics.forcing import DRY_CYCLE, DRY_RAMP, WET_CYCLE, is_hold, is_ramp
 from physics.paper import PAIRS as WET_PAIRS   # Delta P / sigma0 of the two pairs
 
@@ -246,9 +247,8 @@ def delay_pairs(preset, runs=None, study=None):
 def ramp_time_scale(config):
     """The factor a run's rates and frequencies were simulated at, from its recorded flat config:
     (forcing.h_ref_over_d / layer.h_over_d)^2 under forcing.frequency_scaling, else 1 (Params.time_scale)."""
-    if not config.get("forcing.frequency_scaling", False):
-        return 1.0
-    return (config["forcing.h_ref_over_d"] / config["layer.h_over_d"]) ** 2
+    return time_scale_of(config.get("forcing.frequency_scaling", False), config.get("forcing.h_ref_over_d"),
+                         config.get("layer.h_over_d"))
 
 
 def threshold_groups(preset):

@@ -25,7 +25,7 @@ URL = "https://github.com/stanislav-parez/GrandFrix"
 PREP_STEPS = 60000
 SAMPLES = 2000        # output samples of a shear run (iprintf = its steps / SAMPLES)
 RESTART = "restart_final"   # what a finished GranFrix run writes (GranLayer.f90 write_restart("final"))
-DT_T0 = 0.0614        # GranFrix's step on these grains [t0] (its dt factor 0.1 of the stable step): sizes nstep
+DT_T0 = 0.0614        # GranFrix's step on these grains [t0], measured: its prep ran 20000 steps in 1228 t0 (dt factor 0.1)
 
 
 def _grains(p):
@@ -56,9 +56,9 @@ def prep_input(p):
 
 
 def shear_input(p, v_over_vstar, sigma_eff, duration_t0, start="start"):
-    """gran.shear: from the packing's restart file ``start`` (in the run's folder), the top wall driven at v_over_vstar V* in x (ib(2) = 2, its x
-    velocity held at fb(2), its y motion under the load: src/vel_ver.f90) under sigma_eff [Pa], for
-    duration_t0, SAMPLES output rows."""
+    """gran.shear: from the packing's restart file ``start`` (in the run's folder), the top wall driven at
+    v_over_vstar V* in x (ib(2) = 2, its x velocity held at fb(2), its y motion under the load:
+    src/vel_ver.f90) under sigma_eff [Pa], for duration_t0, SAMPLES output rows."""
     nstep = int(math.ceil(duration_t0 / DT_T0))
     lines = ["title %s" % start, "nstep %d" % nstep, "iprint 1000000000", "iprintf %d" % max(nstep // SAMPLES, 1),
              "irstart 1", "iztau 0", "izmom 0", "izslip 1", "ib 0 2 -1 -1",

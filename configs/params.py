@@ -12,7 +12,7 @@ Nothing here imports YADE, so configs can be checked before any simulation time 
 import os
 import tomllib
 
-__all__ = ["ConfigError", "Params", "load_params", "parse_overrides", "parse_value", "CONFIG_DIR"]
+__all__ = ["ConfigError", "Params", "load_params", "time_scale_of", "parse_overrides", "parse_value", "CONFIG_DIR"]
 
 CONFIG_DIR = os.path.dirname(os.path.abspath(__file__))
 PRESETS = os.path.join(CONFIG_DIR, "presets.toml")
@@ -349,10 +349,8 @@ class Params:
 
     @property
     def time_scale(self):
-        """(h_ref/h)^2 when frequencies are scaled to keep T/zeta_v (Eq. 16), else 1."""
-        if not self.forcing.frequency_scaling:
-            return 1.0
-        return (self.forcing.h_ref_over_d / self.layer.h_over_d) ** 2
+        """(h_ref/h)^2 when frequencies are scaled to keep T/zeta_v (Eq. 16), else 1 (time_scale_of)."""
+        return time_scale_of(self.forcing.frequency_scaling, self.forcing.h_ref_over_d, self.layer.h_over_d)
 
     @property
     def f_sim(self):
@@ -602,6 +600,12 @@ def _validate_physics(p):
 def base_value(key):
     """A key's value in configs/base.toml (before presets, protocol files and overrides)."""
     return _read_toml(BASE)[key]
+
+
+def time_scale_of(scaling, h_ref_over_d, h_over_d):
+    """The factor frequencies and ramp rates are simulated at: (h_ref/h)^2 under forcing.frequency_scaling, else 1
+    (Params.time_scale; catalog/draws.py reads it off a record's flat config)."""
+    return (h_ref_over_d / h_over_d) ** 2 if scaling else 1.0
 
 
 def load_params(files=(), overrides=None, preset=None, physics_checks=True):
