@@ -172,11 +172,12 @@ class Entry:
     def max_steps(self, starts_made=None):
         """DEM steps of the run if it never stops early (a failing cyclic run stops sooner, docs/analysis.md),
         less what a dead or paused run's checkpoint already holds (:meth:`time_left`), plus its start from rest if
-        that is not made yet nor in ``starts_made`` (folders, updated here)."""
+        that is not made yet nor in ``starts_made`` (folders, updated here). Under ``records_only()`` neither
+        this machine's checkpoints nor its start states count: the bound of a fresh clone."""
         p, starts_made = self.p, set() if starts_made is None else starts_made
         steps = self.time_left() / p.dt
         start = self.start_folder
-        if start is not None and start not in starts_made and not os.path.exists(start):
+        if start is not None and start not in starts_made and (_RECORDS_ONLY or not os.path.exists(start)):
             steps += (p.forcing.ramp_t0 + HOLD_T0) * p.t0 / p.dt
             starts_made.add(start)
         return steps
@@ -192,9 +193,10 @@ class Entry:
 
     def time_left(self):
         """Simulated time [s] the run has left if it never stops early: all of it, less what a dead or
-        paused run's checkpoint already holds (it resumes from there)."""
+        paused run's checkpoint already holds (it resumes from there; none under ``records_only()``)."""
         p = self.p
-        done = checkpoint_progress(self.run_file) if self.status in ("dead", "paused") else 0.0
+        resumes = not _RECORDS_ONLY and self.status in ("dead", "paused")
+        done = checkpoint_progress(self.run_file) if resumes else 0.0
         return max(0.0, p.ramp_time + p.duration - done)
 
     def progress(self):

@@ -212,3 +212,18 @@ def test_a_run_file_under_another_rows_name_is_that_rows_error_not_its_run(work_
                          text=True, env=dict(ENV, GOUGE_RESULTS=str(tmp_path)))
     assert out.returncode == 0 and "1 new records" in out.stdout                   # row a's, not b's
     assert os.listdir(os.path.join(str(tmp_path), "tiny")) == [os.path.basename(a.record)]
+
+
+def test_the_docs_bound_is_a_fresh_clones(work_dir, tiny_packing, monkeypatch, tmp_path):
+    """Under records_only() (the docs' generated blocks) a dead run's checkpoint on this machine does not
+    shorten the bound: the block a clone writes is the block committed."""
+    import catalog.study
+    from catalog.study import records_only
+    table = tiny_table(work_dir, "fresh", [("f", 1, 1)])
+    monkeypatch.setattr(catalog.study, "run_status", lambda path: "dead")
+    monkeypatch.setattr(catalog.study, "checkpoint_progress", lambda path: 0.5 * e.p.duration)
+    e = entries([table], ROOT, str(tmp_path / "results"))[0]
+    whole = e.p.ramp_time + e.p.duration
+    assert e.status == "dead" and e.time_left() == pytest.approx(whole - 0.5 * e.p.duration)
+    with records_only():
+        assert e.time_left() == pytest.approx(whole)
