@@ -15,7 +15,8 @@ from physics.paper import PAIRS as WET_PAIRS, paper_mode
 MODES = ("non-failure", "I", "II", "III", MEAN_LOAD_SLIDE)   # the last: its start slid before any cycle
 FIELDS = ("protocol", "pair", "loads", "mean", "frequency", "dt", "packing", "replicate", "perturb", "start", "tau0",
           "mode", "onset_t0",
-          "onset_cycles", "vmax", "vmax_rate", "first_cycle_vmax", "slip_cycles", "last_slip_cycle", "quiet_cycles",
+          "onset_cycles", "vmax", "vmax_rate", "first_cycle_vmax", "after_first_vmax",
+          "slide_periods", "slip_cycles", "last_slip_cycle", "quiet_cycles",
           "slide_at_stop", "phi0", "phi_f", "cycles", "undersampled", "record")
 THRESHOLD_FACTORS = (0.5, 1.0, 2.0, 5.0)   # failure.velocity_over_vstar x these: does a mode hinge on it?
 STUDY_TABLES = tuple("_%s.table" % k for k in ("dry", "wet_i", "wet_ii", "tau0", "thresholds", "injection"))  # issue 10 §2
@@ -45,6 +46,7 @@ def row(c, m, record, a):
                 tau0=c["load.tau_over_sigma0"] == 0, mode=m["mode"], onset_t0=m.get("t_fail_t0"),
                 onset_cycles=m.get("t_fail_cycles"), vmax=m["vmax"], vmax_rate=m.get("vmax_rate", float("nan")),
                 v_th=c["failure.velocity_over_vstar"], first_cycle_vmax=m.get("first_cycle_vmax"),
+                after_first_vmax=m.get("after_first_vmax"), slide_periods=m.get("slide_periods"),
                 slip_cycles=m.get("slip_cycles"), last_slip_cycle=m.get("last_slip_cycle"),
                 quiet_cycles=m.get("quiet_cycles"), slide_at_stop=m.get("slide_at_stop", False),
                 late_slide_cycles=m.get("late_slide_cycles"), stop_rule=c["failure.stop_cycles"] > 0,

@@ -6,7 +6,10 @@ summarize(attrs, series, profiles) -> one dict of numbers per run:
   min(T, failure.window_t0) -- the recorder's criterion), onset in t0 and in cycles, phi_f, ratchet
   drift per cycle (pre-failure), peak Delta h/h0, the first cycle's max net slip rate / V*
   (``first_cycle_vmax``: max net slip rate over the windows that end within one window of the first
-  cycle's end -- the start's imprint; ``first_cycle_vmax_inst``: max |V| in the first cycle), the hold before the cycles
+  cycle's end -- the start's imprint; ``first_cycle_vmax_inst``: max |V| in the first cycle), the max net slip
+  rate / V* over the windows that end later (``after_first_vmax``: the cyclic steady state's slip), the median
+  duration of its slides in periods (``slide_periods``: analysis.failure.slides, a slide under way at the end
+  counted to there; NaN without a slide), the hold before the cycles
   (``hold_t0``), which cycles slip (``slip_cycles``, ``last_slip_cycle``, ``quiet_cycles``:
   analysis.failure.slip_history), whether the stop rule ended the run in a slide (``slide_at_stop``: its
   last slide after the onset began less than a period before the end, at ``late_slide_cycles``:
@@ -37,6 +40,14 @@ def slip_rate(attrs, s):
     """Net slip rate of the top wall [m/s] over failure_window (the trailing window); 0 where less than a
     window has elapsed."""
     return np.nan_to_num(failure.windowed_slip_rate(s["t"], s["x_top"], failure_window(attrs)), nan=0.0)
+
+
+def _median_slide(t, rate, vstar, v_th, period, t_after):
+    """Median duration [periods] of the slides after t_after (analysis.failure.slides; one under way at the end
+    counted to there: a lower bound), NaN if there is none."""
+    got = failure.slides(t, rate, vstar, v_th, t_after)
+    end = float(np.asarray(t)[-1])
+    return float(np.median([((e if e is not None else end) - b) / period for b, e in got])) if got else float("nan")
 
 
 def summarize(attrs, s, prof):
@@ -86,12 +97,15 @@ def summarize(attrs, s, prof):
     # the first cycle's slip, seen by the windowed rate up to one window after the cycle's end
     w = failure_window(attrs) if cyclic else 0.0
     first = after & (s["t"] <= ramp + period + w) if cyclic else after
+    later = after & ~first
     out.update(mode=mode, t_fail=t_fail, t_fail_t0=(t_fail - ramp) / t0 if t_fail is not None else None,
                t_fail_cycles=(t_fail - ramp) / period if (t_fail is not None and cyclic) else None,
                vmax=failure.max_velocity(s["t"], s["vx_top"], vstar, ramp),
                vmax_rate=float(np.max(np.abs(rate[after])) / vstar) if after.any() else float("nan"),
                first_cycle_vmax=float(np.max(np.abs(rate[first])) / vstar) if first.any() else float("nan"),
                first_cycle_vmax_inst=float(np.max(np.abs(s["vx_top"][first])) / vstar) if first.any() else float("nan"),
+               after_first_vmax=float(np.nanmax(np.abs(rate[later])) / vstar) if later.any() else float("nan"),
+               slide_periods=_median_slide(s["t"], rate, vstar, v_th, period, ramp) if cyclic else float("nan"),
                phi_f=dilation.failure_porosity(s["t"], s["phi"], t_fail),
                dh_max=float(np.max(dilation.thickness_change(s["h"][after]))) if after.any() else float("nan"),
                drift=dilation.ratchet_drift(s["t"], s["phi"], period, ramp, end) if cyclic else float("nan"),

@@ -14,7 +14,7 @@ __all__ = ["CELL_FIELDS", "cells", "cell_lines", "zeta_by_h", "boundaries", "bou
 
 CELL_FIELDS = ("h_over_d", "frequency", "draws", "p_fail", "p_fail_lo", "p_fail_hi", "p_III", "p_III_lo", "p_III_hi",
                "p_after_first", "p_after_first_lo", "p_after_first_hi", "modes", "vmax_rate_median",
-               "first_cycle_vmax_median", "f_zeta_v", "f_h_over_c")
+               "first_cycle_vmax_median", "after_first_vmax_median", "slide_periods_median", "f_zeta_v", "f_h_over_c")
 
 
 def _median(values):
@@ -25,7 +25,8 @@ def _median(values):
 def cells(rows, zeta_t0=None, t0=None, d=None, c=None):
     """Per (h/d, frequency) of dry cyclic rows: draws, P(fail) (any mode but non-failure, a mean-load slide
     included), P(III), P(fail after the first cycle) (analysis/regimes.py steady_outcome; over the draws that can
-    tell), the modes, the median max windowed rate and first-cycle rate [V*], and where given the clocks:
+    tell), the modes, the median max windowed rate, first-cycle rate and rate after the first cycle [V*], the
+    median of the draws' median slide durations [periods] (over the draws that slide), and where given the clocks:
     zeta_t0 {h/d: zeta_v [t0]} and t0 [s] give f zeta_v; d [m] and c (m/s, or {h/d: m/s}) give f h / c."""
     groups = {}
     for r in rows:
@@ -44,6 +45,8 @@ def cells(rows, zeta_t0=None, t0=None, d=None, c=None):
                    modes=", ".join("%d %s" % (modes.count(m), SHORT[m]) for m in MODES if modes.count(m)),
                    vmax_rate_median=_median(r["vmax_rate"] for r in group if r["mode"] != MEAN_LOAD_SLIDE),
                    first_cycle_vmax_median=_median(r["first_cycle_vmax"] for r in group),
+                   after_first_vmax_median=_median(r.get("after_first_vmax") for r in group),
+                   slide_periods_median=_median(r.get("slide_periods") for r in group),
                    f_zeta_v=f * zeta_t0[h] * t0 if zeta_t0 and h in zeta_t0 and t0 else float("nan"),
                    f_h_over_c=f * h * d / (c.get(h, math.nan) if isinstance(c, dict) else c) if d and c else math.nan)
         row["p_fail_lo"], row["p_fail_hi"] = wilson(k_fail, n)
@@ -56,14 +59,16 @@ def cells(rows, zeta_t0=None, t0=None, d=None, c=None):
 def cell_lines(cs):
     """Markdown lines of cells()."""
     out = ["| h/d | f [Hz] | draws | modes | P(fail) | P(III) | P(fail after the first cycle) | max windowed rate "
-           "[V*] | first cycle [V*] | f ζv | f h/c |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+           "[V*] | first cycle [V*] | after the first cycle [V*] | slide [T] | f ζv | f h/c |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for c in cs:
-        out.append("| %d | %g | %d | %s | %.2f [%.2f, %.2f] | %.2f [%.2f, %.2f] | %s | %.2g | %.2g | %s | %s |" % (
+        out.append("| %d | %g | %d | %s | %.2f [%.2f, %.2f] | %.2f [%.2f, %.2f] | %s | %.2g | %.2g | %.2g | %s | %s | %s |" % (
             c["h_over_d"], c["frequency"], c["draws"], c["modes"], c["p_fail"], c["p_fail_lo"], c["p_fail_hi"],
             c["p_III"], c["p_III_lo"], c["p_III_hi"],
             "-" if c["p_after_first"] != c["p_after_first"] else "%.2f [%.2f, %.2f]" % (
                 c["p_after_first"], c["p_after_first_lo"], c["p_after_first_hi"]),
-            c["vmax_rate_median"], c["first_cycle_vmax_median"],
+            c["vmax_rate_median"], c["first_cycle_vmax_median"], c["after_first_vmax_median"],
+            "-" if c["slide_periods_median"] != c["slide_periods_median"] else "%.2g" % c["slide_periods_median"],
             "-" if c["f_zeta_v"] != c["f_zeta_v"] else "%.3g" % c["f_zeta_v"],
             "-" if c["f_h_over_c"] != c["f_h_over_c"] else "%.3g" % c["f_h_over_c"]))
     return out

@@ -154,6 +154,29 @@ def test_the_summary_flags_a_run_the_stop_rule_ended_in_a_slide():
     assert not run(2.7, dict(cfg, **{"forcing.cycles": 2.7}))["slide_at_stop"]      # ran its whole duration
 
 
+def test_the_summary_reads_the_slip_after_the_first_cycle_and_the_slides_durations():
+    """Slips of 1e-3 V* over phase 0.5-0.6 (0.1 T), read by a 0.05 T window: each slide lasts 0.1 + 0.05 T less
+    the windows whose overlap is under 1/10 of the pulse's rate (2 x 0.005 T), 0.14 T; the rate after the first
+    cycle is the later slips' 1e-3 V*, or 0 where only the first cycle slips."""
+    from analysis.summary import summarize
+    cfg = {"forcing.kind": "cyclic_sigma", "forcing.frequency": 1.0, "load.tau_over_sigma0": 0.5, "layer.seed": 1,
+           "forcing.mean_over_sigma0": 0.8, "forcing.amplitude_over_sigma0": 0.07, "failure.velocity_over_vstar": TH,
+           "failure.window_t0": 0.05, "failure.stop_cycles": 0.0, "forcing.cycles": 4.0, "grains.d": 1.0}
+    attrs = dict(config=cfg, t0=1.0, vstar=VSTAR, period=T, ramp_time=0.0, f_sim=1.0)
+
+    def run(cycles_slipping):
+        t = np.arange(0.0, 4.0, 1e-4)
+        v = np.where((t % 1.0 >= 0.5) & (t % 1.0 < 0.6) & np.isin(np.floor(t), cycles_slipping), 1e-3, 0.0)
+        x = np.concatenate([[0.0], np.cumsum(v[1:] * np.diff(t))])
+        s = dict(t=t, x_top=x, vx_top=v, phi=np.full_like(t, 0.18), h=np.ones_like(t))
+        return summarize(attrs, s, {})
+    recurring, once, never = run([0, 2]), run([0]), run([])
+    assert recurring["slide_periods"] == pytest.approx(0.14, abs=2e-3) == once["slide_periods"]
+    assert recurring["after_first_vmax"] == pytest.approx(1e-3, rel=1e-2)
+    assert once["first_cycle_vmax"] == pytest.approx(1e-3, rel=1e-2) and once["after_first_vmax"] < 1e-9
+    assert np.isnan(never["slide_periods"]) and never["after_first_vmax"] < 1e-9
+
+
 def test_onset_phase_counts_from_the_nearest_trough():
     assert failure.onset_phase(0.61, 0.75) == pytest.approx(-0.14)
     assert failure.onset_phase(2.80, 0.75) == pytest.approx(0.05)        # a later cycle's trough
