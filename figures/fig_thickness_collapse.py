@@ -1,7 +1,8 @@
-"""The thickness test of the map (docs/clocks.md): P(fail) and P(Mode III) of the thickness series' draws per
-h/d and frequency (95 % Wilson intervals), against f zeta_v(h) (left; zeta_v measured per h, results/clocks.csv)
-and against f h/c (right; c the 48 d phase speed until the wave clock is measured per h). The axis on which the
-thicknesses fall on one curve is the clock that sets the boundary. Draws results/thickness/regime_map.csv,
+"""The thickness test of the map (docs/clocks.md): per h/d and frequency of the thickness series' draws, P(fail)
+by the study's criterion, P(fail after the first cycle) (the second reading), P(Mode III) (95 % Wilson
+intervals) and the median slide duration [periods], against f zeta_v(h) (left; zeta_v measured per h,
+results/clocks.csv) and against f h/c (right; c the wave clock's per h, else the 48 d phase speed). The axis on
+which the thicknesses fall on one curve is the clock that sets the boundary. Draws results/thickness/regime_map.csv,
 written by yade_scripts/clock_results.py from the records.
 
 Usage: /usr/bin/python3 figures/fig_thickness_collapse.py      -> figures/out/thickness_collapse.png
@@ -22,27 +23,36 @@ def cells():
                 for r in csv.DictReader(f)]
 
 
+PANELS = (("p_fail", "P(fail), study's criterion"), ("p_after_first", "P(fail after the first cycle)"),
+          ("p_III", "P(Mode III)"), ("slide_periods_median", "slide duration [T]"))
+
+
 def main(preset=None):
     cs = cells()
     hs = sorted({c["h_over_d"] for c in cs})
-    fig, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharey=True)
+    fig, axes = plt.subplots(len(PANELS), 2, figsize=(10, 11), sharey="row", sharex="col")
     for j, (xkey, xlabel) in enumerate((("f_zeta_v", r"$f\,\zeta_v(h)$ (measured $\zeta_v$)"),
                                         ("f_h_over_c", r"$f\,h/c$ ($c$: the wave clock's, per $h$)"))):
-        for i, (p, label) in enumerate((("p_fail", "P(fail)"), ("p_III", "P(Mode III)"))):
+        for i, (p, label) in enumerate(PANELS):
             ax = axes[i, j]
             for k, h in enumerate(hs):
-                sel = sorted((c for c in cs if c["h_over_d"] == h and c[xkey] == c[xkey]), key=lambda c: c[xkey])
+                sel = sorted((c for c in cs if c["h_over_d"] == h and c[xkey] == c[xkey] and c[p] == c[p]),
+                             key=lambda c: c[xkey])
                 if not sel:
                     continue
                 x = [c[xkey] for c in sel]
                 y = [c[p] for c in sel]
-                err = [[c[p] - c[p + "_lo"] for c in sel], [c[p + "_hi"] - c[p] for c in sel]]
+                err = [[c[p] - c[p + "_lo"] for c in sel], [c[p + "_hi"] - c[p] for c in sel]] \
+                    if p + "_lo" in sel[0] else None
                 ax.errorbar(x, y, yerr=err, fmt="o-", ms=4, capsize=2, color="C%d" % k, label="h = %d d" % h)
             ax.set_xscale("log")
-            ax.set_ylim(-0.05, 1.05)
+            if p.startswith("p_"):
+                ax.set_ylim(-0.05, 1.05)
+            else:
+                ax.set_yscale("log")
             if j == 0:
-                ax.set_ylabel(label + " (95 % Wilson)")
-            if i == 1:
+                ax.set_ylabel(label + (" (95 % Wilson)" if p.startswith("p_") else ""), fontsize=8)
+            if i == len(PANELS) - 1:
                 ax.set_xlabel(xlabel)
     axes[0, 0].legend(fontsize=7)
     if not any(c["f_zeta_v"] == c["f_zeta_v"] for c in cs):
