@@ -10,7 +10,8 @@ from analysis.clocks import power_law
 from analysis.failure import MEAN_LOAD_SLIDE
 from analysis.regimes import SHORT, MODES, steady_outcome, wilson
 
-__all__ = ["CELL_FIELDS", "cells", "cell_lines", "zeta_by_h", "boundaries", "boundary_exponents", "boundary_lines"]
+__all__ = ["CELL_FIELDS", "cells", "cell_lines", "zeta_by_h", "boundaries", "slope_range", "boundary_exponents",
+           "boundary_lines"]
 
 CELL_FIELDS = ("h_over_d", "frequency", "draws", "p_fail", "p_fail_lo", "p_fail_hi", "p_III", "p_III_lo", "p_III_hi",
                "p_after_first", "p_after_first_lo", "p_after_first_hi", "modes", "vmax_rate_median",
@@ -132,11 +133,23 @@ def boundaries(cs):
     return out
 
 
+def slope_range(hs, lo, hi):
+    """(least, greatest) least-squares slope of log f against log h when each f_i may lie anywhere in
+    [lo_i, hi_i]: the slope is sum_i w_i log f_i with w_i = (x_i - mean x) / sum (x - mean x)^2, x = log h, so
+    its extremes take each f_i at the end its weight's sign picks."""
+    x = [math.log(h) for h in hs]
+    m = sum(x) / len(x)
+    s = sum((v - m) ** 2 for v in x)
+    w = [(v - m) / s for v in x]
+    top = sum(wi * math.log(b if wi > 0 else a) for wi, a, b in zip(w, lo, hi))
+    bottom = sum(wi * math.log(a if wi > 0 else b) for wi, a, b in zip(w, lo, hi))
+    return bottom, top
+
+
 def boundary_exponents(bs):
     """{boundary: analysis/clocks.py power_law of its frequency against h/d} over the thicknesses where it is
-    found inside its frequencies (not at an edge; at least three), with the bracket's spread beside it:
-    b_bracket_lo/hi, the exponents of the brackets' lower and upper ends (how far the frequency grid alone lets
-    the exponent move)."""
+    found inside its frequencies (not at an edge; at least three), with b_grid_lo/hi, the range of exponents
+    the frequency grid alone allows (slope_range over the features' brackets)."""
     out = {}
     for name in sorted({b["boundary"] for b in bs}):
         sel = [b for b in bs if b["boundary"] == name and not b["edge"]]
@@ -144,8 +157,8 @@ def boundary_exponents(bs):
             continue
         hs = [b["h_over_d"] for b in sel]
         fit = power_law(hs, [b["f"] for b in sel])
-        fit.update(hs=hs, b_bracket_lo=power_law(hs, [b["f_lo"] for b in sel])["b"],
-                   b_bracket_hi=power_law(hs, [b["f_hi"] for b in sel])["b"])
+        lo, hi = slope_range(hs, [b["f_lo"] for b in sel], [b["f_hi"] for b in sel])
+        fit.update(hs=hs, b_grid_lo=lo, b_grid_hi=hi)
         out[name] = fit
     return out
 
@@ -163,8 +176,8 @@ def boundary_lines(bs, zeta_exponents=()):
     out.append("")
     clocks = "; ".join(["the wave clock: -1"] + ["zeta_v by the %s: %.2f" % (r, -b) for r, b in zeta_exponents])
     for name, fit in boundary_exponents(bs).items():
-        out.append("%s: f ~ h^b, **b = %.2f [%.2f, %.2f]** over h/d = %s (the frequency grid alone: %.2f to %.2f); "
-                   "a boundary set by a clock moves as h^-(its exponent): %s" % (
-                       FEATURES[name], fit["b"], fit["b_lo"], fit["b_hi"],
-                       fit["hs"], min(fit["b_bracket_lo"], fit["b_bracket_hi"]), max(fit["b_bracket_lo"], fit["b_bracket_hi"]), clocks))
+        out.append("%s: f ~ h^b, **b = %.2f [%.2f, %.2f]** over h/d = %s (the frequency grid alone allows %.2f to "
+                   "%.2f); a boundary set by a clock moves as h^-(its exponent): %s" % (
+                       FEATURES[name], fit["b"], fit["b_lo"], fit["b_hi"], fit["hs"], fit["b_grid_lo"],
+                       fit["b_grid_hi"], clocks))
     return out

@@ -13,7 +13,7 @@ from analysis.momentum import closure
 from analysis.thresholds import spread
 from catalog import clock_records
 from catalog.draws import WET_PAIRS, index, load, per_frequency, regime_rows, summarize, threshold_groups
-from configs import ROOT, ConfigError
+from configs import ROOT, ConfigError, load_params
 from physics.forcing import DRY_CYCLE, WET_CYCLE
 from physics.paper import LAMBDA_T0, MODE_BANDS_HZ
 
@@ -119,6 +119,17 @@ def _p(rows, modes, f_lo, f_hi, protocol, pair=""):
     return sum(r["mode"] in modes for r in sel), len(sel)
 
 
+def _more_packings(preset, rs, f_lo):
+    """(Mode III draws, draws) of the thickness series' dry draws at the preset's thickness and >= f_lo Hz that
+    the study's map does not hold (its other packings; catalog/thickness_series.py)."""
+    from catalog.thickness_series import rows
+    h = load_params([], {"preset": preset}).layer.h_over_d
+    held = {r["record"] for r in rs}
+    extra = [r for r in rows(lambda c: round(c["layer.h_over_d"]) == round(h) and c["forcing.frequency"] >= f_lo)
+             if r["record"] not in held and r["protocol"] == "dry" and not r["tau0"]]
+    return sum(r["mode"] == "III" for r in extra), len(extra)
+
+
 def _cell(k, n):
     lo, hi = regimes.wilson(k, n)
     return "%d of %d, P = %.2f [%.2f, %.2f]" % (k, n, k / n, lo, hi) if n else "no draws"
@@ -148,6 +159,7 @@ def verdict_lines(preset="paper"):
     win = [_p(rs, ("non-failure",), *band["non-failure"], p, q) for p, q in (("dry", ""), ("wet", "i"), ("wet", "ii"))]
     kilo = _p(rs, ("III",), 1000.0, 1000.0, "dry")
     high = [_p(rs, ("III",), 5000.0, 1e9, p, q) for p, q in (("dry", ""), ("wet", "i"))]
+    more = _more_packings(preset, rs, 5000.0)
     wet_kilo = _p(rs, ("III",), 1000.0, 1000.0, "wet", "i")
     tau0 = [r for r in regimes.map_rows(rs) if r["tau0"]]
     groups, _ = threshold_groups(preset)
@@ -172,9 +184,10 @@ def verdict_lines(preset="paper"):
         "| no failure at 30-200 Hz, the window (Sec. 3.2) | non-failure: dry %s; wet (i) %s; wet (ii) %s; the failures "
         "are first-cycle slips of 1-2.3 × the threshold that shake down, as in the authors' code | partly: pair (ii) "
         "only ([window](%sthe-non-failure-window)) |" % (_cell(*win[0]), _cell(*win[1]), _cell(*win[2]), S),
-        "| Mode III, continuous sliding, at ≥ 500 Hz (Sec. 3.1) | dry 1 kHz %s; 5-10 kHz: dry %s, wet (i) %s | partly: "
-        "at the layer's quarter-wave resonance only ([Mode III](%smode-iii-and-the-layers-resonance)) |"
-        % (_cell(*kilo), "%d of %d" % high[0], "%d of %d" % high[1], S),
+        "| Mode III, continuous sliding, at ≥ 500 Hz (Sec. 3.1) | dry 1 kHz %s; 5-10 kHz: dry %s, wet (i) %s; dry 5-10 "
+        "kHz on the thickness series' other packings: %s | partly: at the layer's quarter-wave resonance, above it "
+        "as a draw of the packing ([Mode III](%smode-iii-and-the-layers-resonance)) |"
+        % (_cell(*kilo), "%d of %d" % high[0], "%d of %d" % high[1], "%d of %d" % more, S),
         "| dry and wet equivalent at equal σ'n (conclusion 5) | thresholds dry %.3f ± %.3f, wet %.3f ± %.3f σ0 by the "
         "base (%d packings); wet (i) 1 kHz %s III | partly ([equivalence](%sdry-and-wet-at-equal-effective-stress)) |"
         % (sl["dry"][0], sl["dry"][1], sl["wet"][0], sl["wet"][1], sl["dry"][2], "%d of %d" % wet_kilo, S),

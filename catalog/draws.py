@@ -178,20 +178,23 @@ def dry_wet(preset, freqs, runs=None):
     return require(found, preset)
 
 
-def regime_rows(preset, table_list=None):
+def regime_rows(preset, table_list=None, keep=None):
     """analysis.regimes rows of every cyclic draw of a preset's study (replicates and comparisons included), and
     of its rows whose start slid at the mean load (mode MEAN_LOAD_SLIDE: no cycle, no run cost; the hold's wall
     time counts as its start's), in the map's order; with table_list, of those tables' rows instead (any
-    preset: the thickness series, configs/sweeps/thickness_map.table)."""
+    preset: the thickness series, configs/sweeps/thickness_map.table); with keep (config -> bool), of the
+    draws it keeps alone (their records alone are read)."""
     from analysis import regimes
     from catalog.mean_load_slide import hold_summary
     out = []
     for path, c in index(preset, replicates=True, table_list=table_list):
-        if not regimes.is_cyclic(c):
+        if not regimes.is_cyclic(c) or (keep is not None and not keep(c)):
             continue
         a, s, prof = load(path)
         out.append(regimes.row(c, summarize(a, s, prof), os.path.relpath(path, ROOT), a))
     for path, c in index(preset, replicates=True, slid=True, table_list=table_list):
+        if keep is not None and not keep(c):
+            continue
         m = hold_summary(path)
         out.append(regimes.row(c, dict(m, cycles=0.0, seconds=0.0, vmax_rate=m["slip_rate"]), os.path.relpath(path, ROOT),
                                dict(start_state=os.path.relpath(path, ROOT), hold_seconds=m["seconds"])))

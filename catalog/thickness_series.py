@@ -17,10 +17,10 @@ C_WAVE = 1650.0   # m/s: the layer's phase speed at 48 d, 1 kHz (1.61-1.70 km/s;
 #                   layer's resonance"), the f h/c axis's c at a thickness whose wave clock is not measured
 
 
-def rows():
+def rows(keep=None):
     """analysis/regimes.py rows of every recorded draw of the thickness series, its map's and its Mode III test's
-    (48 d: the paper study's)."""
-    return regime_rows(None, [t for t in clock_records.MAP_TABLES if os.path.exists(t)])
+    (48 d: the paper study's), or of those whose config keep (config -> bool) keeps."""
+    return regime_rows(None, [t for t in clock_records.MAP_TABLES if os.path.exists(t)], keep)
 
 
 def series_cells():

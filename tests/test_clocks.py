@@ -163,6 +163,23 @@ def test_a_mode_iii_band_that_moves_as_one_over_h_gives_the_wave_exponent():
     assert onset["f"] == 100.0 and not onset["edge"]        # the lowest with P(fail after the first cycle) >= 1/2
 
 
+def test_the_grids_exponent_range_holds_every_line_through_the_brackets():
+    """slope_range: with zero-width brackets it is the fit's slope; with brackets it holds the least-squares slope
+    of every choice of points inside them (sampled), and its ends are reached at bracket ends."""
+    from analysis.thickness import slope_range
+    hs = [24.0, 32.0, 48.0, 64.0]
+    f = [1000.0 * (48 / h) ** 2 for h in hs]
+    lo, hi = slope_range(hs, f, f)
+    assert lo == pytest.approx(-2.0) and hi == pytest.approx(-2.0)
+    flo, fhi = [v / 1.4 for v in f], [v * 1.4 for v in f]
+    lo, hi = slope_range(hs, flo, fhi)
+    rng = np.random.default_rng(1)
+    slopes = [np.polyfit(np.log(hs), np.log(rng.uniform(flo, fhi)), 1)[0] for _ in range(2000)]
+    assert lo <= min(slopes) and max(slopes) <= hi and lo < -2.0 < hi
+    corner = [b if x > np.mean(np.log(hs)) else a for x, a, b in zip(np.log(hs), flo, fhi)]
+    assert np.polyfit(np.log(hs), np.log(corner), 1)[0] == pytest.approx(hi)
+
+
 def test_granfrix_inputs_carry_this_projects_load_and_grains(tmp_path):
     """presy is sigma/E (GranFrix loads each wall grain with presy pi r^2, as the project's wall force), the
     wall velocity is in V*, and the shear run's series read back in SI with tau/sigma = the force ratio."""
