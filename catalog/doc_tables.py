@@ -420,19 +420,34 @@ def clock_wave_lines():
 CLOCK_TABLES = ("clocks_lambda", "clocks_zeta", "thickness_thresholds", "thickness_map", "thickness_resonance")
 
 
+SMALL_TABLES = ("small_thresholds", "small_dry", "small_wet_i", "small_wet_ii", "small_tau0", "small_injection",
+                "small_replicates")   # the small preset's study, made again at frequencies as given (docs/choices.md)
+
+
 def clock_status_lines():
-    """Where the clock study stands, from the committed records alone: per table, its rows with a record
-    (or whose start slid at the mean load, its record too) and the worst-case CPU-h of the others
-    (catalog/study.py Entry.max_cpu_hours, starts counted once)."""
+    """The clock study and the small preset's study from the committed records alone: per table, its rows with
+    a record (or whose start slid at the mean load, its record too), the worst-case CPU-h of the others
+    (catalog/study.py Entry.max_cpu_hours, starts counted once) and the CPU-h its records say it cost
+    (catalog/study_cost.py; the paper study's own records left to it), then GranFrix's lambda runs and the total."""
+    import glob
+    import json
     from catalog.mean_load_slide import slid_source
     from catalog.study import entries
-    out = ["| table | rows | recorded | worst case of the rest [CPU-h] |", "|---|---|---|---|"]
-    for stem in CLOCK_TABLES:
-        rows = entries([os.path.join(ROOT, "configs", "sweeps", stem + ".table")], ROOT)
+    from catalog.study_cost import spent_seconds
+    stems = CLOCK_TABLES + SMALL_TABLES
+    paths = [os.path.join(ROOT, "configs", "sweeps", s + ".table") for s in stems]
+    paper = {src for src, _ in index("paper", replicates=True)}
+    spent = spent_seconds(paths, ROOT, exclude=paper)
+    out = ["| table | rows | recorded | worst case of the rest [CPU-h] | spent [CPU-h] |", "|---|---|---|---|---|"]
+    for stem, path in zip(stems, paths):
+        rows = entries([path], ROOT)
         left = [e for e in rows if e.source() is None and not (e.hold_record and slid_source(None, e.hold_record))]
         starts = set()
-        out.append("| %s | %d | %d | %.1f |" % (stem, len(rows), len(rows) - len(left),
-                                                sum(e.max_cpu_hours(starts) for e in left)))
+        out.append("| %s | %d | %d | %.1f | %.2f |" % (stem, len(rows), len(rows) - len(left),
+                                                       sum(e.max_cpu_hours(starts) for e in left), spent[path] / 3600))
+    gf = sum(_json(f)["cpu_seconds"] for f in glob.glob(os.path.join(ROOT, "results", "clocks", "granfrix_lambda_s*.json")))
+    out.append("| GranFrix lambda (yade_scripts/granfrix_lambda.py) | | | | %.2f |" % (gf / 3600))
+    out.append("| **all** | | | | **%.1f** |" % ((sum(spent.values()) + gf) / 3600))
     return out
 
 
