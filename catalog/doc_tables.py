@@ -109,7 +109,7 @@ def map_lines(preset):
 def cost_lines(preset):
     """The study's cost by table, as its runs recorded it (analysis/regimes.py cost_by_table)."""
     from catalog.draws import other_run_costs
-    return regimes.cost_lines(regimes.cost_by_table(regime_rows(preset), other_run_costs(preset)))[2:-1]
+    return regimes.cost_lines(regimes.cost_by_table(regime_rows(preset), other_run_costs(preset)))[1:-1]
 
 
 def _p(rows, modes, f_lo, f_hi, protocol, pair=""):

@@ -171,3 +171,15 @@ def test_every_command_in_the_docs_names_a_script_and_options_that_exist():
         if out.returncode != 0 or "parses" not in out.stdout:
             bad.append("%s: %s: %s" % (page, " ".join(words), (out.stderr or out.stdout).strip().splitlines()[-1:]))
     assert checked > 10 and not bad, bad
+
+
+def test_every_table_has_a_header_row_above_its_separator():
+    """A markdown table renders only with a header row: a separator row (|---|) right after a line that is not
+    a table row is a table whose header was lost."""
+    lost = []
+    for path in PAGES:
+        lines = _text(path).split("\n")
+        for i, line in enumerate(lines):
+            if re.match(r"^\|(?:\s*:?-+:?\s*\|)+\s*$", line) and (i == 0 or not lines[i - 1].startswith("|")):
+                lost.append("%s:%d" % (os.path.relpath(path, ROOT), i + 1))
+    assert not lost, "tables without a header row: %s" % lost
