@@ -51,18 +51,18 @@ def row(c, m, record, a):
                 quiet_cycles=m.get("quiet_cycles"), slide_at_stop=m.get("slide_at_stop", False),
                 late_slide_cycles=m.get("late_slide_cycles"), stop_rule=c["failure.stop_cycles"] > 0,
                 phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"), undersampled=bool(c.get("undersampled")),
-                record=record, seconds=_cost(m.get("seconds"), a), tables=c.get("study_tables", []),
-                makings=_makings(a))
+                record=record, seconds=run_seconds(m.get("seconds"), a), tables=c.get("study_tables", []),
+                makings=makings_of(a))
 
 
-def _makings(a):
+def makings_of(a):
     """[(start state, hold seconds)] of the starts a record's row has made: its own, and those of the runs it
     superseded (collect_results.py carries them: a start made again elsewhere cost its own making)."""
     own = [(a["start_state"], a.get("hold_seconds", float("nan")))] if a.get("start_state") else []
     return own + [tuple(m) for m in a.get("superseded_makings", [])]
 
 
-def _cost(seconds, a):
+def run_seconds(seconds, a):
     """A run's recorded wall time [s] plus that of the runs of its row it superseded (collect_results.py
     carries it over when an under-sampled record is replaced): the CPU its row has cost."""
     return None if seconds is None else seconds + a.get("superseded_seconds", 0.0)

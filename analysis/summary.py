@@ -104,7 +104,7 @@ def summarize(attrs, s, prof):
                vmax_rate=float(np.max(np.abs(rate[after])) / vstar) if after.any() else float("nan"),
                first_cycle_vmax=float(np.max(np.abs(rate[first])) / vstar) if first.any() else float("nan"),
                first_cycle_vmax_inst=float(np.max(np.abs(s["vx_top"][first])) / vstar) if first.any() else float("nan"),
-               after_first_vmax=float(np.nanmax(np.abs(rate[later])) / vstar) if later.any() else float("nan"),
+               after_first_vmax=float(np.max(np.abs(rate[later])) / vstar) if later.any() else float("nan"),
                slide_periods=_median_slide(s["t"], rate, vstar, v_th, period, ramp) if cyclic else float("nan"),
                phi_f=dilation.failure_porosity(s["t"], s["phi"], t_fail),
                dh_max=float(np.max(dilation.thickness_change(s["h"][after]))) if after.any() else float("nan"),

@@ -430,7 +430,6 @@ def clock_status_lines():
     (catalog/study.py Entry.max_cpu_hours, starts counted once) and the CPU-h its records say it cost
     (catalog/study_cost.py; the paper study's own records left to it), then GranFrix's lambda runs and the total."""
     import glob
-    import json
     from catalog.mean_load_slide import slid_source
     from catalog.study import entries
     from catalog.study_cost import spent_seconds

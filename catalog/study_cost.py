@@ -6,6 +6,7 @@ record no cost of their own in results/ and are not counted. Pure: no YADE.
 """
 import os
 
+from analysis.regimes import makings_of, run_seconds
 from catalog.records import read_record
 from catalog.study import entries, records_only
 
@@ -17,8 +18,8 @@ def _attrs(path):
 
 
 def spent_seconds(tables, root, exclude=()):
-    """{table path: CPU seconds} of the tables' recorded runs (wall_seconds + superseded_seconds), the starts they
-    made (hold_seconds, superseded_makings; each (start, seconds) once, under the first table naming it) and
+    """{table path: CPU seconds} of the tables' recorded runs (analysis/regimes.py run_seconds: wall_seconds +
+    superseded_seconds), the starts they made (makings_of; each (start, seconds) once, under the first table) and
     their rows' slid holds (the hold record's wall_seconds); a record counts once, under the first table
     naming it, and not at all when it is in ``exclude`` (paths: another study's)."""
     out, seen, made = {}, set(exclude), set()
@@ -31,11 +32,9 @@ def spent_seconds(tables, root, exclude=()):
                         continue
                     seen.add(path)
                     a = _attrs(path)
-                    total += float(a.get("wall_seconds") or 0.0) + float(a.get("superseded_seconds") or 0.0)
-                    makings = ([(a["start_state"], a.get("hold_seconds"))] if a.get("start_state") else []) + \
-                        [tuple(m) for m in a.get("superseded_makings", [])]
-                    for m in makings:
-                        if m not in made and m[1] is not None and m[1] == m[1]:
+                    total += run_seconds(float(a.get("wall_seconds") or 0.0), a)
+                    for m in makings_of(a):          # NaN: a making without a recorded cost
+                        if m not in made and m[1] == m[1]:
                             made.add(m)
                             total += float(m[1])
             out[table] = total

@@ -77,7 +77,7 @@ def test_the_cost_counts_each_making_of_a_start_once_and_splits_study_replicates
 
     def row(start, hold, seconds, tables, superseded=()):
         a = dict(start_state=start, hold_seconds=hold, superseded_makings=[list(m) for m in superseded])
-        return dict(seconds=seconds, tables=tables, makings=regimes._makings(a))
+        return dict(seconds=seconds, tables=tables, makings=regimes.makings_of(a))
     rs = [row("a", 60.0, 3600.0, ["paper_dry.table"]),
           row("a", 60.0, 1800.0, ["paper_dry.table", "paper_literal.table"]),
           row("a", 240.0, 7200.0, ["paper_replicates.table"]),
