@@ -23,7 +23,7 @@ from catalog.study import entries
 from configs import ROOT
 
 __all__ = ["THICKNESSES", "PRESET_OF_H", "LAMBDA_INERTIAL", "LAMBDA_STRAIN", "STEP_INERTIAL", "STEP_STRAIN",
-           "ZETA_HALVES", "ZETA_SCALED", "ZETA_SCALED_HALVES", "zeta_half_t0", "MAP_FREQS", "RESONANCE_FREQS", "velocity_over_vstar", "lambda_rows", "lambda_check", "REBOUND_INERTIAL", "LAMBDA_CHECKS", "zeta_rows", "map_rows", "measured_thresholds"]
+           "ZETA_HALVES", "ZETA_SCALED", "ZETA_SCALED_HALVES", "zeta_half_t0", "MAP_FREQS", "RESONANCE_FREQS", "velocity_over_vstar", "lambda_rows", "lambda_check", "REBOUND_INERTIAL", "LAMBDA_CHECKS", "zeta_rows", "steady_t0", "steady_rows", "map_rows", "measured_thresholds"]
 
 THICKNESSES = (16, 24, 32, 48, 64)                         # h/d of the series (issue: 16, 24, 32, 48, 64 d)
 PRESET_OF_H = {16: "h16", 24: "h24", 32: "h32", 48: "paper", 64: "h64"}   # configs/presets.toml
@@ -65,6 +65,17 @@ RESONANCE_FREQS = {16: (3000,), 32: (1500,), 64: (750,)}
 # 10 kHz (0.8, 2 and 4 f_res). So the prediction, written before these rows ran: Mode III at f = 1.14 f_res, with f_res = 880 Hz x 48/h (the 48 d
 # mean; f_res ~ h^-0.98): 3.0 kHz at 16 d (where 2 kHz, 0.8 f_res, gave 1 of 3), 1.5 kHz at 32 d, 750 Hz at 64 d
 MAP_PACKINGS = (1, 2, 3)
+STEADY_INERTIAL = (1e-3, 3e-3, 1e-2, 3e-2, 1e-1)   # I of the steady-rheology runs (issue: >= 5 rates, 1e-3 to 1e-1)
+STEADY_PACKINGS = (1, 2, 3)
+NU_D2_PER_T0 = 0.046   # momentum diffusivity nu [d^2/t0] the run lengths are planned with: (dmu/dI) d^2/t_i of the
+#   short-window mu(I) runs, h^2/nu ~ 5e4 t0 at 48 d (docs/clocks.md, "Steady sliding"); the steady rule, not this,
+#   decides from each run's profiles whether and where it is steady
+STEADY_DIFFUSIONS = {"rest": 1.5, "linear": 0.75}   # nu t / h^2 of a run by its start (forcing.velocity_start):
+#   from rest the start-up takes ~0.5 and leaves >= 1 for the window; the linear start skips it
+STEADY_STARTS = {16: ("rest", "linear"), 24: ("rest", "linear"), 32: ("rest", "linear"), 48: ("rest", "linear"),
+                 64: ("linear",)}   # both starts compared at 16-48 d; 64 d from the linear start only (from rest
+#   it would cost 6.5 CPU-h of the clocks' 10)
+STEADY_SAMPLES, STEADY_PROFILE_EVERY = 4000, 8   # series samples a run (>= 2 t0 apart) and a profile every 8 of them
 PREP = "configs/prep/granfrix.toml"
 SWEEPS = os.path.join(ROOT, "configs", "sweeps")
 SIGMA_EFF = 0.75   # sigma'_n/sigma0 of the velocity runs: configs/dry_velocity.toml's mean, 1 - wet_velocity.toml's P0
@@ -141,6 +152,33 @@ def zeta_rows(p):
         half = ZETA_HALF_PER_D2 * h ** 2
         rows += [_zeta_row(p, h, seed, half, ZETA_SCALED_HALVES, "zeta_h%d_s%d_P%g" % (h, seed, 2 * half))
                  for seed in seeds]
+    return rows
+
+
+def steady_t0(h, start):
+    """Length [t0] of a steady-rheology run at h/d started ``start``: STEADY_DIFFUSIONS[start] h^2/nu."""
+    return STEADY_DIFFUSIONS[start] * h ** 2 / NU_D2_PER_T0
+
+
+def steady_rows(p):
+    """Steady sliding at every THICKNESSES, STEADY_PACKINGS and STEADY_INERTIAL, from each start of STEADY_STARTS
+    (dry, configs/dry_velocity.toml), each run steady_t0 long: mu(I), lambda and dmu/dgamma_dot per h, read where
+    the steady rule (analysis/steady.py) passes."""
+    rows = []
+    for h in THICKNESSES:
+        for start in STEADY_STARTS[h]:
+            t_run = steady_t0(h, start)
+            for seed in STEADY_PACKINGS:
+                for i in STEADY_INERTIAL:
+                    v = velocity_over_vstar(i, h, SIGMA_EFF, p)
+                    rows.append({"description": "steady_h%d_s%d_I%g_%s" % (h, seed, i, start),
+                                 "config": "configs/dry_velocity.toml,%s" % PREP, "preset": PRESET_OF_H[h],
+                                 "layer.seed": seed, "forcing.velocity_over_vstar": float("%.4g" % v),
+                                 "forcing.velocity_start": start,
+                                 "forcing.duration": float("%.4g" % (t_run * p.t0)),
+                                 "output.min_sample_t0": float("%.3g" % max(2.0, t_run / STEADY_SAMPLES)),
+                                 "output.profile_every": STEADY_PROFILE_EVERY,
+                                 "numerics.dt_over_tcrit": SLOW_DT if i <= SLOW_I else 0.15})
     return rows
 
 

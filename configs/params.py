@@ -22,6 +22,7 @@ from physics.forcing import KINDS as FORCING_KINDS, criterion_window, is_hold, i
 from physics import contact, fluid as fluid_physics, pore_fluid_ref  # noqa: E402 (pure)
 
 START_KINDS = ("rest", "ramp")                  # engines/start.py; docs/choices.md "start from rest"
+VELOCITY_STARTS = ("rest", "linear")            # engines/scene.py linear_shear_start; docs/clocks.md
 PERTURB_AT = ("hold", "cycle")                  # engines/start.py perturb; docs/choices.md "replicates"
 DEFAULT_PRESET = "small"        # a forgotten preset= must not start a paper-scale (hours) job
 SCHEMES = ("backward_euler", "crank_nicolson", "explicit")
@@ -120,6 +121,7 @@ RANGES = {
     "forcing.velocity_step_t0": nonneg(),
     "forcing.velocity_after_over_vstar": nonneg(),
     "forcing.velocity_period_t0": nonneg(),
+    "forcing.velocity_start": one_of(VELOCITY_STARTS),
     "start.kind": one_of(START_KINDS),
     "start.rest_rate_over_vstar": positive(),
     "start.window_t0": positive(),

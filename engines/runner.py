@@ -179,6 +179,8 @@ def _build(p, root, log, path, lock, pause_at=None):
     if p.velocity_driven:       # the top wall driven in x at the imposed velocity (physics.forcing.wall_velocity)
         session.drive = lambda: scene.drive_wall(p, layer, O.time - session.t_start)
         session.drive()
+        if not state and p.forcing.velocity_start == "linear":
+            scene.linear_shear_start(p, layer)
         extra.append(w.PyRunner(command="_gouge.drive()", iterPeriod=scene.drive_steps(p), label="drive"))
     n_sample = p.sample_steps
     extra.append(w.PyRunner(command="_gouge.recorder.sample()", iterPeriod=n_sample, label="recorder"))

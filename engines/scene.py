@@ -183,3 +183,15 @@ def install_engines(p, layer, extra=(), t_start=None, damping=0.0, loads=None, f
     O.engines = eng
     O.dt = p.dt
     return eng
+
+
+def linear_shear_start(p, layer):
+    """Give every gouge grain the uniform shear of the imposed wall velocity V (velocity kinds,
+    ``forcing.velocity_start = "linear"``): vx = V (y - y_bottom)/h and spin -V/(2h) about z, so that the run
+    starts on the steady profile instead of the start-up diffusion from the moving wall (docs/clocks.md)."""
+    h = O.bodies[layer.top_clump].state.pos[1] - layer.y_bottom
+    v_wall = float(forcing.wall_velocity(p, 0.0))
+    for i in layer.gouge:
+        st = O.bodies[i].state
+        st.vel = type(st.vel)(v_wall * (st.pos[1] - layer.y_bottom) / h, st.vel[1], 0.0)
+        st.angVel = type(st.angVel)(0.0, 0.0, -0.5 * v_wall / h)

@@ -2,6 +2,8 @@
 
 - configs/sweeps/clocks_lambda.table: steady sliding at imposed wall velocities, paper scale (lambda);
 - configs/sweeps/clocks_zeta.table: velocity steps at h = 16-64 d (the momentum diffusion time zeta_v);
+- configs/sweeps/margin_scan.table: the failure margin scan (catalog/margin_scan.py);
+- configs/sweeps/clocks_steady.table: long steady sliding at h = 16-64 d from rest and from a linear profile;
 - configs/sweeps/thickness_map.table: dry Protocol 1 at each h, loads by the study's rule from the dry
   thresholds of configs/sweeps/thickness_thresholds.table (h = 16, 24, 32, 64 d; a fixed table) and
   paper_thresholds.table (48 d), written once every one is measured;
@@ -17,7 +19,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import ROOT, Option, driver_options  # noqa: E402
 
-from catalog import clock_tables as ct, sweeps  # noqa: E402
+from catalog import clock_tables as ct, margin_scan, sweeps  # noqa: E402
 from configs.tables import write_table  # noqa: E402
 from configs import load_params  # noqa: E402
 from physics.paper import PAIRS  # noqa: E402
@@ -37,10 +39,19 @@ def main(argv):
                       "velocity steps I = %g -> %g at h/d = %s; steps of %g (h/d)^2 t0 at h/d = %s (zeta_v)"
                       % (ct.STEP_INERTIAL + (list(ct.THICKNESSES), ct.ZETA_HALF_PER_D2, list(ct.ZETA_SCALED))),
                       ROOT, GENERATOR))
+    print(write_table(os.path.join(SWEEPS, "clocks_steady.table"), ct.steady_rows(p),
+                      "steady sliding at h/d = %s, I = %s, nu t/h^2 = %s by start (nu = %g d^2/t0), dry"
+                      % (list(ct.THICKNESSES), list(ct.STEADY_INERTIAL), ct.STEADY_DIFFUSIONS, ct.NU_D2_PER_T0),
+                      ROOT, GENERATOR))
     thr, missing = ct.measured_thresholds()
     if missing:
         print("thickness_map.table not written: thresholds missing for %s" % "; ".join(missing))
         return
+    print(write_table(os.path.join(SWEEPS, "margin_scan.table"), margin_scan.scan_rows(thr),
+                      "dry Protocol 1, trough %s sigma0 from each packing's threshold and the literal load %s, %s Hz "
+                      "at h/d, %g cycles, no stop rule (catalog/margin_scan.py)"
+                      % (list(margin_scan.MARGINS), margin_scan.LITERAL, margin_scan.SCAN_FREQS,
+                         margin_scan.SCAN_CYCLES), ROOT, GENERATOR))
     def keys(preset, f):
         return sweeps.study_duration_keys(preset, f, "dry_cyclic.toml", {}, ROOT, ct.PREP)
     rows = ct.map_rows(thr, keys, o.margin, PAIRS["i"])
