@@ -66,15 +66,18 @@ RESONANCE_FREQS = {16: (3000,), 32: (1500,), 64: (750,)}
 # mean; f_res ~ h^-0.98): 3.0 kHz at 16 d (where 2 kHz, 0.8 f_res, gave 1 of 3), 1.5 kHz at 32 d, 750 Hz at 64 d
 MAP_PACKINGS = (1, 2, 3)
 STEADY_INERTIAL = (1e-3, 3e-3, 1e-2, 3e-2, 1e-1)   # I of the steady-rheology runs (issue: >= 5 rates, 1e-3 to 1e-1)
-STEADY_PACKINGS = (1, 2, 3)
 NU_D2_PER_T0 = 0.046   # momentum diffusivity nu [d^2/t0] the run lengths are planned with: (dmu/dI) d^2/t_i of the
 #   short-window mu(I) runs, h^2/nu ~ 5e4 t0 at 48 d (docs/clocks.md, "Steady sliding"); the steady rule, not this,
 #   decides from each run's profiles whether and where it is steady
 STEADY_DIFFUSIONS = {"rest": 1.5, "linear": 0.75}   # nu t / h^2 of a run by its start (forcing.velocity_start):
 #   from rest the start-up takes ~0.5 and leaves >= 1 for the window; the linear start skips it
-STEADY_STARTS = {16: ("rest", "linear"), 24: ("rest", "linear"), 32: ("rest", "linear"), 48: ("rest", "linear"),
-                 64: ("linear",)}   # both starts compared at 16-48 d; 64 d from the linear start only (from rest
-#   it would cost 6.5 CPU-h of the clocks' 10)
+STEADY_STRAIN = 2.0    # and at least this shear strain: mu's autocorrelation time at I = 1e-3 is 150-400 t0 at 16 d
+#   (~0.005 strain), so a block of 2 autocorrelation times is ~0.01 strain and 2 strain hold >= 100 of them
+STEADY_STARTS = {16: {"rest": (1, 2, 3), "linear": (1, 2, 3)}, 24: {"rest": (1, 2, 3), "linear": (1, 2, 3)},
+                 32: {"rest": (1, 2, 3), "linear": (1, 2, 3)}, 48: {"rest": (1,), "linear": (1, 2, 3)},
+                 64: {"linear": (1, 2, 3)}}
+#   packings of each start at h/d: the linear start everywhere; from rest, the comparison, at 48 d on one packing
+#   and not at 64 d (from rest those cost ~1 and ~2.5 CPU-h more of the clocks' 10)
 STEADY_SAMPLES, STEADY_PROFILE_EVERY = 4000, 8   # series samples a run (>= 2 t0 apart) and a profile every 8 of them
 PREP = "configs/prep/granfrix.toml"
 SWEEPS = os.path.join(ROOT, "configs", "sweeps")
@@ -155,22 +158,23 @@ def zeta_rows(p):
     return rows
 
 
-def steady_t0(h, start):
-    """Length [t0] of a steady-rheology run at h/d started ``start``: STEADY_DIFFUSIONS[start] h^2/nu."""
-    return STEADY_DIFFUSIONS[start] * h ** 2 / NU_D2_PER_T0
+def steady_t0(h, start, v_over_vstar):
+    """Length [t0] of a steady-rheology run at h/d started ``start`` with the wall at v_over_vstar V*: the longer of
+    STEADY_DIFFUSIONS[start] h^2/nu and STEADY_STRAIN of shear strain (gamma_dot = V/h)."""
+    return max(STEADY_DIFFUSIONS[start] * h ** 2 / NU_D2_PER_T0, STEADY_STRAIN * h / v_over_vstar)
 
 
 def steady_rows(p):
-    """Steady sliding at every THICKNESSES, STEADY_PACKINGS and STEADY_INERTIAL, from each start of STEADY_STARTS
-    (dry, configs/dry_velocity.toml), each run steady_t0 long: mu(I), lambda and dmu/dgamma_dot per h, read where
+    """Steady sliding at every THICKNESSES and STEADY_INERTIAL, from each start on the packings of STEADY_STARTS
+    (dry, configs/dry_velocity.toml), each run steady_t0 long (the diffusion or the strain, the longer): mu(I), lambda and dmu/dgamma_dot per h, read where
     the steady rule (analysis/steady.py) passes."""
     rows = []
     for h in THICKNESSES:
-        for start in STEADY_STARTS[h]:
-            t_run = steady_t0(h, start)
-            for seed in STEADY_PACKINGS:
+        for start, seeds in STEADY_STARTS[h].items():
+            for seed in seeds:
                 for i in STEADY_INERTIAL:
                     v = velocity_over_vstar(i, h, SIGMA_EFF, p)
+                    t_run = steady_t0(h, start, float("%.4g" % v))
                     rows.append({"description": "steady_h%d_s%d_I%g_%s" % (h, seed, i, start),
                                  "config": "configs/dry_velocity.toml,%s" % PREP, "preset": PRESET_OF_H[h],
                                  "layer.seed": seed, "forcing.velocity_over_vstar": float("%.4g" % v),

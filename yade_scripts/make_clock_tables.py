@@ -40,8 +40,9 @@ def main(argv):
                       % (ct.STEP_INERTIAL + (list(ct.THICKNESSES), ct.ZETA_HALF_PER_D2, list(ct.ZETA_SCALED))),
                       ROOT, GENERATOR))
     print(write_table(os.path.join(SWEEPS, "clocks_steady.table"), ct.steady_rows(p),
-                      "steady sliding at h/d = %s, I = %s, nu t/h^2 = %s by start (nu = %g d^2/t0), dry"
-                      % (list(ct.THICKNESSES), list(ct.STEADY_INERTIAL), ct.STEADY_DIFFUSIONS, ct.NU_D2_PER_T0),
+                      "steady sliding at h/d = %s, I = %s, nu t/h^2 = %s by start (nu = %g d^2/t0) and >= %g strain, dry"
+                      % (list(ct.THICKNESSES), list(ct.STEADY_INERTIAL), ct.STEADY_DIFFUSIONS, ct.NU_D2_PER_T0,
+                         ct.STEADY_STRAIN),
                       ROOT, GENERATOR))
     thr, missing = ct.measured_thresholds()
     if missing:
