@@ -33,6 +33,8 @@ transfer function, its 95 % interval Student t over the periods' own fits.
 """
 import numpy as np
 from scipy import optimize, stats
+from analysis import steady
+from configs import params_of
 
 __all__ = ["RUNNING_STRAIN", "DILATED", "BLOCKS", "LATE_FRACTION", "steady_start", "steady_friction", "fit_lambda",
            "first_mode", "steps_of", "relaxation", "diffusion_lag", "periodic_lag", "power_law"]
@@ -121,11 +123,11 @@ def first_mode(y, u, y0, h):
 def steps_of(c, t0, ramp, t_end):
     """[(start, end [s], velocity before, after [m/s, / V*])] of a stepped velocity run's steps: one step at
     forcing.velocity_step_t0, or with forcing.velocity_period_t0 > 0 a step at every half period, up and down."""
-    step = c.get("forcing.velocity_step_t0", 0.0)
+    step = c.forcing.velocity_step_t0
     if step <= 0:
         return []
-    v1, v2 = c["forcing.velocity_over_vstar"], c["forcing.velocity_after_over_vstar"]
-    start, half = ramp + step * t0, 0.5 * c.get("forcing.velocity_period_t0", 0.0) * t0
+    v1, v2 = c.forcing.velocity_over_vstar, c.forcing.velocity_after_over_vstar
+    start, half = ramp + step * t0, 0.5 * c.forcing.velocity_period_t0 * t0
     if half <= 0:
         return [(start, t_end, v1, v2)]
     out, k = [], 0
@@ -275,29 +277,32 @@ MAX_KEPT = 300    # rows of a relaxation's a1(t) kept in a run's summary (every 
 
 def velocity_run(attrs, s, prof):
     """The summary of a velocity-driven run (analysis.summary.summarize): ``steady`` (steady_friction over the
-    run, or before the step of a stepped run) and, for a stepped run, ``relaxation`` (the first-mode fit
+    run, or before the step of a stepped run: the window's start read from h, the second reading), ``steady_rule``
+    (analysis.steady.steady_sliding: the steady rule on the profile and mu's drift) for an unstepped run, and, for a stepped run, ``relaxation`` (the first-mode fit
     after the step, its a1(t) thinned to MAX_KEPT rows) with the layer's h/d after the step, and for steps up and
     down ``lag`` (periodic_lag at the square wave's fundamental)."""
-    c = attrs["config"]
+    c = params_of(attrs)
     t0, ramp = attrs["t0"], attrs["ramp_time"]
     t = np.asarray(s["t"], float)
     steps = steps_of(c, t0, ramp, float(t[-1]))
     t_step = steps[0][0] if steps else None
     keep = t <= t_step if t_step is not None else np.ones(t.size, bool)
     keep &= t >= ramp
-    out = dict(velocity_over_vstar=c["forcing.velocity_over_vstar"], t_step_t0=c.get("forcing.velocity_step_t0", 0.0),
+    out = dict(velocity_over_vstar=c.forcing.velocity_over_vstar, t_step_t0=c.forcing.velocity_step_t0,
                steady=steady_friction(t[keep], s["x_top"][keep], s["h"][keep], s["reaction_t"][keep],
-                                      s["reaction_n"][keep], s["phi"][keep], t0, c["grains.d"], c["grains.rho_s"]))
+                                      s["reaction_n"][keep], s["phi"][keep], t0, c.grains.d, c.grains.rho_s))
+    if not steps and prof and "vx" in prof:
+        out["steady_rule"] = steady.steady_sliding(attrs, s, prof)
     if steps and prof and "vx" in prof:
         h = float(np.mean(np.asarray(s["h"], float)[t > t_step]))
         r = relaxation(prof["t"], prof["y_centre"], prof["vx"], attrs["y_bottom"], h, steps, t0)
         if r is not None:
             k = max(1, int(np.ceil(len(r["t"]) / MAX_KEPT)))
             r["t"], r["a1"] = r["t"][::k], r["a1"][::k]
-            r["h_over_d"] = h / c["grains.d"]
-            r["velocity_after_over_vstar"] = c["forcing.velocity_after_over_vstar"]
+            r["h_over_d"] = h / c.grains.d
+            r["velocity_after_over_vstar"] = c.forcing.velocity_after_over_vstar
         out["relaxation"] = r
-        if c.get("forcing.velocity_period_t0", 0.0) > 0:
+        if c.forcing.velocity_period_t0 > 0:
             out["lag"] = periodic_lag(prof["t"], prof["y_centre"], prof["vx"], t, s["vx_top"], attrs["y_bottom"], h,
-                                      t_step, c["forcing.velocity_period_t0"], t0)
+                                      t_step, c.forcing.velocity_period_t0, t0)
     return out

@@ -13,6 +13,7 @@ has dP/dy = -d sigma'_yy/dy (the total stress uniform) and the two terms cancel;
 of the four, is what the profiles leave unbalanced (docs/analysis.md, "The momentum balance").
 """
 import numpy as np
+from configs import params_of
 
 __all__ = ["momentum_terms", "mean_magnitudes", "pressure_profile", "stress_swing", "stress_wave", "column_profile",
            "column_fit", "column_over_window"]
@@ -186,8 +187,8 @@ def closure(attrs, m, prof):
     on, _ = pre_failure_window(attrs, m, prof)
     if on.sum() < 3:
         return None
-    c = attrs["config"]
-    mags = mean_magnitudes(momentum_terms(prof, c["grains.E"], c["grains.d"], attrs["y_bottom"]), on)
+    c = params_of(attrs)
+    mags = mean_magnitudes(momentum_terms(prof, c.grains.E, c.grains.d, attrs["y_bottom"]), on)
     mags["ratio"] = mags["residual"] / max(mags[k] for k in TERMS)
     mags["profiles"] = int(on.sum())
     return mags

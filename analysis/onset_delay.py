@@ -22,6 +22,7 @@ from analysis.pressure_lag import MIN_SAMPLES_PER_PERIOD   # a record resolves t
 from analysis.regimes import map_rows
 from analysis.summary import failure_window
 from physics.forcing import trough_cycles
+from configs import params_of
 
 
 FAILING = ("I", "II", "III")
@@ -54,7 +55,7 @@ def layer_response(attrs, s, key, t):
     if np.isnan(mean) or np.isnan(base):
         return float("nan"), float("nan"), float("nan")
     ratio = amp / base
-    sigma = 1.0 - (mean + (amp * np.exp(2j * np.pi * t / attrs["period"])).real) / attrs["config"]["load.sigma0"]
+    sigma = 1.0 - (mean + (amp * np.exp(2j * np.pi * t / attrs["period"])).real) / params_of(attrs).load.sigma0
     return -cmath.phase(ratio) / (2 * math.pi), abs(ratio), float(sigma)
 
 
@@ -62,9 +63,9 @@ def phases(r, attrs, s):
     """Regime row r (analysis/regimes.py) with phase_base (onset from the imposed sigma'_n trough [cycles]) and,
     for a wet draw and each layer reference of LAYER, lag_<ref>, swing_<ref> and phase_<ref> (onset from the
     trough of sigma0 - P there [cycles]; nan for a dry draw); attrs and series s of its record."""
-    c = attrs["config"]
-    trough = trough_cycles(c["forcing.kind"], c.get("start.kind", "rest"))
-    s0, t_on = c["load.sigma0"], attrs["ramp_time"] + r["onset_cycles"] * attrs["period"]
+    c = params_of(attrs)
+    trough = trough_cycles(c.forcing.kind, c.start.kind)
+    s0, t_on = c.load.sigma0, attrs["ramp_time"] + r["onset_cycles"] * attrs["period"]
     out = dict(r, phase_base=onset_phase(r["onset_cycles"], trough),
                phase_peak=onset_phase(burst_peak(attrs, s, t_on), trough),
                window=failure_window(attrs) / attrs["period"],

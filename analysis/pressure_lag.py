@@ -8,9 +8,9 @@ import numpy as np
 from scipy.optimize import fsolve
 
 from analysis.cycles import harmonic_ratio
-from configs.params import base_value
 from physics.fluid import column_response, diffusivity, ramp_lag, skeleton_storage
-from physics.pore_fluid_ref import calibrated_k_c, carman_kozeny
+from physics.pore_fluid_ref import carman_kozeny
+from configs import params_of
 
 
 WINDOW = (0.25, 0.5)    # fractions of the time to the first slip: after ~3 diffusion times, well before it
@@ -25,10 +25,9 @@ STORAGE_RANGE = (0.05, 50.0)  # S / (beta phi) searched for the storage that fit
 def lags(attrs, s, prof, t_first):
     """(measured, Table 1, rows with beta phi, rows with beta phi + skeleton, skeleton over beta phi), the
     lags over sigma0, for one wet ramp: attrs, series, profiles of its record or run file."""
-    c = attrs["config"]
-    s0, beta, eta, k_mean = c["load.sigma0"], c["fluid.beta"], c["fluid.eta"], c["fluid.k_mean"]
-    key = "fluid.carman_kozeny_exponent"
-    exponent = c.get(key, base_value(key))        # records made before the key existed ran at its base value
+    c = params_of(attrs)
+    s0, beta, eta, k_mean = c.load.sigma0, c.fluid.beta, c.fluid.eta, c.fluid.k_mean
+    exponent = c.fluid.carman_kozeny_exponent
     ta, tb = (f * t_first for f in WINDOW)
     t = np.asarray(s["t"])
     m = (t >= ta) & (t <= tb)
@@ -42,7 +41,7 @@ def lags(attrs, s, prof, t_first):
     rows = 0.5 * (phi[ia] + phi[ib])
     dy = float(np.mean(np.asarray(prof["grid_dy"])[ia:ib + 1]))
     h = dy * (rows.size - 1)
-    k = carman_kozeny(rows, calibrated_k_c(k_mean, attrs["phi0"], exponent), exponent)
+    k = carman_kozeny(rows, run_k_c(attrs), exponent)
     dP = rate * (tp[ib] - tp[ia])
     skeleton = skeleton_storage(phi[ia], phi[ib], dP)
     table1 = rate * h ** 2 / (2 * diffusivity(k_mean, beta, eta, attrs["phi0"]))     # Table 1's r h^2 / (2 D)
@@ -50,10 +49,17 @@ def lags(attrs, s, prof, t_first):
             ramp_lag(beta * rows + skeleton, k, dy, rate, eta) / s0, float(np.mean(skeleton) / np.mean(beta * rows)))
 
 
+def run_k_c(attrs):
+    """The Carman-Kozeny constant k_c [m2] the run itself used (engines/pore_fluid.py calibrates it on its grid's
+    initial porosity, ``phi0_grid``, and stores it): the analysis reads the permeability the run had, not one
+    re-calibrated on another porosity."""
+    return float(attrs["k_c"])
+
+
 def at_sliding(attrs, s, sliding):
     """σ'n/σ0 at the wet ramp's onset of continuous sliding (``sliding``: σ0 - P_base then, its summary's),
     reckoned with the base, the layer's mean and the top pore pressure."""
-    s0 = attrs["config"]["load.sigma0"]
+    s0 = params_of(attrs).load.sigma0
     sig = np.asarray(s["sigma_n"])
     i = int(np.argmin(abs((sig - np.asarray(s["P_base"])) / s0 - sliding)))     # P_base rises monotonically
     return tuple(float(sig[i] - s[k][i]) / s0 for k in ("P_base", "P_mean", "P_top"))
@@ -69,9 +75,9 @@ def penetration(attrs, s):
 
 def table1_column(attrs):
     """(omega [rad/s], h0 [m], Table 1's diffusivity D [m2/s]) of a cyclic run's column."""
-    c = attrs["config"]
+    c = params_of(attrs)
     return (2 * np.pi / attrs["period"], attrs["h0"],
-            diffusivity(c["fluid.k_mean"], c["fluid.beta"], c["fluid.eta"], attrs["phi0"]))
+            diffusivity(c.fluid.k_mean, c.fluid.beta, c.fluid.eta, attrs["phi0"]))
 
 
 def storage_fits(ratio, attrs):

@@ -33,25 +33,25 @@ def wilson(k, n, z=1.96):
     return max(0.0, c - h), min(1.0, c + h)
 
 
-def row(c, m, record, a):
-    """One regime-table row from a run's config c, summary m, record path (relative to the repository) and
-    attributes a."""
-    kind, amp = c["forcing.kind"], c["forcing.amplitude_over_sigma0"]
+def row(c, m, record, a, tables=(), undersampled=False):
+    """One regime-table row from a run's Params c, summary m, record path (relative to the repository),
+    attributes a, the study tables naming it and whether its record is sampled sparser than its row asks now."""
+    kind, amp = c.forcing.kind, c.forcing.amplitude_over_sigma0
     pair = "" if kind != WET_CYCLE else next((k for k, v in WET_PAIRS.items() if abs(v - amp) < 1e-9), "%g" % amp)
     return dict(protocol="dry" if kind == DRY_CYCLE else ("wet" if kind == WET_CYCLE else kind),
-                pair=pair, mean=c["forcing.mean_over_sigma0"], h_over_d=c["layer.h_over_d"],
-                loads=_loads(c), frequency=c["forcing.frequency"], packing=c["layer.seed"],
-                replicate=c.get("start.replicate", 0), start=c.get("start.kind", "rest"),
-                dt=c["numerics.dt_over_tcrit"], perturb=_perturbed_at(c),
-                tau0=c["load.tau_over_sigma0"] == 0, mode=m["mode"], onset_t0=m.get("t_fail_t0"),
+                pair=pair, mean=c.forcing.mean_over_sigma0, h_over_d=c.layer.h_over_d,
+                loads=_loads(tables), frequency=c.forcing.frequency, packing=c.layer.seed,
+                replicate=c.start.replicate, start=c.start.kind,
+                dt=c.numerics.dt_over_tcrit, perturb=_perturbed_at(c),
+                tau0=c.load.tau_over_sigma0 == 0, mode=m["mode"], onset_t0=m.get("t_fail_t0"),
                 onset_cycles=m.get("t_fail_cycles"), vmax=m["vmax"], vmax_rate=m.get("vmax_rate", float("nan")),
-                v_th=c["failure.velocity_over_vstar"], first_cycle_vmax=m.get("first_cycle_vmax"),
+                v_th=c.failure.velocity_over_vstar, first_cycle_vmax=m.get("first_cycle_vmax"),
                 after_first_vmax=m.get("after_first_vmax"), slide_periods=m.get("slide_periods"),
                 slip_cycles=m.get("slip_cycles"), last_slip_cycle=m.get("last_slip_cycle"),
                 quiet_cycles=m.get("quiet_cycles"), slide_at_stop=m.get("slide_at_stop", False),
-                late_slide_cycles=m.get("late_slide_cycles"), stop_rule=c["failure.stop_cycles"] > 0,
-                phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"), undersampled=bool(c.get("undersampled")),
-                record=record, seconds=run_seconds(m.get("seconds"), a), tables=c.get("study_tables", []),
+                late_slide_cycles=m.get("late_slide_cycles"), stop_rule=c.failure.stop_cycles > 0,
+                phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"), undersampled=bool(undersampled),
+                record=record, seconds=run_seconds(m.get("seconds"), a), tables=list(tables),
                 makings=makings_of(a))
 
 
@@ -70,7 +70,7 @@ def run_seconds(seconds, a):
 
 def is_cyclic(c):
     """True for a config whose run is a draw of the map (a periodic forcing: physics.forcing)."""
-    return is_periodic(c["forcing.kind"])
+    return is_periodic(c.forcing.kind)
 
 
 def sorted_rows(rs):
@@ -148,11 +148,10 @@ def cost_lines(costs):
     return out
 
 
-def _loads(c):
+def _loads(named):
     """Which threshold set the run's loads: "first slip" when only the load-criterion table names it
     (where a packing's two thresholds coincide, the study's row and that table's are one run), "paper"
     for the paper's literal loads (the literal table), else "sliding"."""
-    named = c.get("study_tables", [])
     if named and all("_loadcriterion" in t for t in named):
         return "first slip"
     return "paper" if named and all("_literal" in t for t in named) else "sliding"
@@ -160,9 +159,9 @@ def _loads(c):
 
 def _perturbed_at(c):
     """Where a replicate was perturbed (start.perturb; runs before the key: on the shared start), "" for none."""
-    if not c.get("start.replicate", 0):
+    if not c.start.replicate:
         return ""
-    return "before ramp" if c.get("start.kind") == "ramp" else c.get("start.perturb", "cycle")
+    return "before ramp" if c.start.kind == "ramp" else c.start.perturb
 
 
 def probability_lines(rs):

@@ -3,6 +3,7 @@
 import numpy as np
 
 from analysis.failure import windowed_slip_rate
+from configs import params_of
 
 
 INTERVALS_T0 = (50, 100, 150, 250, 270, 400, 540, 1000, 2690, 5380)   # t0: 0.3 W, the study's 10/5/1/0.5 Hz ones
@@ -27,7 +28,7 @@ def resolution_lines(attrs, s, until=None):
         keep = t <= until
         t, x = t[keep], x[keep]
     t0, vstar = attrs["t0"], attrs["vstar"]
-    window = min(attrs["config"]["failure.window_t0"] * t0, attrs["period"])
+    window = min(params_of(attrs).failure.window_t0 * t0, attrs["period"])
     dt_sample = float(np.median(np.diff(t)))
     full = thinned_max_rates(t, x, window, 1)[0]
     out = ["%s: %d samples every %.1f t0 to t = %.4g s; W = %.0f t0; max |rate| / V* over W = %.3g"

@@ -21,6 +21,7 @@ import numpy as np
 
 from analysis import failure
 from physics.forcing import KINDS
+from configs import params_of
 
 __all__ = ["MEASURES", "effective_stress", "ladder", "net_slip", "cycle_window", "window", "rungs_in_window", "rung_text",
            "rungs_text", "ladder_lines"]
@@ -34,7 +35,7 @@ def effective_stress(attrs, s, measure="base"):
     no fluid)."""
     if measure not in MEASURES:
         raise ValueError("measure: %r is not one of %s" % (measure, ", ".join(MEASURES)))
-    s0 = attrs["config"]["load.sigma0"]
+    s0 = params_of(attrs).load.sigma0
     if measure == "layer" and "P_mean" in s:
         return (np.asarray(s["sigma_n"], float) - np.asarray(s["P_mean"], float)) / s0
     return np.asarray(s["sigma_eff_target"], float) / s0
@@ -47,18 +48,18 @@ def ladder(attrs, s, measure="base", t_after=None):
     net, from one window W before the criterion first held to its end: the window whose slip made it
     hold, so a slip shorter than a sample interval is counted whole whatever the sampling; it includes
     the creep in that window before the slip, under the criterion's rate], max_rate [V*]."""
-    c = attrs["config"]
+    c = params_of(attrs)
     t, x = np.asarray(s["t"], float), np.asarray(s["x_top"], float)
-    w = c["failure.window_t0"] * attrs["t0"]
+    w = c.failure.window_t0 * attrs["t0"]
     rate = failure.windowed_slip_rate(t, x, w)
     sig = effective_stress(attrs, s, measure)
     out = []
     after = attrs["ramp_time"] if t_after is None else t_after
-    for start, end in failure.slides(t, rate, attrs["vstar"], c["failure.velocity_over_vstar"], after):
+    for start, end in failure.slides(t, rate, attrs["vstar"], c.failure.velocity_over_vstar, after):
         i0 = int(np.searchsorted(t, start))
         i1 = t.size - 1 if end is None else int(np.searchsorted(t, end))
         slip = x[i1] - np.interp(max(start - w, t[0]), t, x)
-        out.append(dict(sigma_start=float(sig[i0]), sigma_end=float(sig[i1]), slip=float(slip / c["grains.d"]),
+        out.append(dict(sigma_start=float(sig[i0]), sigma_end=float(sig[i1]), slip=float(slip / c.grains.d),
                         max_rate=float(np.nanmax(np.abs(rate[i0:i1 + 1]))) / attrs["vstar"], arrested=end is not None))
     return out
 
@@ -66,14 +67,14 @@ def ladder(attrs, s, measure="base", t_after=None):
 def net_slip(attrs, s):
     """Net slip of the top wall over a run [grain diameters] (a start's: what its ramp and hold used up)."""
     x = np.asarray(s["x_top"], float)
-    return float((x[-1] - x[0]) / attrs["config"]["grains.d"])
+    return float((x[-1] - x[0]) / params_of(attrs).grains.d)
 
 
 def cycle_window(config):
     """(trough, mean) imposed sigma'_n/sigma0 of a cyclic run's forcing (physics/forcing.py: a wall
     carrier imposes m +- a; a base carrier imposes the pressure m +- a, so sigma'_n = 1 - m -+ a)."""
-    m, a = config["forcing.mean_over_sigma0"], config["forcing.amplitude_over_sigma0"]
-    if KINDS[config["forcing.kind"]].carrier == "base":
+    m, a = config.forcing.mean_over_sigma0, config.forcing.amplitude_over_sigma0
+    if KINDS[config.forcing.kind].carrier == "base":
         m = 1.0 - m
     return m - a, m
 
@@ -82,7 +83,7 @@ def window(attrs, s, measure="base"):
     """(trough, mean) sigma'_n/sigma0 of a cyclic run from rest: the forcing's ("base"), or the layer's
     ("layer": its lowest over the run, and its value at the first sample, the held start)."""
     if measure == "base" or "P_mean" not in s:
-        return cycle_window(attrs["config"])
+        return cycle_window(params_of(attrs))
     sig = effective_stress(attrs, s, measure)
     return float(np.min(sig)), float(sig[0])
 

@@ -20,6 +20,7 @@ run's time; docs/stability.md "The undrained limit"). A pressure outside the ran
 together with a broken mechanical bound: a coupling that runs away drives the grains as well.
 """
 import numpy as np
+from configs import params_of
 
 __all__ = ["violations", "classify", "OUTCOMES", "V_MAX_OVER_VSTAR", "H_CHANGE_MAX", "ENERGY_FACTOR"]
 
@@ -55,7 +56,7 @@ def _classified(attrs, s):
     mech = _mechanical_problems(attrs, s)
     if mech and mech[0].endswith("not finite"):
         return "unstable", mech
-    pressure = _pressure_problems(s, attrs["config"]["load.sigma0"])
+    pressure = _pressure_problems(s, params_of(attrs).load.sigma0)
     if mech:
         return "unstable", mech + pressure
     if not pressure:
@@ -66,8 +67,8 @@ def _classified(attrs, s):
 
 
 def _mechanical_problems(attrs, s):
-    cfg = attrs["config"]
-    s0, E = cfg["load.sigma0"], cfg["grains.E"]
+    cfg = params_of(attrs)
+    s0, E = cfg.load.sigma0, cfg.grains.E
     out = []
     for k, v in s.items():
         if not np.all(np.isfinite(v)):

@@ -5,7 +5,7 @@ speed c and quality factor Q (column_fit), beside the Q the contact dashpot alon
 import numpy as np
 
 from analysis.momentum import PRE_FAILURE_CYCLES, column_fit, column_over_window, stress_swing, stress_wave
-from configs.params import Params
+from configs.params import params_of
 
 
 FMIN = 100.0       # Hz: up to 200 Hz the swing is the imposed one (docs/results.md, "Mode III"): below, quasi-static
@@ -43,10 +43,10 @@ def steady_window(attrs, prof):
 
 def swing_profile(attrs, prof):
     """(y/h from the bottom, swing / imposed amplitude, profiles in the window) per slab, over window()."""
-    c = attrs["config"]
+    c = params_of(attrs)
     t0, t1 = window(attrs, prof)
     swing = stress_swing(prof["t"], prof["sigma_yy"], t0, t1)
-    imposed = c["forcing.amplitude_over_sigma0"] * c["load.sigma0"]
+    imposed = c.forcing.amplitude_over_sigma0 * c.load.sigma0
     y = np.asarray(prof["y_centre"][-1], float)
     y_rel = (y - y[0]) / (y[-1] - y[0])
     return y_rel, swing / imposed, int(np.count_nonzero((prof["t"] >= t0) & (prof["t"] <= t1)))
@@ -61,7 +61,7 @@ def damped_column(attrs, prof, amp, phase):
     """(c [m/s], Q, rms misfit) of the damped column fitted to the profile, and the dashpot's Q = kn/(omega cn)."""
     w = 2.0 * np.pi / attrs["period"]
     s = np.asarray(prof["y_centre"][-1], float) - attrs["y_bottom"]      # above the fixed wall's centre line
-    p = Params({k: v for k, v in attrs["config"].items() if "." in k}, attrs.get("preset", ""), [])
+    p = params_of(attrs)
     return column_fit(s, amp, phase, attrs["h0"], w) + (p.kn / (w * p.cn),)
 
 

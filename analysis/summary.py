@@ -2,7 +2,9 @@
 
 summarize(attrs, series, profiles) -> one dict of numbers per run:
 - every run: kind, frequency, phi0, max V/V* after the ramp, wall seconds, tau = 0 flag;
-- cyclic runs: mode and onset (analysis.failure.classify_mode on the net slip rate of the top wall over
+- cyclic runs: the cycles one by one (``per_cycle``: analysis.cycle_slips, peak rates, slip, arrest and dphi of
+  each; ``cycles_after_slip``: whole cycles observed after the first failing one; ``samples_per_cycle`` of the
+  series they were read from); mode and onset (analysis.failure.classify_mode on the net slip rate of the top wall over
   min(T, failure.window_t0) -- the recorder's criterion), onset in t0 and in cycles, phi_f, ratchet
   drift per cycle (pre-failure), peak Delta h/h0, the first cycle's max net slip rate / V*
   (``first_cycle_vmax``: max net slip rate over the windows that end within one window of the first
@@ -21,19 +23,19 @@ summarize(attrs, series, profiles) -> one dict of numbers per run:
 """
 import numpy as np
 
-from analysis import clocks, dilation, failure, momentum
+from analysis import clocks, cycle_slips, dilation, failure, momentum
 from analysis.thresholds import ramp_thresholds
-from configs.params import base_value
 from physics.forcing import criterion_window, is_hold, is_periodic, is_ramp, is_velocity
+from configs import params_of
 
 __all__ = ["summarize", "slip_rate", "failure_window", "same_trajectory", "outcome_lines"]
 
 
 def failure_window(attrs):
     """The failure criterion's window W [s]: failure.window_t0 t0, at most one period for a cyclic run."""
-    c = attrs["config"]
-    window_t0 = c.get("failure.window_t0", base_value("failure.window_t0"))   # records made before the key: its value
-    return criterion_window(c["forcing.kind"], window_t0, attrs["t0"], attrs["period"])
+    c = params_of(attrs)
+    window_t0 = c.failure.window_t0   # records made before the key: its value
+    return criterion_window(c.forcing.kind, window_t0, attrs["t0"], attrs["period"])
 
 
 def slip_rate(attrs, s):
@@ -51,18 +53,18 @@ def _median_slide(t, rate, vstar, v_th, period, t_after):
 
 
 def summarize(attrs, s, prof):
-    c = attrs["config"]
+    c = params_of(attrs)
     t0, vstar, period, ramp = attrs["t0"], attrs["vstar"], attrs["period"], attrs["ramp_time"]
-    v_th = c["failure.velocity_over_vstar"]
-    cyclic = is_periodic(c["forcing.kind"])
+    v_th = c.failure.velocity_over_vstar
+    cyclic = is_periodic(c.forcing.kind)
     rate = slip_rate(attrs, s) if "x_top" in s else np.asarray(s["vx_top"])
-    out = dict(kind=c["forcing.kind"], frequency=c["forcing.frequency"], f_sim=attrs["f_sim"],
+    out = dict(kind=c.forcing.kind, frequency=c.forcing.frequency, f_sim=attrs["f_sim"],
                phi0=float(s["phi"][0]), seconds=float(attrs.get("wall_seconds", np.nan)),
-               tau0=c["load.tau_over_sigma0"] == 0, seed=int(c["layer.seed"]), prep=c.get("prep.kind", "compaction"),
-               replicate=int(c.get("start.replicate", 0)), start=c.get("start.kind", "ramp"),
-               hold_t0=float(attrs.get("hold_t0", np.nan)), mean=c["forcing.mean_over_sigma0"],
-               amplitude=c["forcing.amplitude_over_sigma0"], sim_t0=float((s["t"][-1] - ramp) / t0))
-    if is_ramp(c["forcing.kind"]):
+               tau0=c.load.tau_over_sigma0 == 0, seed=int(c.layer.seed), prep=c.prep.kind,
+               replicate=int(c.start.replicate), start=c.start.kind,
+               hold_t0=float(attrs.get("hold_t0", np.nan)), mean=c.forcing.mean_over_sigma0,
+               amplitude=c.forcing.amplitude_over_sigma0, sim_t0=float((s["t"][-1] - ramp) / t0))
+    if is_ramp(c.forcing.kind):
         out.update(mode="ramp", **ramp_thresholds(attrs, s))
         t_fail = failure.failure_onset(s["t"], rate, vstar, v_th, ramp)
         out.update(t_fail=t_fail, t_fail_t0=(t_fail - ramp) / t0 if t_fail is not None else None,
@@ -70,14 +72,14 @@ def summarize(attrs, s, prof):
                    phi_f=dilation.failure_porosity(s["t"], s["phi"], t_fail), drift=float("nan"),
                    dh_max=float(np.max(dilation.thickness_change(s["h"]))))
         return out
-    if is_velocity(c["forcing.kind"]):      # the clocks' runs (analysis/clocks.py): no failure to look for
+    if is_velocity(c.forcing.kind):      # the clocks' runs (analysis/clocks.py): no failure to look for
         out.update(mode="velocity", vmax=failure.max_velocity(s["t"], s["vx_top"], vstar, ramp),
                    **clocks.velocity_run(attrs, s, prof))
         return out
-    if is_hold(c["forcing.kind"]):
-        slid, slip, rate = failure.hold_outcome(s["t"], s["x_top"], vstar, ramp, ramp + c["start.max_hold_t0"] * t0)
+    if is_hold(c.forcing.kind):
+        slid, slip, rate = failure.hold_outcome(s["t"], s["x_top"], vstar, ramp, ramp + c.start.max_hold_t0 * t0)
         out.update(mode=failure.MEAN_LOAD_SLIDE if slid else "none", slid=slid, at_rest="at_rest_t0" in attrs,
-                   slip_d=slip / c["grains.d"], slip_rate=rate,
+                   slip_d=slip / c.grains.d, slip_rate=rate,
                    vmax=failure.max_velocity(s["t"], s["vx_top"], vstar, ramp))
         return out
     if cyclic:
@@ -91,9 +93,14 @@ def summarize(attrs, s, prof):
                        failure.slip_history(s["t"], rate, vstar, v_th, period, ramp)))
         late = failure.slide_at_end(s["t"], rate, vstar, v_th, period, t_fail) if t_fail is not None else None
         gap = 1.5 * (s["t"][-1] - s["t"][-2]) if s["t"].size > 1 else 0.0     # the last sample ends the duration
-        stopped = c.get("failure.stop_cycles", 0.0) > 0 and s["t"][-1] + gap < ramp + c["forcing.cycles"] * period
+        stopped = (c.failure.stop_cycles > 0 or c.failure.observe_cycles > 0) and \
+            s["t"][-1] + gap < ramp + c.forcing.cycles * period
         out.update(late_slide_cycles=(late - ramp) / period if late is not None else None,
                    slide_at_stop=bool(stopped and late is not None))
+        rows = cycle_slips.per_cycle(s["t"], s["x_top"], s["vx_top"], s["phi"], rate, period, ramp, vstar, v_th, c.d)
+        n_after = cycle_slips.cycles_after_first(rows)
+        out.update(per_cycle=cycle_slips.compact(rows), cycles_after_slip=n_after,
+                   samples_per_cycle=float(np.sum(after) / max((s["t"][-1] - ramp) / period, 1e-300)))
     # the first cycle's slip, seen by the windowed rate up to one window after the cycle's end
     w = failure_window(attrs) if cyclic else 0.0
     first = after & (s["t"] <= ramp + period + w) if cyclic else after
@@ -111,7 +118,7 @@ def summarize(attrs, s, prof):
                drift=dilation.ratchet_drift(s["t"], s["phi"], period, ramp, end) if cyclic else float("nan"),
                cycles=float((s["t"][-1] - ramp) / period) if cyclic else float("nan"))
     if "sigma_yy" in prof and prof["t"].size > 2:
-        terms = momentum.momentum_terms(prof, c["grains.E"], c["grains.d"], attrs["y_bottom"])
+        terms = momentum.momentum_terms(prof, c.grains.E, c.grains.d, attrs["y_bottom"])
         mask = (prof["t"] > ramp) & (prof["t"] < end)
         out["momentum"] = momentum.mean_magnitudes(terms, mask if mask.any() else None)
     return out
@@ -131,8 +138,8 @@ def outcome_lines(attrs, m):
     failed by the criterion, the onset [t0, cycles], the mode, the max windowed slip rate, phi0 -> phi_f, and
     whether it ran long enough to decide (continuous sliding needs failure.sustain_t0 after the onset); a
     ramp's thresholds; a hold's rest or slide; a velocity run's steady friction and relaxation."""
-    c = attrs["config"]
-    kind, name = c["forcing.kind"], attrs.get("run_name", "run")
+    c = params_of(attrs)
+    kind, name = c.forcing.kind, attrs.get("run_name", "run")
     if m.get("mode") == "ramp":
         return ["%s: quasi-static ramp; first slip at sigma'_n/sigma0 = %s, continuous sliding from %s"
                 % (name, _num(m.get("first"), "%.4f"), _num(m.get("sliding"), "%.4f"))]
@@ -155,10 +162,10 @@ def outcome_lines(attrs, m):
     if not is_periodic(kind):
         return ["%s: %s run, max V/V* %s" % (name, kind, _num(m.get("vmax"), "%.3g"))]
     run_t0 = m.get("sim_t0", float("nan"))
-    sustain = c.get("failure.sustain_t0", base_value("failure.sustain_t0"))
+    sustain = c.failure.sustain_t0
     failed = m.get("t_fail") is not None
     out = ["%s: %s by the criterion (windowed net slip rate > %g V*)%s" % (
-        name, "failed" if failed else "did not fail", c["failure.velocity_over_vstar"],
+        name, "failed" if failed else "did not fail", c.failure.velocity_over_vstar,
         "; onset %.0f t0 = %.3f cycles; mode %s" % (m["t_fail_t0"], m["t_fail_cycles"], m["mode"]) if failed else ""),
         "  max windowed rate %s V* (first cycle %s); phi %.4f -> %s; %.1f cycles, %.0f t0 run"
         % (_num(m.get("vmax_rate"), "%.3g"), _num(m.get("first_cycle_vmax"), "%.3g"), m["phi0"],

@@ -8,6 +8,7 @@ porosity at each onset. Pure numpy.
 import numpy as np
 
 from analysis import failure
+from configs import params_of
 
 __all__ = ["ramp_thresholds", "thresholds_of", "arrested_slips", "spread"]
 
@@ -15,16 +16,16 @@ __all__ = ["ramp_thresholds", "thresholds_of", "arrested_slips", "spread"]
 def ramp_thresholds(attrs, s):
     """dict(phi0, first, sliding, mu_first, mu_sliding, phi_first, phi_sliding) [sigma'/sigma0, -] of one
     ramp run; None entries where the criterion was never met."""
-    c = attrs["config"]
+    c = params_of(attrs)
     t0, vstar = attrs["t0"], attrs["vstar"]
-    first, sliding = failure.slip_onsets(s["t"], s["x_top"], vstar, c["failure.velocity_over_vstar"],
-                                         c["failure.window_t0"] * t0, c.get("failure.sustain_t0", 3000.0) * t0,
+    first, sliding = failure.slip_onsets(s["t"], s["x_top"], vstar, c.failure.velocity_over_vstar,
+                                         c.failure.window_t0 * t0, c.failure.sustain_t0 * t0,
                                          attrs["ramp_time"])
-    s0 = c["load.sigma0"]
-    tau = c["load.tau_over_sigma0"]
-    out = dict(phi0=float(s["phi"][0]), h0_over_d=float(s["h"][0] / c["grains.d"]),
-               arrested_slips=arrested_slips(s["t"], s["x_top"], vstar, c["failure.velocity_over_vstar"],
-                                             c["failure.window_t0"] * t0, attrs["ramp_time"], sliding))
+    s0 = c.load.sigma0
+    tau = c.load.tau_over_sigma0
+    out = dict(phi0=float(s["phi"][0]), h0_over_d=float(s["h"][0] / c.grains.d),
+               arrested_slips=arrested_slips(s["t"], s["x_top"], vstar, c.failure.velocity_over_vstar,
+                                             c.failure.window_t0 * t0, attrs["ramp_time"], sliding))
     for name, onset in (("first", first), ("sliding", sliding)):
         if onset is None:
             out.update({name: None, "mu_" + name: None, "phi_" + name: None})

@@ -8,6 +8,7 @@ zeta_P, the crossover frequency f_c = 1/zeta_v, and the velocity-strengthening c
 import numpy as np
 
 from physics.fluid import diffusivity
+from configs import params_of
 
 __all__ = ["zeta_v", "zeta_p", "fit_lambda_sliding", "injection_lambda"]
 
@@ -47,13 +48,13 @@ def injection_lambda(attrs, s, m):
     lambda from steady sliding instead)."""
     if m.get("t_fail") is None:
         return None
-    c = attrs["config"]
+    c = params_of(attrs)
     slide = np.asarray(s["t"]) > m["t_fail"]
     mu = np.asarray(s["reaction_t"])[slide] / np.maximum(np.asarray(s["reaction_n"])[slide], 1.0)
     mu_k, lam, r2 = fit_lambda_sliding(np.asarray(s["vx_top"])[slide], np.asarray(s["h"])[slide], mu,
-                                       c["failure.velocity_over_vstar"] * attrs["vstar"])
+                                       c.failure.velocity_over_vstar * attrs["vstar"])
     seff = float(np.mean(np.asarray(s["reaction_n"])[slide]))
-    zv = zeta_v(c["grains.rho_s"], m["phi0"], s["h"][0], seff, lam) if lam > 0 else float("nan")
+    zv = zeta_v(c.grains.rho_s, m["phi0"], s["h"][0], seff, lam) if lam > 0 else float("nan")
     return dict(mu_k=mu_k, lambda_t0=lam / attrs["t0"], r2=r2, zeta_v_t0=zv / attrs["t0"], f_c_hz=1 / zv,
-                f_c_paper_hz=1 / zv / (attrs["f_sim"] / c["forcing.frequency"]),
-                zeta_p_s=zeta_p(c["fluid.beta"], m["phi0"], c["fluid.eta"], s["h"][0], c["fluid.k_mean"]))
+                f_c_paper_hz=1 / zv / (attrs["f_sim"] / c.forcing.frequency),
+                zeta_p_s=zeta_p(c.fluid.beta, m["phi0"], c.fluid.eta, s["h"][0], c.fluid.k_mean))

@@ -82,13 +82,14 @@ def wave_fits():
     from analysis.stress_swing import WAVE_FMIN, steady_column
     from catalog.draws import index
     out = []
-    for path, c in index(None, replicates=True, table_list=[t for t in MAP_TABLES if os.path.exists(t)]):
-        if c["forcing.kind"] != "cyclic_sigma" or c["forcing.frequency"] < WAVE_FMIN or c["load.tau_over_sigma0"] == 0:
+    for d in index(None, replicates=True, table_list=[t for t in MAP_TABLES if os.path.exists(t)]):
+        path, c = d.path, d.p
+        if c.forcing.kind != "cyclic_sigma" or c.forcing.frequency < WAVE_FMIN or c.load.tau_over_sigma0 == 0:
             continue
         attrs, s, prof = load(path)
         fit = steady_column(attrs, prof)
         if fit is not None and fit["lag"] >= 1.0:       # the wave resolved across the layer (WAVE_FMIN's rule, per h)
-            out.append((round(c["layer.h_over_d"]), int(c["layer.seed"]), c["forcing.frequency"], fit))
+            out.append((round(c.layer.h_over_d), int(c.layer.seed), c.forcing.frequency, fit))
     return out
 
 

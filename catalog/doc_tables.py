@@ -125,7 +125,7 @@ def _more_packings(preset, rs, f_lo):
     from catalog.thickness_series import rows
     h = load_params([], {"preset": preset}).layer.h_over_d
     held = {r["record"] for r in rs}
-    extra = [r for r in rows(lambda c: round(c["layer.h_over_d"]) == round(h) and c["forcing.frequency"] >= f_lo)
+    extra = [r for r in rows(lambda c: round(c.layer.h_over_d) == round(h) and c.forcing.frequency >= f_lo)
              if r["record"] not in held and r["protocol"] == "dry" and not r["tau0"]]
     return sum(r["mode"] == "III" for r in extra), len(extra)
 
@@ -435,7 +435,7 @@ def clock_status_lines():
     from catalog.study_cost import spent_seconds
     stems = CLOCK_TABLES + SMALL_TABLES
     paths = [os.path.join(ROOT, "configs", "sweeps", s + ".table") for s in stems]
-    paper = {src for src, _ in index("paper", replicates=True)}
+    paper = {d.path for d in index("paper", replicates=True)}
     spent = spent_seconds(paths, ROOT, exclude=paper)
     out = ["| table | rows | recorded | worst case of the rest [CPU-h] | spent [CPU-h] |", "|---|---|---|---|---|"]
     for stem, path in zip(stems, paths):

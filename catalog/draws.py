@@ -9,17 +9,17 @@ asked (``replicates=True``: the regime map, the probability statements). ``load`
 """
 import os
 import re
+from dataclasses import dataclass, field
 
 from analysis.summary import summarize as _summarize
 from catalog import records
 from catalog.runfile import read_run
 from catalog.study import entries, study_tables
-from configs import ROOT, load_params
-from configs.params import time_scale_of
+from configs import ROOT, Params, load_params, params_of
 from physics.forcing import DRY_CYCLE, DRY_RAMP, WET_CYCLE, is_hold, is_ramp
 from physics.paper import PAIRS as WET_PAIRS   # Delta P / sigma0 of the two pairs
 
-__all__ = ["INJECTION_RATE", "EXCLUDED", "USED", "UNDERSAMPLED", "GAPS", "Missing", "tables", "index", "find", "regime_rows", "threshold_groups", "ramp_time_scale", "pinned_scaling", "delay_pairs", "twins",
+__all__ = ["Draw", "INJECTION_RATE", "EXCLUDED", "USED", "UNDERSAMPLED", "GAPS", "Missing", "tables", "index", "find", "regime_rows", "threshold_groups", "pinned_scaling", "delay_pairs", "twins",
            "other_run_costs",
            "per_frequency", "load", "summarize", "require", "dry_wet"]
 
@@ -31,6 +31,17 @@ EXCLUDED = ("_replicates.table", "_startcompare.table", "_loadcriterion.table", 
 #                                              the regime map (analysis/regimes.py) reads them, the figures do not
 USED = []                                    # files drawn since the last save()
 UNDERSAMPLED = set()                         # records index() found sampled sparser than their rows ask now
+
+
+@dataclass
+class Draw:
+    """One job of a study with something to read: ``path`` (its record, or complete run file), ``p`` the Params
+    its table row resolves to, ``tables`` the study tables that name it (file names), ``undersampled``: its
+    record samples sparser than its row asks now (catalog/study.py), to be run again."""
+    path: str
+    p: Params
+    tables: list = field(default_factory=list)
+    undersampled: bool = False
 
 
 class Missing(Exception):
@@ -62,12 +73,10 @@ _PRESET_SCALE = {}
 
 
 def index(preset, replicates=False, slid=False, table_list=None, pinned=False):
-    """[(path, config)] of every job of the study with a record or a complete run file (config: the
-    resolved keys, ``preset``, ``study_tables``: the tables that name the run, and ``undersampled``: its
-    record samples sparser than its row asks now, catalog/study.py, to be run again); unreadable records
-    raise Missing naming the path. With ``slid``: instead, the jobs whose start slid at the mean load, each
-    with its hold's record or run file (catalog/mean_load_slide.py; no cycle of theirs to draw). Rows pinned
-    to another frequency scaling than their preset's (pinned_scaling) are left out unless ``pinned``."""
+    """[Draw] of every job of the study with a record or a complete run file; unreadable records raise Missing
+    naming the path. With ``slid``: instead, the jobs whose start slid at the mean load, each with its hold's
+    record or run file (catalog/mean_load_slide.py; no cycle of theirs to draw). Rows pinned to another frequency
+    scaling than their preset's (pinned_scaling) are left out unless ``pinned``."""
     out, by_src = [], {}
     for e in entries(table_list or tables(preset, replicates), ROOT, os.environ.get("GOUGE_RESULTS")):
         if e.status == "damaged record":
@@ -80,44 +89,43 @@ def index(preset, replicates=False, slid=False, table_list=None, pinned=False):
         key = e.name if slid else src                    # the rows on one slid start are draws of their own
         if key not in by_src:                            # a run named by two tables counts once
             sparse = not slid and e.sparse_source()
-            by_src[key] = dict(e.p.flat, preset=e.p.preset, study_tables=[], undersampled=sparse)
-            out.append((src, by_src[key]))
+            by_src[key] = Draw(src, e.p, [], bool(sparse))
+            out.append(by_src[key])
             if sparse:
                 UNDERSAMPLED.add(src)
-        by_src[key]["study_tables"].append(os.path.basename(e.table))
+        by_src[key].tables.append(os.path.basename(e.table))
     return out
 
 
-def _match(c, kind, preset, frequency, amplitude, tau0, rate):
-    if c["forcing.kind"] != kind or c["preset"] != preset or (c["load.tau_over_sigma0"] == 0) != tau0:
+def _match(p, kind, preset, frequency, amplitude, tau0, rate):
+    fc = p.forcing
+    if fc.kind != kind or p.preset != preset or (p.load.tau_over_sigma0 == 0) != tau0:
         return False
-    if rate is not None and abs(c["forcing.rate_over_sigma0"] - rate) > 1e-9:
+    if rate is not None and abs(fc.rate_over_sigma0 - rate) > 1e-9:
         return False
-    if frequency is not None and not (is_ramp(kind) or is_hold(kind)) and \
-            abs(c["forcing.frequency"] - frequency) > 1e-9 * frequency:
+    if frequency is not None and not (is_ramp(kind) or is_hold(kind)) and abs(fc.frequency - frequency) > 1e-9 * frequency:
         return False
-    return amplitude is None or abs(c["forcing.amplitude_over_sigma0"] - amplitude) <= 1e-9
+    return amplitude is None or abs(fc.amplitude_over_sigma0 - amplitude) <= 1e-9
 
 
 def find(kind, preset, frequency=None, amplitude=None, tau0=False, runs=None, rate=None):
-    """Path of the study's run matching (the main packing's, replicate 0), or None."""
-    hits = [(c["layer.seed"], c.get("start.replicate", 0), path) for path, c in (runs if runs is not None else index(preset))
-            if _match(c, kind, preset, frequency, amplitude, tau0, rate)]
+    """Path of the study's run matching (the main packing's, replicate 0), or None. runs: [Draw] (default:
+    index(preset))."""
+    hits = [(d.p.layer.seed, d.p.start.replicate, d.path) for d in (runs if runs is not None else index(preset))
+            if _match(d.p, kind, preset, frequency, amplitude, tau0, rate)]
     return min(hits)[2] if hits else None
 
 
 def per_frequency(runs, kind, preset, amplitude=None, tau0=False):
-    """{frequency: path} of the study's cyclic run per frequency (main packing, replicate 0)."""
+    """{frequency: path} of the study's cyclic run per frequency (main packing, replicate 0); runs: [Draw]."""
     best = {}
-    for path, c in runs:
-        if _match(c, kind, preset, None, amplitude, tau0, None):
-            key = (c["layer.seed"], c.get("start.replicate", 0))
-            f = c["forcing.frequency"]
+    for d in runs:
+        if _match(d.p, kind, preset, None, amplitude, tau0, None):
+            key = (d.p.layer.seed, d.p.start.replicate)
+            f = d.p.forcing.frequency
             if f not in best or key < best[f][0]:
-                best[f] = (key, path)
+                best[f] = (key, d.path)
     return {f: v[1] for f, v in sorted(best.items())}
-
-
 
 
 def load(path):
@@ -150,8 +158,8 @@ def _why_missing(label, preset):
     wet = "wet" in label or "sheared" in label or "tau=0" in label
     if m and preset:
         f = float(m.group(1))
-        for _, c in index(preset, slid=True):
-            if abs(c["forcing.frequency"] - f) < 1e-9 * f and (c["forcing.kind"] == WET_CYCLE) == wet:
+        for d in index(preset, slid=True):
+            if abs(d.p.forcing.frequency - f) < 1e-9 * f and (d.p.forcing.kind == WET_CYCLE) == wet:
                 return SLID
     return "not recorded: yade_scripts/sweep_status.py preset=%s says what to run" % preset
 
@@ -182,22 +190,23 @@ def regime_rows(preset, table_list=None, keep=None):
     """analysis.regimes rows of every cyclic draw of a preset's study (replicates and comparisons included), and
     of its rows whose start slid at the mean load (mode MEAN_LOAD_SLIDE: no cycle, no run cost; the hold's wall
     time counts as its start's), in the map's order; with table_list, of those tables' rows instead (any
-    preset: the thickness series, configs/sweeps/thickness_map.table); with keep (config -> bool), of the
+    preset: the thickness series, configs/sweeps/thickness_map.table); with keep (Params -> bool), of the
     draws it keeps alone (their records alone are read)."""
     from analysis import regimes
     from catalog.mean_load_slide import hold_summary
     out = []
-    for path, c in index(preset, replicates=True, table_list=table_list):
-        if not regimes.is_cyclic(c) or (keep is not None and not keep(c)):
+    for d in index(preset, replicates=True, table_list=table_list):
+        if not regimes.is_cyclic(d.p) or (keep is not None and not keep(d.p)):
             continue
-        a, s, prof = load(path)
-        out.append(regimes.row(c, summarize(a, s, prof), os.path.relpath(path, ROOT), a))
-    for path, c in index(preset, replicates=True, slid=True, table_list=table_list):
-        if keep is not None and not keep(c):
+        a, s, prof = load(d.path)
+        out.append(regimes.row(d.p, summarize(a, s, prof), os.path.relpath(d.path, ROOT), a, d.tables, d.undersampled))
+    for d in index(preset, replicates=True, slid=True, table_list=table_list):
+        if keep is not None and not keep(d.p):
             continue
-        m = hold_summary(path)
-        out.append(regimes.row(c, dict(m, cycles=0.0, seconds=0.0, vmax_rate=m["slip_rate"]), os.path.relpath(path, ROOT),
-                               dict(start_state=os.path.relpath(path, ROOT), hold_seconds=m["seconds"])))
+        m = hold_summary(d.path)
+        out.append(regimes.row(d.p, dict(m, cycles=0.0, seconds=0.0, vmax_rate=m["slip_rate"]),
+                               os.path.relpath(d.path, ROOT),
+                               dict(start_state=os.path.relpath(d.path, ROOT), hold_seconds=m["seconds"]), d.tables))
     return regimes.sorted_rows(out)
 
 
@@ -205,8 +214,8 @@ def other_run_costs(preset):
     """[(first table naming it, wall seconds)] of the study's recorded runs that are not draws of the map (the
     thresholds, the injection): analysis.regimes.cost_by_table counts them."""
     from analysis import regimes
-    return [(c["study_tables"][0], load(path)[0].get("wall_seconds", float("nan")))
-            for path, c in index(preset, replicates=True) if not regimes.is_cyclic(c)]
+    return [(d.tables[0], load(d.path)[0].get("wall_seconds", float("nan")))
+            for d in index(preset, replicates=True) if not regimes.is_cyclic(d.p)]
 
 
 TWIN_KEYS = ("forcing.kind", "forcing.frequency", "forcing.mean_over_sigma0", "forcing.amplitude_over_sigma0",
@@ -214,10 +223,11 @@ TWIN_KEYS = ("forcing.kind", "forcing.frequency", "forcing.mean_over_sigma0", "f
 
 
 def twins(path, runs):
-    """The study's run at ``path`` and the shakedown table's runs with the same physics up to the stop rule."""
-    c = dict(runs)[path]
-    return [path] + [q for q, d in runs if q != path and any(t.endswith("_shakedown.table") for t in d["study_tables"])
-                     and all(d.get(k) == c.get(k) for k in TWIN_KEYS)]
+    """The study's run at ``path`` and the shakedown table's runs with the same physics up to the stop rule
+    (runs: [Draw])."""
+    flat = next(d.p.flat for d in runs if d.path == path)
+    return [path] + [d.path for d in runs if d.path != path and any(t.endswith("_shakedown.table") for t in d.tables)
+                     and all(d.p.flat[k] == flat[k] for k in TWIN_KEYS)]
 
 
 LITERAL = "_literal.table"     # the table of the paper's literal loads (catalog/sweeps.py literal_rows)
@@ -228,7 +238,7 @@ def delay_pairs(preset, runs=None, study=None):
     study's pair (Missing if either of the study's is absent). runs: index(preset, replicates=True);
     study: index(preset) (both read here if None)."""
     runs = index(preset, replicates=True) if runs is None else runs
-    literal = [(p, c) for p, c in runs if any(t.endswith(LITERAL) for t in c["study_tables"])]
+    literal = [d for d in runs if any(t.endswith(LITERAL) for t in d.tables)]
     out = []
     d, w = (find(DRY_CYCLE, preset, 1.0, runs=literal),
             find(WET_CYCLE, preset, 1.0, WET_PAIRS["i"], runs=literal))
@@ -247,17 +257,10 @@ def delay_pairs(preset, runs=None, study=None):
     return out + [("the study's loads", main_["dry 1 Hz"], main_["wet 1 Hz"])]
 
 
-def ramp_time_scale(config):
-    """The factor a run's rates and frequencies were simulated at, from its recorded flat config:
-    (forcing.h_ref_over_d / layer.h_over_d)^2 under forcing.frequency_scaling, else 1 (Params.time_scale)."""
-    return time_scale_of(config.get("forcing.frequency_scaling", False), config.get("forcing.h_ref_over_d"),
-                         config.get("layer.h_over_d"))
-
-
 def threshold_groups(preset):
     """({(prep.kind, layer.walls, grains.restitution_match, "dry" | "wet", "x<s>"): [thresholds_of a packing's ramp,
     with its seed]}, the count of threshold rows not done yet) of a preset's thresholds and prepcompare tables;
-    s is the factor its ramp rate was simulated at (ramp_time_scale: 9 for the small preset's ramps made under
+    s is the factor its ramp rate was simulated at (Params.time_scale: 9 for the small preset's ramps made under
     the h^2 frequency scaling, docs/choices.md)."""
     from analysis.thresholds import thresholds_of
     tables = [os.path.join(ROOT, "configs", "sweeps", "%s_%s.table" % (preset, n)) for n in ("thresholds", "prepcompare")]
@@ -268,10 +271,10 @@ def threshold_groups(preset):
             missing += 1
             continue
         a, s, _ = load(src)
-        c = a["config"]
-        key = (c["prep.kind"], c["layer.walls"], c.get("grains.restitution_match", "coefficient"),
-               "dry" if c["forcing.kind"] == DRY_RAMP else "wet", "x%g" % ramp_time_scale(c))
+        p = params_of(a)
+        key = (p.prep.kind, p.layer.walls, p.grains.restitution_match,
+               "dry" if p.forcing.kind == DRY_RAMP else "wet", "x%g" % p.time_scale)
         r = thresholds_of(a, s)
-        r["seed"] = c["layer.seed"]
+        r["seed"] = p.layer.seed
         groups.setdefault(key, []).append(r)
     return groups, missing

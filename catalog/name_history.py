@@ -16,7 +16,7 @@ LATE_FLUID_KEYS = ("fluid.wall_spreading", "fluid.phi_clip_min", "fluid.carman_k
 LATE_DEFAULTS = {"fluid.carman_kozeny_exponent": 2.0, "fluid.drag": "nodal_gradient", "grains.contact_law": "linear_viscoelastic",
                  "forcing.velocity_over_vstar": 0.0, "forcing.velocity_step_t0": 0.0,
                  "forcing.velocity_after_over_vstar": 0.0, "forcing.velocity_period_t0": 0.0,
-                 "forcing.velocity_start": "rest"}
+                 "forcing.velocity_start": "rest", "failure.observe_cycles": 0.0}
 
 
 def _irrelevant(flat):

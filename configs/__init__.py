@@ -3,8 +3,8 @@ tables' format (:mod:`configs.tables`), the drivers' options (:mod:`configs.opti
 batch row of a run (:mod:`configs.cli`). ``ROOT`` is the repository (this folder's parent)."""
 import os
 
-from .params import CONFIG_DIR, ConfigError, Params, load_params, parse_overrides, parse_value
+from .params import CONFIG_DIR, ConfigError, Params, load_params, params_of, parse_overrides, parse_value
 
 ROOT = os.path.dirname(CONFIG_DIR)
 
-__all__ = ["ROOT", "CONFIG_DIR", "ConfigError", "Params", "load_params", "parse_overrides", "parse_value"]
+__all__ = ["ROOT", "CONFIG_DIR", "ConfigError", "Params", "load_params", "params_of", "parse_overrides", "parse_value"]

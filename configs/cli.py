@@ -64,7 +64,5 @@ def resolve(argv, root, environ=os.environ):
     p = load_params(files, over)
     parse_only_exit("run")                   # $GOUGE_PARSE_ONLY: the command line and its config are valid
     if flags.get("interactive"):         # an interactive session never writes a study's run file
-        p.flat["output.dir"] = os.path.join(p.output.dir, "interactive")
-        p.flat["output.overwrite"] = True
-        p.output.dir, p.output.overwrite = p.flat["output.dir"], True
+        p = p.replace(**{"output.dir": os.path.join(p.output.dir, "interactive"), "output.overwrite": True})
     return p, flags

@@ -9,10 +9,11 @@ A scene is ``base.toml`` < a preset of ``presets.toml`` < a protocol file < over
 
 Nothing here imports YADE, so configs can be checked before any simulation time is spent.
 """
+import json
 import os
 import tomllib
 
-__all__ = ["ConfigError", "Params", "load_params", "time_scale_of", "parse_overrides", "parse_value", "CONFIG_DIR"]
+__all__ = ["ConfigError", "Params", "load_params", "params_of", "resolve", "time_scale_of", "parse_overrides", "parse_value", "CONFIG_DIR"]
 
 CONFIG_DIR = os.path.dirname(os.path.abspath(__file__))
 PRESETS = os.path.join(CONFIG_DIR, "presets.toml")
@@ -20,6 +21,7 @@ BASE = os.path.join(CONFIG_DIR, "base.toml")
 
 from physics.forcing import KINDS as FORCING_KINDS, criterion_window, is_hold, is_periodic, is_ramp, is_velocity, is_wet  # noqa: E402
 from physics import contact, fluid as fluid_physics, pore_fluid_ref  # noqa: E402 (pure)
+from configs.legacy import upgrade_legacy  # noqa: E402
 
 START_KINDS = ("rest", "ramp")                  # engines/start.py; docs/choices.md "start from rest"
 VELOCITY_STARTS = ("rest", "linear")            # engines/scene.py linear_shear_start; docs/clocks.md
@@ -132,6 +134,7 @@ RANGES = {
     "failure.velocity_over_vstar": positive(),
     "failure.stop_after_t0": nonneg(),
     "failure.stop_cycles": nonneg(),
+    "failure.observe_cycles": nonneg(),
     "failure.window_t0": nonneg(),
     "failure.sustain_t0": nonneg("(0: continuous sliding = first slip)"),
     "fluid.beta": nonneg("1/Pa (0 = incompressible limit)"),
@@ -227,9 +230,15 @@ def _check_type(key, value, ref):
 
 
 class _Section:
+    """One config section's keys as read-only attributes."""
+
     def __init__(self, name, values):
-        self._name = name
+        object.__setattr__(self, "_name", name)
         self.__dict__.update(values)
+
+    def __setattr__(self, key, value):
+        raise AttributeError("%s.%s is read-only: make a new Params with p.replace(**{%r: value})"
+                             % (self._name, key, "%s.%s" % (self._name, key)))
 
     def __repr__(self):
         items = ", ".join("%s=%r" % kv for kv in self.__dict__.items() if not kv[0].startswith("_"))
@@ -237,18 +246,39 @@ class _Section:
 
 
 class Params:
-    """Validated scene parameters; ``flat`` holds every dotted key, sections read as attributes."""
+    """Validated, frozen scene parameters: sections read as attributes (``p.forcing.frequency``), ``flat`` is a
+    copy of every dotted key. Made by :func:`load_params` (files and overrides), :func:`params_of` (what a
+    record or run file was) or :meth:`replace`; each validates."""
 
-    def __init__(self, flat, preset, sources):
-        self.flat = dict(flat)
-        self.preset = preset
-        self.sources = list(sources)
+    def __init__(self, flat, preset, sources, physics_checks=True):
+        object.__setattr__(self, "_flat", dict(flat))
+        object.__setattr__(self, "preset", preset)
+        object.__setattr__(self, "sources", tuple(sources))
+        object.__setattr__(self, "physics_checks", physics_checks)
         sections = {}
         for key, v in flat.items():
             sec, name = key.split(".", 1)
             sections.setdefault(sec, {})[name] = v
         for sec, vals in sections.items():
-            setattr(self, sec, _Section(sec, vals))
+            object.__setattr__(self, sec, _Section(sec, vals))
+
+    def __setattr__(self, key, value):
+        raise AttributeError("Params is frozen (%s): make a new one with p.replace(**{'section.key': value})" % key)
+
+    @property
+    def flat(self):
+        """Every dotted key and its value (a copy)."""
+        return dict(self._flat)
+
+    def replace(self, **keys):
+        """A new Params with the dotted ``keys`` changed (``p.replace(**{"output.dir": "runs/x"})``), validated
+        as :func:`load_params` validates (the same physics checks as this one)."""
+        flat = dict(self._flat)
+        for key, v in keys.items():
+            if key not in flat:
+                raise ConfigError("unknown key %r (known keys are those of configs/base.toml)" % key)
+            flat[key] = v
+        return resolve(flat, self.preset, self.sources, self.physics_checks)
 
     # ---- grains and contacts (docs/contact_law.md) -------------------------------------------
     @property
@@ -610,6 +640,24 @@ def time_scale_of(scaling, h_ref_over_d, h_over_d):
     return (h_ref_over_d / h_over_d) ** 2 if scaling else 1.0
 
 
+def resolve(flat, preset, sources, physics_checks=True):
+    """Params of a whole dotted config ``flat``: every key of configs/base.toml, each of its type and range,
+    then (physics_checks) the cross-key limits PHYSICS_CHECKS. Raises ConfigError naming the key."""
+    base = _read_toml(BASE)
+    unknown = sorted(set(flat) - set(base))
+    if unknown:
+        raise ConfigError("unknown key %r (known keys are those of configs/base.toml)" % unknown[0])
+    missing = sorted(set(base) - set(flat))
+    if missing:
+        raise ConfigError("%s: missing (every key of configs/base.toml must be given)" % missing[0])
+    flat = {k: _check_type(k, v, base[k]) for k, v in flat.items()}
+    _validate(flat)
+    p = Params(flat, preset, sources, physics_checks)
+    if physics_checks:
+        _validate_physics(p)
+    return p
+
+
 def load_params(files=(), overrides=None, preset=None, physics_checks=True):
     """Merge base < preset < files < overrides, validate, return ``Params``.
 
@@ -619,7 +667,6 @@ def load_params(files=(), overrides=None, preset=None, physics_checks=True):
     overrides = dict(overrides or {})
     preset = overrides.pop("preset", preset) or DEFAULT_PRESET
     base = _read_toml(BASE)
-    presets = {}
     with open(PRESETS, "rb") as f:
         presets = tomllib.load(f)
     if preset not in presets:
@@ -633,8 +680,20 @@ def load_params(files=(), overrides=None, preset=None, physics_checks=True):
             if key not in base:
                 raise ConfigError("%s: unknown key %r (known keys are those of configs/base.toml)" % (src, key))
             flat[key] = _check_type(key, v, base[key])
-    _validate(flat)
-    p = Params(flat, preset, [BASE] + [s for s, _ in layers])
-    if physics_checks:
-        _validate_physics(p)
-    return p
+    return resolve(flat, preset, [BASE] + [s for s, _ in layers], physics_checks)
+
+
+def params_of(attrs):
+    """The Params a record or run file was run with (its ``attrs``: catalog.records.read_record,
+    catalog.runfile.read_run): its stored config, keys added since filled by configs/legacy.py, every key
+    validated (not the cross-key limits: they held when it ran, and some rows cross them on purpose).
+    The typed boundary: past it, analysis reads ``p.section.key``, and a mistyped key fails at once."""
+    config = attrs["config"]
+    if isinstance(config, (str, bytes)):
+        config = json.loads(config)
+    try:
+        flat = upgrade_legacy({k: v for k, v in config.items() if "." in k}, _read_toml(BASE))
+    except KeyError as e:
+        raise ConfigError("%s: missing from the record %s and not in configs/legacy.py LEGACY"
+                          % (e.args[0], attrs.get("run_name", ""))) from None
+    return resolve(flat, attrs.get("preset", ""), attrs.get("sources", ()), physics_checks=False)

@@ -200,13 +200,18 @@ class Recorder:
             self.log("continuous sliding since t = %.4g s (above for %g t0)" % (self.onsets.sliding, self.p.failure.sustain_t0))
 
     def _stop_after_failure(self, t):
-        """Stop rule (docs/analysis.md, "stop rule"). Cyclic runs: once the mode is decided, i.e.
-        max(failure.stop_cycles periods, failure.sustain_t0) after the first slip (0 cycles = run the whole
-        duration). Ramps: failure.stop_after_t0 after the onset of continuous sliding (after the first slip
+        """Stop rule (docs/analysis.md, "stop rule"). Cyclic runs: with failure.observe_cycles > 0, after that many
+        whole cycles past the cycle of the first slip (physics.forcing.observation_end); else once the mode is
+        decided, max(failure.stop_cycles periods, failure.sustain_t0) after the first slip (0 cycles = run the
+        whole duration). Ramps: failure.stop_after_t0 after the onset of continuous sliding (after the first slip
         when failure.sustain_t0 = 0); 0 = never stop early."""
         f = self.p.failure
         if self.p.periodic:
-            if f.stop_cycles <= 0 or self.onsets.first is None:
+            if self.onsets.first is None:
+                return False
+            if f.observe_cycles > 0:
+                return t >= forcing.observation_end(self.onsets.first, self.p.ramp_time, self.p.period, f.observe_cycles)
+            if f.stop_cycles <= 0:
                 return False
             return t - self.onsets.first > max(f.stop_cycles * self.p.period, f.sustain_t0 * self.p.t0)
         onset = self.onsets.sliding if f.sustain_t0 > 0 else self.onsets.first

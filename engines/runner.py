@@ -87,11 +87,9 @@ def _with_own_sampling(p, path):
     if p.output.overwrite or not os.path.exists(path) or file_undersampled(path, p):
         return p
     own = read_attr(path, "config", {}) or {}
-    flat = dict(p.flat, **{k: own.get(k, legacy if legacy is not None else p.flat[k]) for k, legacy in SAMPLING_KEYS.items()})
-    if flat == p.flat:
-        return p
-    from configs.params import Params
-    return Params(flat, p.preset, p.sources)
+    flat = p.flat
+    keys = {k: own.get(k, legacy if legacy is not None else flat[k]) for k, legacy in SAMPLING_KEYS.items()}
+    return p if all(flat[k] == v for k, v in keys.items()) else p.replace(**keys)
 
 
 def _set_threads(n):
@@ -151,7 +149,7 @@ def _pore_fluid(session, folder, state, start_meta, start_fluid):
 def _provenance(p, root, layer, meta, pack_path, path, n_sample, start_meta, fluid):
     """Step 5: the run file's attributes: config, provenance, scales, geometry, start, engines."""
     sm = start_meta or {}
-    attrs = dict(config=p.flat, preset=p.preset, sources=p.sources, yade_version=VERSION,
+    attrs = dict(config=p.flat, preset=p.preset, sources=list(p.sources), yade_version=VERSION,
                  machine=machine(), seed=p.layer.seed, t0=p.t0, vstar=p.vstar, dt=p.dt,
                  f_sim=p.f_sim, period=p.period, ramp_time=p.ramp_time, duration=p.duration,
                  length=layer.length, wall_area=layer.wall_area, thickness_D=layer.wall_area / layer.length,

@@ -19,6 +19,7 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__)))) 
 from bootstrap import PRESET, ROOT, driver_options  # noqa: E402
 
 from catalog.draws import GAPS, USED, UNDERSAMPLED, Missing  # noqa: E402
+from configs import params_of  # noqa: E402
 
 def out_dir():
     return os.environ.get("GOUGE_FIG_OUT", os.path.join(ROOT, "figures", "out"))
@@ -27,7 +28,7 @@ def out_dir():
 def units_note(fig, attrs):
     """Footer defining t0 and V* with this run's values."""
     fig.text(0.005, 0.005, r"$t_0 = d\sqrt{\pi\rho_s/6E}$ = %.3g s, $V^* = d/t_0$ = %.3g m/s, $\sigma_0$ = %.3g Pa"
-             % (attrs["t0"], attrs["vstar"], attrs["config"]["load.sigma0"]), fontsize=6, color="0.4")
+             % (attrs["t0"], attrs["vstar"], params_of(attrs).load.sigma0), fontsize=6, color="0.4")
 
 
 def script(main, name, options=(PRESET,)):

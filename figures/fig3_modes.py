@@ -6,6 +6,7 @@ Usage: /usr/bin/python3 figures/fig3_modes.py [preset=small]
 
 from common import plt, save, script  # noqa: E402 (common puts the repository on sys.path)
 from catalog.draws import dry_wet, load, summarize  # noqa: E402
+from configs import params_of  # noqa: E402
 FREQS = (1.0, 10.0, 100.0, 1000.0)
 
 
@@ -21,7 +22,7 @@ def main(preset):
             m = summarize(a, s, prof)
             ax.plot(s["t"] / a["t0"], s["vx_top"] / a["vstar"], "k" + ls, lw=0.8, label=kind)
             if m["t_fail"] is not None:
-                ax.plot(m["t_fail"] / a["t0"], a["config"]["failure.velocity_over_vstar"], "ko")
+                ax.plot(m["t_fail"] / a["t0"], params_of(a).failure.velocity_over_vstar, "ko")
             title.append("%s: %s" % (kind, m["mode"]))
         ax.set(xlabel=r"$t/t_0$", ylabel=r"$V/V^*$", title="(%s) %g Hz  [%s]" % (lab, f, ", ".join(title)))
         ax.legend(fontsize=8)

@@ -53,7 +53,7 @@ def main(preset):
     del USED[read:]                                  # rows() read every record of the study: list those drawn
     USED.extend(os.path.join(ROOT, r["record"]) for r in draws)
     fig, ax = plt.subplots(figsize=(10, 5))
-    sparse = {path for path, c in runs if c.get("undersampled")}     # catalog/study.py: to be run again
+    sparse = {d.path for d in runs if d.undersampled}     # catalog/study.py: to be run again
     for label, (col, pts) in curves.items():
         f, v, failed, paths, inst = zip(*pts) if pts else ((), (), (), (), ())
         ax.plot(f, v, "-", color=col, label=label)          # (a forcing without a main-packing draw: its label)

@@ -17,6 +17,7 @@ from catalog.draws import Missing, USED, dry_wet, index, load, summarize  # noqa
 from analysis.summary import same_trajectory
 from catalog.draws import twins
 from analysis.momentum import momentum_terms, pre_failure_window
+from configs import params_of
 FREQS = (1.0, 100.0, 10000.0)
 
 
@@ -51,7 +52,7 @@ def main(preset):
                 ax.set_axis_off()
                 continue
             a, s, prof, m, on, note, _ = best_run(found["%s %g Hz" % (kind, f)], runs)
-            terms = momentum_terms(prof, a["config"]["grains.E"], a["config"]["grains.d"], a["y_bottom"])
+            terms = momentum_terms(prof, params_of(a).grains.E, params_of(a).grains.d, a["y_bottom"])
             if on.sum() < 3:                    # failed too early to show: the whole forcing phase instead
                 on, note = prof["t"] > a["ramp_time"], "whole run (fails early)"
             for name, c in COLOURS.items():

@@ -17,6 +17,7 @@ from bootstrap import Option  # noqa: E402
 from common import Missing, script, write_png  # noqa: E402
 from analysis.summary import outcome_lines, summarize  # noqa: E402
 from catalog.runfile import read_run  # noqa: E402
+from configs import params_of  # noqa: E402
 
 OPTIONS = (Option("run", str, None, "run file to draw"), Option("out", str, None, "PNG to write"))
 
@@ -31,12 +32,12 @@ def main(run, out):
         attrs, s, _ = read_run(run)          # (_: the profiles, which summarize reads)
     except OSError as e:                 # RunFileError: truncated or failing its checksums
         raise Missing(str(e)) from None
-    c = attrs["config"]
-    s0 = c["load.sigma0"]
+    c = params_of(attrs)
+    s0 = c.load.sigma0
     t = s["t"] / attrs["t0"]
     fig, ax = plt.subplots(figsize=(8, 4))
     ax.plot(t, s["vx_top"] / attrs["vstar"], "k", lw=1)
-    ax.axhline(c["failure.velocity_over_vstar"], color="0.5", ls=":", lw=0.8)
+    ax.axhline(c.failure.velocity_over_vstar, color="0.5", ls=":", lw=0.8)
     ax.set_xlabel(r"$t/t_0$")
     ax.set_ylabel(r"$V/V^*$ of the top wall (dotted: failure threshold)")
     ax2 = ax.twinx()
@@ -45,7 +46,7 @@ def main(run, out):
         ax2.plot(t, s["P_base"] / s0, "r", lw=1)
     ax2.set_ylabel(r"$\sigma_n/\sigma_0$ (green), base pressure $P/\sigma_0$ (red)")
     what = outcome_lines(attrs, summarize(attrs, s, _))[0].split(": ", 1)[-1]
-    ax.set_title("%s, preset %s, f = %g Hz\n%s" % (c["forcing.kind"], attrs.get("preset", "?"), c["forcing.frequency"], what),
+    ax.set_title("%s, preset %s, f = %g Hz\n%s" % (c.forcing.kind, attrs.get("preset", "?"), c.forcing.frequency, what),
                  fontsize=9)
     fig.text(0.005, 0.005, r"$t_0 = d\sqrt{\pi\rho_s/6E}$ = %.3g s, $V^* = d/t_0$ = %.3g m/s, $\sigma_0$ = %.3g Pa"
              % (attrs["t0"], attrs["vstar"], s0), fontsize=7, color="0.4")

@@ -13,6 +13,7 @@ from catalog.draws import Missing, WET_PAIRS, index, load, summarize  # noqa: E4
 from analysis.summary import slip_rate
 from analysis.thresholds import thresholds_of
 from physics.forcing import DRY_CYCLE, DRY_RAMP, WET_CYCLE, WET_RAMP
+from configs import params_of
 
 FREQUENCY = 1.0      # Hz: the paper's Mode I frequency (its Fig. 3A)
 PROTOCOLS = (("dry", DRY_CYCLE, DRY_RAMP), ("wet (i)", WET_CYCLE, WET_RAMP))
@@ -21,12 +22,13 @@ PROTOCOLS = (("dry", DRY_CYCLE, DRY_RAMP), ("wet (i)", WET_CYCLE, WET_RAMP))
 def _runs(preset, kind):
     """{"study": path, "paper literal": path} of the packing-1 1 Hz runs of ``kind`` that exist."""
     out = {}
-    for path, c in index(preset, replicates=True):
-        if c["forcing.kind"] != kind or c["layer.seed"] != 1 or c.get("start.replicate", 0) != 0 \
-                or c["load.tau_over_sigma0"] == 0 or abs(c["forcing.frequency"] - FREQUENCY) > 1e-9 \
-                or (kind == WET_CYCLE and abs(c["forcing.amplitude_over_sigma0"] - WET_PAIRS["i"]) > 1e-9):
+    for d in index(preset, replicates=True):
+        path, c = d.path, d.p
+        if c.forcing.kind != kind or c.layer.seed != 1 or c.start.replicate != 0 \
+                or c.load.tau_over_sigma0 == 0 or abs(c.forcing.frequency - FREQUENCY) > 1e-9 \
+                or (kind == WET_CYCLE and abs(c.forcing.amplitude_over_sigma0 - WET_PAIRS["i"]) > 1e-9):
             continue
-        tables = c["study_tables"]
+        tables = d.tables
         if any(t.endswith("_literal.table") for t in tables):
             out["paper literal"] = path
         elif any(t.endswith(("_dry.table", "_wet_i.table")) for t in tables):
@@ -37,8 +39,9 @@ def _runs(preset, kind):
 def _thresholds(preset, ramp_kind, prep):
     """(first slip, continuous sliding) sigma'/sigma0 of packing 1's threshold ramp on preparation ``prep``,
     or (None, None)."""
-    for path, c in index(preset):
-        if c["forcing.kind"] == ramp_kind and c["layer.seed"] == 1 and c["prep.kind"] == prep:
+    for d in index(preset):
+        path, c = d.path, d.p
+        if c.forcing.kind == ramp_kind and c.layer.seed == 1 and c.prep.kind == prep:
             a, s, _ = load(path)
             r = thresholds_of(a, s)
             return r["first"], r["sliding"]
@@ -57,12 +60,12 @@ def main(preset):
         for name, style in (("study", "b-"), ("paper literal", "r-")):
             a, s, prof = load(runs[name])
             if name == "study":                  # the thresholds of the study run's own preparation
-                first, sliding = _thresholds(preset, ramp, a["config"]["prep.kind"])
+                first, sliding = _thresholds(preset, ramp, params_of(a).prep.kind)
             m = summarize(a, s, prof)
             cyc = (s["t"] - a["ramp_time"]) / a["period"]
             on = cyc >= 0
-            sig = (s["sigma_eff_target"] if "sigma_eff_target" in s else s["sigma_n"] - s["P_base"]) / a["config"]["load.sigma0"]
-            text = "%s: mean %.3f, mode %s, max %.1e V*" % (name, a["config"]["forcing.mean_over_sigma0"],
+            sig = (s["sigma_eff_target"] if "sigma_eff_target" in s else s["sigma_n"] - s["P_base"]) / params_of(a).load.sigma0
+            text = "%s: mean %.3f, mode %s, max %.1e V*" % (name, params_of(a).forcing.mean_over_sigma0,
                                                           m["mode"], m["vmax_rate"])
             axes[0, j].plot(cyc[on], sig[on], style, lw=0.8, label=text)
             axes[1, j].semilogy(cyc[on], np.maximum(np.abs(slip_rate(a, s)[on]) / a["vstar"], 1e-9), style, lw=0.8)
@@ -70,7 +73,7 @@ def main(preset):
         for value, ls, what in ((first, "--", "first slip"), (sliding, ":", "continuous sliding")):
             if value is not None:
                 axes[0, j].axhline(value, color="k", ls=ls, lw=0.8, label="quasi-static %s %.3f" % (what, value))
-        axes[1, j].axhline(a["config"]["failure.velocity_over_vstar"], color="k", ls=":", lw=0.8)
+        axes[1, j].axhline(params_of(a).failure.velocity_over_vstar, color="k", ls=":", lw=0.8)
         axes[0, j].set(title="(%s) %s, %g Hz, packing 1" % ("AB"[j], label, FREQUENCY))
         axes[0, j].legend(fontsize=6, loc="lower right", framealpha=0.9)
         axes[2, j].set_xlabel("forcing cycles")

@@ -25,16 +25,17 @@ MIN_SAMPLES_PER_PERIOD = 4   # a record decimated below this (the 10 kHz row: 1e
 def ours(preset):
     """{label: per-cycle max rates / V*} of the shakedown table's runs."""
     out = {}
-    for path, c in index(preset, replicates=True):
-        if not any(t.endswith("_shakedown.table") for t in c["study_tables"]):
+    for d in index(preset, replicates=True):
+        path, c = d.path, d.p
+        if not any(t.endswith("_shakedown.table") for t in d.tables):
             continue
         a, s, _ = load(path)
         if len(s["t"]) < MIN_SAMPLES_PER_PERIOD * (s["t"][-1] - a["ramp_time"]) / a["period"]:
             USED.remove(path)                    # a decimated record (10 kHz): its table row has the counts
             continue
         mx, _ = cycle_extrema(s["t"], slip_rate(a, s), a["vstar"], a["period"], a["ramp_time"])
-        proto = "dry" if c["forcing.kind"] == DRY_CYCLE else "wet (i)"
-        out["%s, packing %d, %g Hz" % (proto, c["layer.seed"], c["forcing.frequency"])] = mx
+        proto = "dry" if c.forcing.kind == DRY_CYCLE else "wet (i)"
+        out["%s, packing %d, %g Hz" % (proto, c.layer.seed, c.forcing.frequency)] = mx
     return out
 
 

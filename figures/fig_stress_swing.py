@@ -34,9 +34,10 @@ PROTOCOLS = (("dry", DRY_CYCLE, None), ("wet (i)", WET_CYCLE, WET_PAIRS["i"]))
 def dry_wave_records(preset):
     """(config, attrs, series, profiles) of every dry record at >= WAVE_FMIN with stress profiles (all
     packings, replicates, steps and tau), by frequency, packing and replicate."""
-    for path, c in sorted(index(preset, replicates=True), key=lambda r: (r[1]["forcing.frequency"], r[1]["layer.seed"],
-                                                                       r[1].get("start.replicate", 0))):
-        if c["forcing.kind"] != DRY_CYCLE or c["forcing.frequency"] < WAVE_FMIN:
+    for d in sorted(index(preset, replicates=True), key=lambda r: (r.p.forcing.frequency, r.p.layer.seed,
+                                                                 r.p.start.replicate)):
+        path, c = d.path, d.p
+        if c.forcing.kind != DRY_CYCLE or c.forcing.frequency < WAVE_FMIN:
             continue
         attrs, s, prof = load(path)
         if prof and "sigma_yy" in prof:
@@ -64,14 +65,14 @@ def every_draw(preset):
                     n = int(np.count_nonzero((prof["t"] >= win[0]) & (prof["t"] <= win[1])))
                     steady = "| %.0f-%.0f | %d | %.2f | %.0f | %.2f |" % (
                         STEADY_SKIP_CYCLES, (win[1] - attrs["ramp_time"]) / attrs["period"], n, sa[0] / sa[-1], sc, sq)
-                    if c["load.tau_over_sigma0"] > 0:
+                    if c.load.tau_over_sigma0 > 0:
                         steady_qs.append(sq)
-            if c["load.tau_over_sigma0"] > 0:
+            if c.load.tau_over_sigma0 > 0:
                 speeds.append(speed)
                 qs.append(q)
             print("| %g | %g | %d.%d | %g | %.2f | %.2f | %.0f | %.0f | %.2f | %.1f %s" % (
-                c["forcing.frequency"], c["load.tau_over_sigma0"], c["layer.seed"], c.get("start.replicate", 0),
-                c["numerics.dt_over_tcrit"], amp[0] / amp[-1], phase[-1] - phase[0], speed, cc, q, q_dash, steady))
+                c.forcing.frequency, c.load.tau_over_sigma0, c.layer.seed, c.start.replicate,
+                c.numerics.dt_over_tcrit, amp[0] / amp[-1], phase[-1] - phase[0], speed, cc, q, q_dash, steady))
     if speeds:
         print("\nwave speed over %d dry runs under shear: %.0f +- %.0f m/s (range %.0f-%.0f); damped column Q %.2f +- "
               "%.2f (range %.2f-%.2f)\n" % (len(speeds), np.mean(speeds), np.std(speeds), min(speeds), max(speeds),
@@ -96,7 +97,7 @@ def over_windows(preset):
         for c0, c1 in zip(edges[:-1], edges[1:]):
             fit = column_over_window(attrs, prof, ramp + c0 * T, ramp + c1 * T)
             if np.isfinite(fit["Q"]):
-                print("| %s | %.0f-%.0f | %d | %.2f | %.0f | %.2f |" % (attrs.get("description", c["forcing.frequency"]),
+                print("| %s | %.0f-%.0f | %d | %.2f | %.0f | %.2f |" % (attrs.get("description", c.forcing.frequency),
                                                                      c0, c1, fit["profiles"], fit["ratio"], fit["c"],
                                                                      fit["Q"]))
 

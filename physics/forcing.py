@@ -39,7 +39,7 @@ from collections import namedtuple
 
 import numpy as np
 
-__all__ = ["Kind", "KINDS", "DRY_CYCLE", "WET_CYCLE", "DRY_RAMP", "WET_RAMP", "is_periodic", "is_wet", "is_ramp", "is_hold", "is_velocity", "wall_velocity", "criterion_window", "entry_phase", "waveform_entry_phase", "trough_cycles", "effective_stress",
+__all__ = ["Kind", "KINDS", "DRY_CYCLE", "WET_CYCLE", "DRY_RAMP", "WET_RAMP", "is_periodic", "is_wet", "is_ramp", "is_hold", "is_velocity", "wall_velocity", "observation_end", "criterion_window", "entry_phase", "waveform_entry_phase", "trough_cycles", "effective_stress",
            "top_normal_stress", "base_pressure", "force_table", "forcing_clock", "hold_kind"]
 
 Kind = namedtuple("Kind", "carrier waveform shear", defaults=("stress",))
@@ -97,6 +97,13 @@ def wall_velocity(p, t):
             after &= np.floor(since / (0.5 * fc.velocity_period_t0 * p.t0)) % 2 == 0
         v = np.where(after, fc.velocity_after_over_vstar * p.vstar, v)
     return v
+
+
+def observation_end(t_first, t_start, period, cycles):
+    """End [s] of a cyclic run observed ``cycles`` whole cycles past the cycle that holds its first slip at t_first
+    [s] (cycles counted from t_start [s], period [s]): failure.observe_cycles' stop."""
+    k = np.floor((t_first - t_start) / period + 1e-9)
+    return t_start + (k + 1 + cycles) * period
 
 
 def criterion_window(kind, window_t0, t0, period):

@@ -26,3 +26,11 @@ def run_line(table, line, wait=True):
     if not wait:
         return subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     return subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True)
+
+
+def full_config(keys, files=()):
+    """A whole resolved config (every key of configs/base.toml, ``keys`` set) as a record stores it:
+    what configs.params_of reads back. files: protocol TOMLs under configs/."""
+    import os
+    from configs import ROOT, load_params
+    return load_params([os.path.join(ROOT, "configs", f) for f in files], dict(keys), physics_checks=False).flat

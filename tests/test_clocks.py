@@ -60,8 +60,10 @@ def test_steps_up_and_down_stack_and_their_interval_holds_the_true_time():
     slabs = np.linspace(0, h, 25)[1:-1]
     tau1 = h ** 2 / (np.pi ** 2 * D) / t0
     half, rng = 6 * tau1, np.random.default_rng(7)
-    c = {"forcing.velocity_step_t0": 1000.0, "forcing.velocity_period_t0": 2 * half,
-         "forcing.velocity_over_vstar": 1.0, "forcing.velocity_after_over_vstar": 3.0}
+    from configs import params_of
+    from tests.study_helpers import full_config
+    c = params_of(dict(config=full_config({"forcing.velocity_step_t0": 1000.0, "forcing.velocity_period_t0": 2 * half,
+                                           "forcing.velocity_over_vstar": 1.0, "forcing.velocity_after_over_vstar": 3.0})))
     steps = clocks.steps_of(c, t0, 0.0, (1000.0 + 6 * half) * t0)
     assert len(steps) == 6 and [s[2:] for s in steps[:2]] == [(1.0, 3.0), (3.0, 1.0)]
     t = np.arange(0, 1000.0 + 6 * half, 20.0) * t0

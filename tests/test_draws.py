@@ -16,15 +16,20 @@ def test_fig2_draws_the_papers_loads_pair_only_when_both_rows_are_run(monkeypatc
     study's pair always; a literal row never pairs with a study row."""
     from catalog import draws as fig2_delay
 
+    import os
+    from catalog.draws import Draw
+    from configs import ROOT, load_params
+
     def run(kind, mean, table, amp=0.07):
-        return ("%s_%s_%s" % (kind, mean, table), {"forcing.kind": kind, "preset": "paper", "load.tau_over_sigma0": 0.2,
-                "forcing.frequency": 1.0, "forcing.amplitude_over_sigma0": amp, "forcing.mean_over_sigma0": mean,
-                "layer.seed": 1, "start.replicate": 0, "study_tables": [table]})
+        proto = "dry_cyclic.toml" if kind == "cyclic_sigma" else "wet_cyclic.toml"
+        p = load_params([os.path.join(ROOT, "configs", proto)], {"preset": "paper", "forcing.frequency": 1.0,
+                        "forcing.mean_over_sigma0": mean, "forcing.amplitude_over_sigma0": amp}, physics_checks=False)
+        return Draw("%s_%s_%s" % (kind, mean, table), p, [table])
     study = [run("cyclic_sigma", 0.80, "paper_dry.table"), run("cyclic_pressure", 0.24, "paper_wet_i.table")]
     lit_dry = run("cyclic_sigma", 0.75, "paper_literal.table")
     lit_wet = run("cyclic_pressure", 0.25, "paper_literal.table")
     one = fig2_delay.delay_pairs("paper", runs=study + [lit_dry], study=study)
-    assert [(lab, d, w) for lab, d, w in one] == [("the study's loads", study[0][0], study[1][0])]
+    assert [(lab, d, w) for lab, d, w in one] == [("the study's loads", study[0].path, study[1].path)]
     both = fig2_delay.delay_pairs("paper", runs=study + [lit_dry, lit_wet], study=study)
     assert [lab for lab, _, _ in both] == ["the paper's loads", "the study's loads"]
-    assert both[0][1:] == (lit_dry[0], lit_wet[0]) and both[1][1:] == (study[0][0], study[1][0])
+    assert both[0][1:] == (lit_dry.path, lit_wet.path) and both[1][1:] == (study[0].path, study[1].path)

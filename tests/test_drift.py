@@ -1,4 +1,5 @@
 """The tau = 0 controls' drift (analysis/drift.py)."""
+from tests.study_helpers import full_config
 
 
 def test_tau0_drift_tells_a_lasting_drift_from_a_one_window_step(monkeypatch):
@@ -9,7 +10,7 @@ def test_tau0_drift_tells_a_lasting_drift_from_a_one_window_step(monkeypatch):
     from analysis import drift as tau0_drift
     T, t0, vstar = 3.0, 1.0, 1.0                          # d = V* t0 = 1
     t = np.arange(0.0, 200 * T, T / 6)
-    attrs = dict(config={}, vstar=vstar, period=T, ramp_time=0.0, t0=t0)
+    attrs = dict(config=full_config({}), vstar=vstar, period=T, ramp_time=0.0, t0=t0)
     drift, per_period, peaks, _ = tau0_drift.drift_row(attrs, dict(t=t, x_top=-3e-4 * t), windows=(1, 10, 100, 300))
     assert abs(drift + 3e-4 * t[-1]) < 1e-12 and abs(per_period - 6) < 1e-9
     assert np.allclose(peaks[:3], 3e-4) and peaks[3] is None

@@ -136,9 +136,11 @@ def test_the_summary_flags_a_run_the_stop_rule_ended_in_a_slide():
     cycles 0 and 2, stopped at 2.7 cycles by a 2-cycle stop rule: flagged, its last slide from 2.5 cycles;
     the same stopped at 2.4 (its last slide in cycle 0) or run to its whole duration is not flagged."""
     from analysis.summary import summarize
+    from tests.study_helpers import full_config
     cfg = {"forcing.kind": "cyclic_sigma", "forcing.frequency": 1.0, "load.tau_over_sigma0": 0.5, "layer.seed": 1,
            "forcing.mean_over_sigma0": 0.8, "forcing.amplitude_over_sigma0": 0.07, "failure.velocity_over_vstar": TH,
            "failure.window_t0": 0.05, "failure.stop_cycles": 2.0, "forcing.cycles": 4.0, "grains.d": 1.0}
+    cfg = full_config(cfg)
     attrs = dict(config=cfg, t0=1.0, vstar=VSTAR, period=T, ramp_time=0.0, f_sim=1.0)
 
     def run(t_end, c=cfg):
@@ -159,9 +161,11 @@ def test_the_summary_reads_the_slip_after_the_first_cycle_and_the_slides_duratio
     the windows whose overlap is under 1/10 of the pulse's rate (2 x 0.005 T), 0.14 T; the rate after the first
     cycle is the later slips' 1e-3 V*, or 0 where only the first cycle slips."""
     from analysis.summary import summarize
+    from tests.study_helpers import full_config
     cfg = {"forcing.kind": "cyclic_sigma", "forcing.frequency": 1.0, "load.tau_over_sigma0": 0.5, "layer.seed": 1,
            "forcing.mean_over_sigma0": 0.8, "forcing.amplitude_over_sigma0": 0.07, "failure.velocity_over_vstar": TH,
            "failure.window_t0": 0.05, "failure.stop_cycles": 0.0, "forcing.cycles": 4.0, "grains.d": 1.0}
+    cfg = full_config(cfg)
     attrs = dict(config=cfg, t0=1.0, vstar=VSTAR, period=T, ramp_time=0.0, f_sim=1.0)
 
     def run(cycles_slipping):

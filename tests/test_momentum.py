@@ -1,4 +1,5 @@
 """The momentum balance of Eq. 18 and the stress wave (analysis/momentum.py) on synthetic profiles."""
+from tests.study_helpers import full_config
 import numpy as np
 import pytest
 
@@ -130,7 +131,7 @@ def test_momentum_closure_reads_a_balanced_layer_as_closed_and_an_unbalanced_one
     zero = np.zeros_like(y)
     prof = dict(t=t, y_centre=y, density=zero + 2.0, vx=zero, vy=zero, sigma_yy=1.0 + 2.0 * y * (1 + 0.1 * np.sin(t))[:, None],
                 P_grid=P, grid_dy=np.full(t.size, 0.05))
-    attrs = dict(config={"grains.E": 1.0, "grains.d": 1.0}, y_bottom=0.0, ramp_time=0.0, period=1.0)
+    attrs = dict(config=full_config({"grains.E": 1.0, "grains.d": 1.0}), y_bottom=0.0, ramp_time=0.0, period=1.0)
     m = momentum_closure.closure(attrs, {"t_fail": 6.0}, prof)
     assert m["profiles"] == 30 and m["ratio"] < 1e-9                       # t in (3, 6]: 30 profiles
     m = momentum_closure.closure(attrs, {"t_fail": 6.0}, dict(prof, sigma_yy=1.0 - 2.0 * y * (1 + 0.1 * np.sin(t))[:, None]))

@@ -1,4 +1,5 @@
 """The wet-dry delay over the draws (analysis/onset_delay.py)."""
+from tests.study_helpers import full_config
 import pytest
 
 
@@ -35,7 +36,7 @@ def test_onset_delay_times_a_burst_by_its_peak_in_the_window_that_crossed(monkey
     t_on] is the slip's time; nan where no sample falls in the window."""
     import numpy as np
     from analysis.onset_delay import burst_peak
-    attrs = dict(config={"failure.window_t0": 1000.0, "forcing.kind": "cyclic_sigma"}, t0=1e-6, period=0.01,
+    attrs = dict(config=full_config({"failure.window_t0": 1000.0, "forcing.kind": "cyclic_sigma"}), t0=1e-6, period=0.01,
                  ramp_time=0.0)
     t = np.linspace(0, 0.02, 2001)
     v = 1e-6 + np.exp(-((t - 0.0071) / 2e-4) ** 2) + 2 * np.exp(-((t - 0.0150) / 2e-4) ** 2)   # the later one: bigger

@@ -1,4 +1,5 @@
 """The wet layer's pressure lag (analysis/pressure_lag.py)."""
+from tests.study_helpers import full_config
 
 
 def test_pressure_lag_reads_the_ramp_rate_from_the_run_and_the_skeleton_from_the_rows(monkeypatch):
@@ -7,8 +8,10 @@ def test_pressure_lag_reads_the_ramp_rate_from_the_run_and_the_skeleton_from_the
     dphi / ((1 - phi) dP) over beta phi. At the onset of sliding, sigma'_n by the base, mean and top pressure."""
     import numpy as np
     from analysis import pressure_lag
+    from physics.pore_fluid_ref import calibrated_k_c
     s0, r, beta, eta, k = 1e7, 2e7, 1e-9, 1e-3, 1e-11
-    attrs = dict(config={"load.sigma0": s0, "fluid.beta": beta, "fluid.eta": eta, "fluid.k_mean": k}, phi0=0.18)
+    attrs = dict(config=full_config({"load.sigma0": s0, "fluid.beta": beta, "fluid.eta": eta, "fluid.k_mean": k}), phi0=0.18,
+                 k_c=calibrated_k_c(k, 0.18), phi0_grid=0.18)      # the run's own k_c (engines/pore_fluid.py)
     t = np.linspace(0.0, 0.2, 2001)
     s = dict(t=t, P_base=r * t, P_top=r * t - 1e5)
     tp = np.linspace(0.0, 0.2, 201)

@@ -81,6 +81,13 @@ def test_static_saturated_layer_obeys_terzaghi(work_dir, tiny_packing):
     # Carman-Kozeny (Eq. 7) calibrated so that the mean permeability at phi0 is Table 1's k
     from physics.pore_fluid_ref import carman_kozeny
     assert carman_kozeny(attrs["phi0_grid"], attrs["k_c"]) == pytest.approx(p.fluid.k_mean)
+    # the analysis reads the run's own k_c: its permeability at the run's grid porosity is the run's k_mean,
+    # where a k_c calibrated again on the layer's phi0 (which the grid's differs from) would not be
+    from analysis.pressure_lag import run_k_c
+    from physics.pore_fluid_ref import calibrated_k_c
+    n = p.fluid.carman_kozeny_exponent
+    assert carman_kozeny(attrs["phi0_grid"], run_k_c(attrs), n) == pytest.approx(p.fluid.k_mean, rel=1e-12)
+    assert attrs["phi0_grid"] == attrs["phi0"] or calibrated_k_c(p.fluid.k_mean, attrs["phi0"], n) != run_k_c(attrs)
     # the alternating walls' 2x grains over-fill some wall-row nodes of the 2 d grid: those are floored at
     # the densest disk packing, so the grid holds a little less solid than the layer (docs/stability.md)
     assert attrs["phi0"] - 1e-9 <= attrs["phi0_grid"] < attrs["phi0"] + 0.03

@@ -1,5 +1,6 @@
 """The slip ladder of a ramp and its prediction for a cycle (analysis/slip_ladder.py), on a synthetic ramp
 with one arrested slip and a slide that goes on."""
+from tests.study_helpers import full_config
 import numpy as np
 import pytest
 
@@ -13,7 +14,7 @@ def ramp(wet=False):
     sliding at 0.2 d/s from 75 s on (V* = 1 m/s, d = 1 m, criterion 1e-4 V* over 1 s)."""
     t = np.arange(0.0, 100.0, 0.1)
     x = 1e-7 * t + np.clip(t - 40.0, 0.0, 5.0) * 0.1 + np.clip(t - 75.0, 0.0, None) * 0.2
-    config = {"load.sigma0": S0, "failure.window_t0": 1.0, "failure.velocity_over_vstar": 1e-4, "grains.d": 1.0}
+    config = full_config({"load.sigma0": S0, "failure.window_t0": 1.0, "failure.velocity_over_vstar": 1e-4, "grains.d": 1.0})
     s = dict(t=t, x_top=x, sigma_eff_target=S0 * (1.0 - RATE * t), sigma_n=np.full_like(t, S0))
     if wet:     # the layer's mean pressure lags the base's by 0.02 sigma0
         s["P_mean"] = S0 * (RATE * t - 0.02)
@@ -61,14 +62,16 @@ def test_only_rungs_between_trough_and_mean_are_reached_by_the_cycle():
 
 
 def test_cycle_window_by_carrier():
-    dry = {"forcing.kind": "cyclic_sigma", "forcing.mean_over_sigma0": 0.80, "forcing.amplitude_over_sigma0": 0.07}
-    wet = dict(dry, **{"forcing.kind": "cyclic_pressure", "forcing.mean_over_sigma0": 0.24, "load.sigma0": S0})
+    from configs import params_of
+    dry = params_of(dict(config=full_config({"forcing.kind": "cyclic_sigma", "forcing.mean_over_sigma0": 0.80,
+                                             "forcing.amplitude_over_sigma0": 0.07})))
+    wet = dry.replace(**{"forcing.kind": "cyclic_pressure", "forcing.mean_over_sigma0": 0.24, "load.sigma0": S0})
     assert slip_ladder.cycle_window(dry) == pytest.approx((0.73, 0.80))
     assert slip_ladder.cycle_window(wet) == pytest.approx((0.69, 0.76))   # P = 0.24 +- 0.07: sigma' = 1 - P
     t = np.linspace(0.0, 2.0, 201)
     s = dict(t=t, sigma_n=np.full_like(t, S0), P_mean=S0 * (0.24 + 0.05 * np.sin(np.pi * t)))
-    assert slip_ladder.window(dict(config=wet), s, "layer") == pytest.approx((0.71, 0.76))
-    assert slip_ladder.window(dict(config=wet), s, "base") == pytest.approx((0.69, 0.76))
+    assert slip_ladder.window(dict(config=wet.flat), s, "layer") == pytest.approx((0.71, 0.76))
+    assert slip_ladder.window(dict(config=wet.flat), s, "base") == pytest.approx((0.69, 0.76))
 
 
 def test_arrested_slips_counts_the_slides_that_stop():

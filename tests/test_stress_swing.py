@@ -1,4 +1,5 @@
 """The swing of sigma'_yy inside the layer and the damped column (analysis/stress_swing.py)."""
+from tests.study_helpers import full_config
 import pytest
 
 from tests.conftest import tiny_params
@@ -14,7 +15,7 @@ def test_stress_swing_profile_is_over_the_imposed_amplitude_before_failure_or_th
     late = np.where(t > 7.0, 3.0, 1.0)                                      # the swing triples after t = 7
     sig = sigma0 * (0.8 + 0.07 * np.outer(np.sin(2 * np.pi * t) * late, [2.0, 1.0]))
     prof = dict(t=t, sigma_yy=sig, y_centre=np.tile([0.1, 0.3], (t.size, 1)))
-    attrs = dict(config={"forcing.amplitude_over_sigma0": 0.07, "load.sigma0": sigma0}, period=T, t_fail=6.0)
+    attrs = dict(config=full_config({"forcing.amplitude_over_sigma0": 0.07, "load.sigma0": sigma0}), period=T, t_fail=6.0)
     y, r, n = fig_stress_swing.swing_profile(attrs, prof)
     assert np.allclose(y, [0.0, 1.0]) and np.allclose(r, [2.0, 1.0], rtol=1e-3) and n == 301
     attrs["t_fail"] = float("nan")

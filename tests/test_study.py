@@ -205,7 +205,7 @@ def test_a_run_file_under_another_rows_name_is_that_rows_error_not_its_run(work_
     from catalog.draws import index
     os.environ["GOUGE_TABLES"] = table
     try:
-        assert [p for p, _ in index("tiny")] == [a.run_file]    # the figures draw row a only
+        assert [d.path for d in index("tiny")] == [a.run_file]    # the figures draw row a only
     finally:
         del os.environ["GOUGE_TABLES"]
     out = subprocess.run([sys.executable, "yade_scripts/collect_results.py", table], cwd=ROOT, capture_output=True,

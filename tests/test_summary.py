@@ -1,10 +1,11 @@
 """A run's summary in words (analysis/summary.py outcome_lines): the verdict, and whether the run could decide it."""
+from tests.study_helpers import full_config
 from analysis.summary import outcome_lines
 
 
 def _cyclic(**m):
-    attrs = dict(run_name="r", config={"forcing.kind": "cyclic_pressure", "failure.velocity_over_vstar": 1e-4,
-                                       "failure.sustain_t0": 3000.0})
+    attrs = dict(run_name="r", config=full_config({"forcing.kind": "cyclic_pressure", "failure.velocity_over_vstar": 1e-4,
+                                       "failure.sustain_t0": 3000.0}))
     base = dict(mode="III", t_fail=1e-3, t_fail_t0=2.0, t_fail_cycles=0.006, vmax_rate=1.6e-2, first_cycle_vmax=1.3e-2,
                 phi0=0.187, phi_f=0.198, cycles=10.0, sim_t0=900.0, slide_at_stop=False)
     return attrs, dict(base, **m)

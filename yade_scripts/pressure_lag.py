@@ -37,9 +37,9 @@ def cyclic_table(runs):
     print("\n| pair | f [Hz] | packing | mode | cycles | |P_top/P_base| | phase [rad] | Table 1: modulus | phase "
           "| S/βφ from the modulus | from the phase | complex S/βφ from both |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
-    wet = [(p, c) for p, c in runs if c["forcing.kind"] == WET_CYCLE and c["load.tau_over_sigma0"] > 0]
-    for path, c in sorted(wet, key=lambda r: (-r[1]["forcing.amplitude_over_sigma0"], r[1]["forcing.frequency"],
-                                              r[1]["layer.seed"])):
+    wet = [d for d in runs if d.p.forcing.kind == WET_CYCLE and d.p.load.tau_over_sigma0 > 0]
+    for d in sorted(wet, key=lambda r: (-r.p.forcing.amplitude_over_sigma0, r.p.forcing.frequency, r.p.layer.seed)):
+        path, c = d.path, d.p
         attrs, s, prof = load(path)
         got = penetration(attrs, s)
         if got is None:
@@ -48,23 +48,24 @@ def cyclic_table(runs):
         table1 = column_response(*table1_column(attrs))
         both = complex_storage(ratio, attrs)
         print("| %s | %g | %d | %s | %d | %.3f | %+.2f | %.3f | %+.2f | %.2f | %.2f | %.2f %+.2fi |" % (
-            "i" if c["forcing.amplitude_over_sigma0"] > 0.06 else "ii", c["forcing.frequency"], c["layer.seed"],
+            "i" if c.forcing.amplitude_over_sigma0 > 0.06 else "ii", c.forcing.frequency, c.layer.seed,
             summarize(attrs, s, prof)["mode"], n, abs(ratio), cmath.phase(ratio), abs(table1),
             cmath.phase(table1), *storage_fits(ratio, attrs), both.real, both.imag))
 
 
 def _key(c):
-    return c["prep.kind"], c["layer.seed"], c["forcing.rate_over_sigma0"], c["preset"]
+    return c.prep.kind, c.layer.seed, c.forcing.rate_over_sigma0, c.preset
 
 
 def main(preset):
     runs = index(preset)
-    wet = [(p, c) for p, c in runs if c["forcing.kind"] == WET_RAMP and c["forcing.rate_over_sigma0"] > 0]
-    dry = {_key(c): p for p, c in runs if c["forcing.kind"] == DRY_RAMP}
+    wet = [d for d in runs if d.p.forcing.kind == WET_RAMP and d.p.forcing.rate_over_sigma0 > 0]
+    dry = {_key(d.p): d.path for d in runs if d.p.forcing.kind == DRY_RAMP}
     print("| preparation | packing | rate [σ0/s] | window [s] | measured lag [σ0] | Table 1 | rows, β φ | "
           "rows, β φ + skeleton | skeleton / β φ | σ'n at sliding: by P_base / P_mean / P_top | dry |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
-    for path, c in sorted(wet, key=lambda r: (r[1]["prep.kind"], r[1]["forcing.rate_over_sigma0"], r[1]["layer.seed"])):
+    for d in sorted(wet, key=lambda r: (r.p.prep.kind, r.p.forcing.rate_over_sigma0, r.p.layer.seed)):
+        path, c = d.path, d.p
         attrs, s, prof = load(path)
         m = summarize(attrs, s, prof)
         if not m.get("t_fail") or "phi_grid" not in prof:
@@ -74,7 +75,7 @@ def main(preset):
         d = dry.get(_key(c))
         dry_sliding = summarize(*load(d)).get("sliding") if d else None
         print("| %s | %d | %g | %.3f-%.3f | %.4f | %.4f | %.4f | %.4f | %.2f | %s | %s |" % (
-            c["prep.kind"], c["layer.seed"], c["forcing.rate_over_sigma0"], WINDOW[0] * m["t_fail"],
+            c.prep.kind, c.layer.seed, c.forcing.rate_over_sigma0, WINDOW[0] * m["t_fail"],
             WINDOW[1] * m["t_fail"], *row, "%.3f / %.3f / %.3f" % slid if slid else "-",
             "%.3f" % dry_sliding if dry_sliding else "-"))
     cyclic_table(runs)

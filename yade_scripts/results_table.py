@@ -18,6 +18,7 @@ from analysis.timescales import injection_lambda  # noqa: E402
 from catalog.draws import INJECTION_RATE, WET_PAIRS, find, index, load, per_frequency, summarize  # noqa: E402
 from configs import load_params  # noqa: E402
 from physics.forcing import DRY_CYCLE, DRY_RAMP, WET_CYCLE, WET_RAMP  # noqa: E402
+from configs import params_of  # noqa: E402
 
 SETS = (("dry (Protocol 1)", DRY_CYCLE, None, False), ("wet pair (i)", WET_CYCLE, WET_PAIRS["i"], False),
         ("wet pair (ii)", WET_CYCLE, WET_PAIRS["ii"], False), ("wet tau = 0", WET_CYCLE, WET_PAIRS["i"], True),
@@ -35,9 +36,9 @@ def main(preset):
         sel = per_frequency(runs, kind, preset, amp, tau0)
         if not sel:
             continue
-        a0 = load(next(iter(sel.values())))[0]["config"]
-        print("\n### %s (mean %.4g sigma0, amplitude %.3g sigma0)\n" % (title, a0["forcing.mean_over_sigma0"],
-                                                                       a0["forcing.amplitude_over_sigma0"]))
+        a0 = params_of(load(next(iter(sel.values())))[0])
+        print("\n### %s (mean %.4g sigma0, amplitude %.3g sigma0)\n" % (title, a0.forcing.mean_over_sigma0,
+                                                                       a0.forcing.amplitude_over_sigma0))
         print("| f [Hz] | mode | t_fail [t0] | max V/V* | phi0 | phi_f | drift/cycle | max dh/h0 | cost [s] |")
         print("|---|---|---|---|---|---|---|---|---|")
         for f, path in sel.items():
@@ -71,15 +72,16 @@ def main(preset):
 def chen_spiers(runs, preset):
     """Eq. 2 against the failure points of every failing sheared run: mu_f = tau / sigma'_n(t_fail), phi_f."""
     pts, mu_sc = [], None
-    for path, c in runs:
-        if c["preset"] != preset or c["load.tau_over_sigma0"] == 0:
+    for d in runs:
+        path, c = d.path, d.p
+        if c.preset != preset or c.load.tau_over_sigma0 == 0:
             continue
         a, s, p = load(path)
         m = summarize(a, s, p)
-        mu_sc = c["grains.mu_g"]
+        mu_sc = c.grains.mu_g
         if m["t_fail"] is not None:
             seff = np.interp(m["t_fail"], s["t"], s["reaction_n"])
-            pts.append((m["phi_f"], c["load.tau_over_sigma0"] * c["load.sigma0"] / seff))
+            pts.append((m["phi_f"], c.load.tau_over_sigma0 * c.load.sigma0 / seff))
     fit = chen_spiers_points(pts, mu_sc)
     if fit is None:
         return

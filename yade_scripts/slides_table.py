@@ -26,26 +26,27 @@ TABLES = ("_dry.table", "_wet_i.table", "_wet_ii.table", "_literal.table", "_rep
 
 
 def main(preset, fmax):
-    runs = [(p, c) for p, c in index(preset, replicates=True)
-            if any(t.endswith(TABLES) for t in c["study_tables"]) and is_periodic(c["forcing.kind"])
-            and c["forcing.frequency"] <= fmax]
+    runs = [d for d in index(preset, replicates=True)
+            if any(t.endswith(TABLES) for t in d.tables) and is_periodic(d.p.forcing.kind)
+            and d.p.forcing.frequency <= fmax]
     print("| protocol | loads | f [Hz] | packing | slide | start [cycles] | σ'n start | σ'n arrest | peak σ'n "
           "| peak − arrest | duration [T] | max rate [V*] |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
-    for path, c in sorted(runs, key=lambda r: (r[1]["forcing.kind"], r[1]["forcing.mean_over_sigma0"],
-                                               r[1]["forcing.frequency"], r[1]["layer.seed"])):
+    for d in sorted(runs, key=lambda r: (r.p.forcing.kind, r.p.forcing.mean_over_sigma0, r.p.forcing.frequency,
+                                         r.p.layer.seed)):
+        path, c = d.path, d.p
         attrs, s, prof = load(path)
         if summarize(attrs, s, prof)["mode"] == "non-failure":
             continue
-        wet = c["forcing.kind"] == WET_CYCLE
-        mean, amp = c["forcing.mean_over_sigma0"], c["forcing.amplitude_over_sigma0"]
+        wet = c.forcing.kind == WET_CYCLE
+        mean, amp = c.forcing.mean_over_sigma0, c.forcing.amplitude_over_sigma0
         peak = (1.0 - mean + amp) if wet else mean + amp      # σ'n peak: wet σ0 - (P0 - ΔP), dry σn mean + Δσn
         pair = next((k for k, a in WET_PAIRS.items() if abs(amp - a) < 1e-9), "?")
         label = ("wet (%s)" % pair) if wet else "dry"
-        loads = "paper" if any(t.endswith("_literal.table") for t in c["study_tables"]) else "rule"
+        loads = "paper" if any(t.endswith("_literal.table") for t in d.tables) else "rule"
         for k, (start, s0, s1, dur, vmax) in enumerate(slide_rows(attrs, s), start=1):
             print("| %s | %s | %g | %d.%d | %d | %.2f | %.3f | %s | %.3f | %s | %s | %.2g |" % (
-                label, loads, c["forcing.frequency"], c["layer.seed"], c.get("start.replicate", 0), k, start,
+                label, loads, c.forcing.frequency, c.layer.seed, c.start.replicate, k, start,
                 s0, "-" if s1 is None else "%.3f" % s1, peak, "-" if s1 is None else "%.3f" % (peak - s1),
                 "no arrest" if dur is None else "%.2f" % dur, vmax))
 

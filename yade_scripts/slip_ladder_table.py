@@ -28,6 +28,7 @@ from catalog.draws import regime_rows  # noqa: E402
 from analysis.slip_ladder import MEASURES, ladder, ladder_lines, net_slip, rungs_in_window, rungs_text, window  # noqa: E402
 from catalog.runfile import read_run  # noqa: E402
 from physics.forcing import WET_RAMP, is_ramp  # noqa: E402
+from configs import params_of  # noqa: E402
 
 
 RAMP_TABLES = ("_thresholds", "_ladder_ramps")    # the packings' ladders, and the replicates' own
@@ -39,12 +40,13 @@ def ladders(preset, tables=RAMP_TABLES, runs=None):
     ramps of ``tables``: by default the packings' (<preset>_thresholds table) and the perturbed replicates'
     (<preset>_ladder_ramps). runs: the study's index (figures/common.py), read here if not given."""
     out = {}
-    for path, c in (index(preset, replicates=True) if runs is None else runs):
-        if not is_ramp(c["forcing.kind"]) or not any(n in t for t in c["study_tables"] for n in tables):
+    for d in (index(preset, replicates=True) if runs is None else runs):
+        path, c = d.path, d.p
+        if not is_ramp(c.forcing.kind) or not any(n in t for t in d.tables for n in tables):
             continue
         a, s, _ = load(path)
-        key = ("wet" if c["forcing.kind"] == WET_RAMP else "dry", c["prep.kind"], c["layer.walls"],
-               c["layer.seed"], c.get("start.replicate", 0))
+        key = ("wet" if c.forcing.kind == WET_RAMP else "dry", c.prep.kind, c.layer.walls,
+               c.layer.seed, c.start.replicate)
         out[key] = {m: ladder(a, s, m) for m in MEASURES}
     return out
 
@@ -100,8 +102,8 @@ def main(preset):
         if r["tau0"] or r["mode"] == regimes.MEAN_LOAD_SLIDE:
             continue
         a, s, _ = load(os.path.join(ROOT, r["record"]))
-        c = a["config"]
-        rungs, whose = ladder_of(lad, (r["protocol"], c["prep.kind"], c["layer.walls"], r["packing"]), r["replicate"])
+        c = params_of(a)
+        rungs, whose = ladder_of(lad, (r["protocol"], c.prep.kind, c.layer.walls, r["packing"]), r["replicate"])
         if rungs is None:
             continue
         cells, fails = [], r["mode"] != "non-failure"

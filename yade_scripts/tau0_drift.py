@@ -37,12 +37,12 @@ def full_resolution(preset):
 def main(preset):
     full = full_resolution(preset)
     failing = []
-    runs = [(p, c) for p, c in index(preset) if c["load.tau_over_sigma0"] == 0
-            and is_periodic(c["forcing.kind"])]
+    runs = [d for d in index(preset) if d.p.load.tau_over_sigma0 == 0 and is_periodic(d.p.forcing.kind)]
     print("| protocol | f [Hz] | packing | mode | cycles | drift [d] | samples a period | "
           + " | ".join("W = %d T" % k for k in WINDOWS_T) + " | read from |")
     print("|" + "---|" * (8 + len(WINDOWS_T)))
-    for path, c in sorted(runs, key=lambda r: (r[1]["forcing.kind"], r[1]["forcing.frequency"])):
+    for d in sorted(runs, key=lambda r: (r.p.forcing.kind, r.p.forcing.frequency)):
+        path, c = d.path, d.p
         src = full.get(path, path)
         recorded = load(path)                               # the study's summary (the record's, if there is one)
         summ = summarize(*recorded)
@@ -51,11 +51,11 @@ def main(preset):
         if summ["mode"] != "non-failure":
             failing.append((src, c, attrs, s))
         print("| %s | %g | %d | %s | %.0f | %+.2e | %.1f | %s | %s |" % (
-            "wet (i)" if c["forcing.kind"] == WET_CYCLE else "dry", c["forcing.frequency"],
-            c["layer.seed"], summ["mode"], summ["cycles"], drift, per_period,
+            "wet (i)" if c.forcing.kind == WET_CYCLE else "dry", c.forcing.frequency,
+            c.layer.seed, summ["mode"], summ["cycles"], drift, per_period,
             " | ".join("-" if v is None else "%.1e (cycle %.0f)" % (v, k) for v, k in zip(peaks, at)),
             "run file" if src != path else "record"))
-    print("\nrates: max |net slip over W| / (W V*) after the ramp; v_th = %g" % c["failure.velocity_over_vstar"])
+    print("\nrates: max |net slip over W| / (W V*) after the ramp; v_th = %g" % c.failure.velocity_over_vstar)
     for path, c, attrs, s in failing:
         n = max(BLOCK_CYCLES, int(np.ceil((s["t"][-1] - attrs["ramp_time"]) / attrs["period"] / MAX_BLOCKS)))
         print("\n%s (%s): per %d periods\n" % (os.path.basename(path), "run file" if path in full.values() else

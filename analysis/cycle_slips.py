@@ -1,0 +1,72 @@
+"""Failure cycle by cycle (docs/analysis.md, "Failure cycle by cycle"): in each forcing cycle of a cyclic run, how
+fast the top wall slipped, how far, and whether it arrested before the next cycle, so that a slip of a few times
+the 1e-4 V* criterion is told from the paper's Mode I slide (peaks near 1e-2 V*, failing and arresting with every
+cycle: its Sec. 3.1, Fig. 3A), and the porosity each cycle adds (the ratchet, its Sec. 3.3).
+
+``per_cycle`` returns, for each whole cycle k = 0, 1, ... after t_start (and the last part cycle, flagged):
+- ``peak_rate``: max |net slip rate over the criterion's window W| / V* over the cycle (the recorder's measure);
+- ``peak_v``: max |V_top| / V* (instantaneous; carries the wall's elastic oscillation too);
+- ``slip_d``: net displacement of the top wall over the cycle / d (the elastic back-and-forth nets ~0);
+- ``failed``: peak_rate above the criterion v_th; ``arrested``: failed, and the windowed rate is back under
+  v_th by the cycle's end;
+- ``dphi``: porosity at the cycle's end minus at its start.
+Pure numpy.
+"""
+import numpy as np
+
+__all__ = ["per_cycle", "cycles_after_first", "compact", "MAX_ROWS"]
+
+MAX_ROWS = 200     # per-cycle rows a summary keeps; a longer run keeps groups of whole cycles (``group``)
+
+
+def per_cycle(t, x, vx, phi, rate, period, t_start, vstar, v_th, d):
+    """[dict(cycle, part, peak_rate, peak_v, slip_d, failed, arrested, dphi)] over the cycles after t_start [s]
+    (module docstring). t [s], x, vx: top-wall x [m] and velocity [m/s]; phi: porosity; rate: windowed net slip
+    rate [m/s]; v_th: criterion / V*; d [m]."""
+    t, x, vx, phi, rate = (np.asarray(a, float) for a in (t, x, vx, phi, rate))
+    out = []
+    k = 0
+    gap = 1.5 * float(np.median(np.diff(t))) if t.size > 1 else 0.0   # a cycle ending within a sample is whole
+    while True:
+        a, b = t_start + k * period, t_start + (k + 1) * period
+        m = (t >= a) & (t < b)
+        if m.sum() < 2:
+            break
+        part = b > t[-1] + gap
+        r = np.abs(rate[m]) / vstar
+        failed = bool(r.max() > v_th)
+        out.append(dict(cycle=k, part=bool(part), peak_rate=float(r.max()),
+                        peak_v=float(np.max(np.abs(vx[m])) / vstar),
+                        slip_d=float((x[m][-1] - x[m][0]) / d), failed=failed,
+                        arrested=bool(failed and r[-1] <= v_th), dphi=float(phi[m][-1] - phi[m][0])))
+        if part:
+            break
+        k += 1
+    return out
+
+
+def cycles_after_first(rows):
+    """Whole cycles observed after the cycle of the first failure (None if no cycle failed)."""
+    first = next((r["cycle"] for r in rows if r["failed"]), None)
+    if first is None:
+        return None
+    return sum(1 for r in rows if r["cycle"] > first and not r["part"])
+
+
+def compact(rows, max_rows=MAX_ROWS):
+    """The rows as columns for a summary ({field: list}, ``group``: cycles a row holds); beyond max_rows, rows
+    of ``group`` whole cycles: the max of the peaks, the sum of slips and dphi, failed if any failed, arrested if
+    the group's last failing cycle arrested."""
+    fields = ("cycle", "part", "peak_rate", "peak_v", "slip_d", "failed", "arrested", "dphi")
+    g = max(1, int(np.ceil(len(rows) / max_rows)))
+    grouped = []
+    for i in range(0, len(rows), g):
+        chunk = rows[i:i + g]
+        fails = [r for r in chunk if r["failed"]]
+        grouped.append(dict(cycle=chunk[0]["cycle"], part=chunk[-1]["part"],
+                            peak_rate=max(r["peak_rate"] for r in chunk), peak_v=max(r["peak_v"] for r in chunk),
+                            slip_d=sum(r["slip_d"] for r in chunk), failed=bool(fails),
+                            arrested=bool(fails and fails[-1]["arrested"]), dphi=sum(r["dphi"] for r in chunk)))
+    out = {f: [r[f] for r in grouped] for f in fields}
+    out["group"] = g
+    return out

@@ -1,0 +1,54 @@
+"""Failure cycle by cycle (analysis/cycle_slips.py) and the observation stop (physics.forcing.observation_end) on
+synthetic runs with a known answer."""
+import numpy as np
+import pytest
+
+from analysis import cycle_slips
+from analysis.failure import windowed_slip_rate
+from physics.forcing import observation_end
+
+T, D, VSTAR, VTH = 1.0, 1.0, 1.0, 1e-4
+
+
+def slipping_run():
+    """6 cycles: a slip of 0.5 d over 0.1 T in cycles 1 and 3 (arrested), a slide from 5.5 T to the end."""
+    t = np.arange(0.0, 6.0, 1e-3)
+    x = 0.5 * np.clip((t - 1.2) / 0.1, 0, 1) + 0.5 * np.clip((t - 3.2) / 0.1, 0, 1) + 0.2 * np.clip(t - 5.5, 0, None)
+    vx = np.gradient(x, t)
+    phi = 0.18 + 0.001 * np.floor(t)        # a ratchet of 1e-3 a cycle, stepping at each cycle's start
+    rate = np.nan_to_num(windowed_slip_rate(t, x, 0.05 * T))
+    return t, x, vx, phi, rate
+
+
+def test_each_cycle_reads_its_own_slip_peak_and_arrest():
+    rows = cycle_slips.per_cycle(*slipping_run(), T, 0.0, VSTAR, VTH, D)
+    assert [r["cycle"] for r in rows] == [0, 1, 2, 3, 4, 5] and rows[-1]["part"] is False
+    assert [r["failed"] for r in rows] == [False, True, False, True, False, True]
+    assert [r["arrested"] for r in rows] == [False, True, False, True, False, False]   # the last slide goes on
+    assert rows[1]["slip_d"] == pytest.approx(0.5, abs=1e-3) and rows[5]["slip_d"] == pytest.approx(0.1, abs=1e-3)
+    assert rows[1]["peak_rate"] == pytest.approx(5.0, rel=1e-2)        # 0.5 d in 0.1 T, windowed over 0.05 T
+    assert rows[1]["peak_v"] == pytest.approx(5.0, rel=1e-2)
+    assert rows[2]["dphi"] == pytest.approx(0.0, abs=1e-12)             # the ratchet's step lies at the cycle edge
+    assert cycle_slips.cycles_after_first(rows) == 4
+
+
+def test_no_failure_has_no_cycles_after_it_and_a_part_cycle_is_flagged():
+    t = np.arange(0.0, 2.5, 1e-3)
+    flat = np.zeros_like(t)
+    rows = cycle_slips.per_cycle(t, flat, flat, flat + 0.18, flat, T, 0.0, VSTAR, VTH, D)
+    assert [r["part"] for r in rows] == [False, False, True] and cycle_slips.cycles_after_first(rows) is None
+
+
+def test_compact_groups_long_runs_keeping_their_extremes():
+    rows = cycle_slips.per_cycle(*slipping_run(), T, 0.0, VSTAR, VTH, D)
+    c = cycle_slips.compact(rows, max_rows=3)
+    assert c["group"] == 2 and c["cycle"] == [0, 2, 4]
+    assert c["failed"] == [True, True, True] and c["arrested"] == [True, True, False]
+    assert c["slip_d"][0] == pytest.approx(0.5, abs=1e-3) and max(c["peak_rate"]) == pytest.approx(5.0, rel=1e-2)
+    assert cycle_slips.compact(rows)["group"] == 1
+
+
+@pytest.mark.parametrize("t_first, end", [(0.2, 4.0), (0.999, 4.0), (1.0, 5.0), (2.5, 6.0)])
+def test_observation_ends_whole_cycles_after_the_slips_cycle(t_first, end):
+    """3 cycles past the cycle of the first slip: a slip anywhere in cycle k stops the run at (k + 4) T."""
+    assert observation_end(t_first, 0.0, T, 3) == pytest.approx(end)
