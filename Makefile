@@ -7,7 +7,7 @@ DEBS    := yade python3-yade python3-numpy python3-scipy python3-matplotlib pyth
            python3-future python3-pybind11 pybind11-dev python3-dev g++ make
 PRESET  ?= small
 
-.PHONY: deps build demo test test-slurm figures bench accuracy stability clean
+.PHONY: deps build demo test test-fast test-slurm figures bench accuracy stability clean
 
 deps:          ## install what is missing from Debian (needs root or sudo)
 	@missing=$$(for p in $(DEBS); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
@@ -30,6 +30,9 @@ demo: build    ## short real dry cyclic scene at preset small: one HDF5 run file
 
 test: build
 	$(PY) -m pytest -q tests
+
+test-fast:     ## the tests that need neither YADE nor a read-back of every record (pytest -m; tests/conftest.py)
+	$(PY) -m pytest -q -m "not yade and not records" tests
 
 figures: build
 	$(PY) figures/make_all.py preset=$(PRESET)

@@ -1,6 +1,6 @@
 """Error norms of a run against a reference run of the same scene (used by the accuracy study).
 
-All functions take the ``series``/``profiles`` dicts of :func:`catalog.runfile.read_run`. Series are
+All functions take the ``series``/``profiles`` dicts of :func:`store.runfile.read_run`. Series are
 compared on the reference's sample times (linear interpolation of the other run), over the forcing part
 (t_forcing >= 0) only.
 """

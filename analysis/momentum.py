@@ -14,6 +14,7 @@ of the four, is what the profiles leave unbalanced (docs/analysis.md, "The momen
 """
 import numpy as np
 from configs import params_of
+from store.records import PRE_FAILURE_CYCLES   # the record keeps these periods at full profile density
 
 __all__ = ["momentum_terms", "mean_magnitudes", "pressure_profile", "stress_swing", "stress_wave", "column_profile",
            "column_fit", "column_over_window"]
@@ -160,8 +161,6 @@ def column_over_window(attrs, prof, t_start, t_end):
     return dict(profiles=n, ratio=float(amp[0] / amp[-1]), c=c, Q=q, misfit=mis)
 
 
-PRE_FAILURE_CYCLES = 3   # periods before a cyclic run's failure onset that Figs. 7-8 and the closure read; a
-#                          record keeps them at full profile density (catalog/records.py)
 
 
 def pre_failure_window(a, m, prof):

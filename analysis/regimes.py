@@ -1,12 +1,14 @@
 """The regime map as probabilities (docs/results.md, "The regime map"): one row per cyclic draw of a study, and
 P(mode | forcing, frequency) with 95 % Wilson intervals, beside the paper's map (physics/paper.py
-MODE_BANDS_HZ). Pure: rows are built from a run's config, summary and attributes (catalog.draws reads them;
+MODE_BANDS_HZ). Pure: rows are built from a run's config, summary and attributes (study.draws reads them;
 yade_scripts/regime_map.py writes results/<preset>/regimes.csv and regime_map.csv and prints the tables).
 
 A draw whose start slid at the mean load, before any cycle, is a row of mode "mean-load slide" (its record:
-the hold's; catalog/mean_load_slide.py), counted among the draws.
+the hold's; study/mean_load_slide.py), counted among the draws.
 """
 import math
+from collections.abc import Mapping
+from dataclasses import dataclass, fields
 
 from analysis.failure import MEAN_LOAD_SLIDE
 from physics.forcing import DRY_CYCLE, WET_CYCLE, is_periodic
@@ -33,26 +35,91 @@ def wilson(k, n, z=1.96):
     return max(0.0, c - h), min(1.0, c + h)
 
 
+@dataclass(frozen=True)
+class RegimeRow(Mapping):
+    """One draw of a map: what the run was (protocol, loads, frequency, packing, replicate, start, step), what it
+    found (mode, onset, rates, slips, porosity), its record, cost and tables. Read by attribute or by name
+    (``r.mode``, ``r["mode"]``); a name that is not a field fails at once, ``get`` included. FIELDS are the
+    columns of results/<preset>/regimes.csv."""
+    protocol: str
+    pair: str
+    mean: float
+    h_over_d: float
+    loads: str
+    frequency: float
+    packing: int
+    replicate: int
+    start: str
+    dt: float
+    perturb: str
+    tau0: bool
+    mode: str
+    onset_t0: object
+    onset_cycles: object
+    vmax: float
+    vmax_rate: float
+    v_th: float
+    first_cycle_vmax: object
+    after_first_vmax: object
+    slide_periods: object
+    slip_cycles: object
+    last_slip_cycle: object
+    quiet_cycles: object
+    slide_at_stop: bool
+    late_slide_cycles: object
+    stop_rule: bool
+    phi0: float
+    phi_f: object
+    cycles: object
+    undersampled: bool
+    record: str
+    seconds: object
+    tables: tuple
+    makings: tuple
+
+    def _check(self, key):
+        if key not in _ROW_FIELDS:
+            raise KeyError("regime row has no field %r (analysis/regimes.py RegimeRow)" % (key,))
+
+    def __getitem__(self, key):
+        self._check(key)
+        return getattr(self, key)
+
+    def get(self, key, default=None):
+        self._check(key)
+        v = getattr(self, key)
+        return default if v is None else v
+
+    def __iter__(self):
+        return iter(_ROW_FIELDS)
+
+    def __len__(self):
+        return len(_ROW_FIELDS)
+
+
+_ROW_FIELDS = tuple(f.name for f in fields(RegimeRow))
+
+
 def row(c, m, record, a, tables=(), undersampled=False):
-    """One regime-table row from a run's Params c, summary m, record path (relative to the repository),
-    attributes a, the study tables naming it and whether its record is sampled sparser than its row asks now."""
+    """One RegimeRow from a run's Params c, summary m, record path (relative to the repository), attributes a, the
+    study tables naming it and whether its record is sampled sparser than its row asks now."""
     kind, amp = c.forcing.kind, c.forcing.amplitude_over_sigma0
     pair = "" if kind != WET_CYCLE else next((k for k, v in WET_PAIRS.items() if abs(v - amp) < 1e-9), "%g" % amp)
-    return dict(protocol="dry" if kind == DRY_CYCLE else ("wet" if kind == WET_CYCLE else kind),
-                pair=pair, mean=c.forcing.mean_over_sigma0, h_over_d=c.layer.h_over_d,
-                loads=_loads(tables), frequency=c.forcing.frequency, packing=c.layer.seed,
-                replicate=c.start.replicate, start=c.start.kind,
-                dt=c.numerics.dt_over_tcrit, perturb=_perturbed_at(c),
-                tau0=c.load.tau_over_sigma0 == 0, mode=m["mode"], onset_t0=m.get("t_fail_t0"),
-                onset_cycles=m.get("t_fail_cycles"), vmax=m["vmax"], vmax_rate=m.get("vmax_rate", float("nan")),
-                v_th=c.failure.velocity_over_vstar, first_cycle_vmax=m.get("first_cycle_vmax"),
-                after_first_vmax=m.get("after_first_vmax"), slide_periods=m.get("slide_periods"),
-                slip_cycles=m.get("slip_cycles"), last_slip_cycle=m.get("last_slip_cycle"),
-                quiet_cycles=m.get("quiet_cycles"), slide_at_stop=m.get("slide_at_stop", False),
-                late_slide_cycles=m.get("late_slide_cycles"), stop_rule=c.failure.stop_cycles > 0,
-                phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"), undersampled=bool(undersampled),
-                record=record, seconds=run_seconds(m.get("seconds"), a), tables=list(tables),
-                makings=makings_of(a))
+    return RegimeRow(protocol="dry" if kind == DRY_CYCLE else ("wet" if kind == WET_CYCLE else kind),
+                     pair=pair, mean=c.forcing.mean_over_sigma0, h_over_d=c.layer.h_over_d,
+                     loads=_loads(tables), frequency=c.forcing.frequency, packing=c.layer.seed,
+                     replicate=c.start.replicate, start=c.start.kind,
+                     dt=c.numerics.dt_over_tcrit, perturb=_perturbed_at(c),
+                     tau0=c.load.tau_over_sigma0 == 0, mode=m["mode"], onset_t0=m.get("t_fail_t0"),
+                     onset_cycles=m.get("t_fail_cycles"), vmax=m["vmax"], vmax_rate=m.get("vmax_rate", float("nan")),
+                     v_th=c.failure.velocity_over_vstar, first_cycle_vmax=m.get("first_cycle_vmax"),
+                     after_first_vmax=m.get("after_first_vmax"), slide_periods=m.get("slide_periods"),
+                     slip_cycles=m.get("slip_cycles"), last_slip_cycle=m.get("last_slip_cycle"),
+                     quiet_cycles=m.get("quiet_cycles"), slide_at_stop=m.get("slide_at_stop", False),
+                     late_slide_cycles=m.get("late_slide_cycles"), stop_rule=c.failure.stop_cycles > 0,
+                     phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"), undersampled=bool(undersampled),
+                     record=record, seconds=run_seconds(m.get("seconds"), a), tables=tuple(tables),
+                     makings=tuple(makings_of(a)))
 
 
 def makings_of(a):
@@ -330,7 +397,7 @@ def run_through(rs, r):
     """The row of rs that runs r's draw through without the stop rule (a shakedown row), or None: the same row
     keys, and the same onset. A wet start made again on another kind of CPU is another draw, and so is a run
     resumed from a checkpoint before its onset: a resume matches to round-off, which grows (docs/choices.md,
-    "Where a run is reproducible"; tests/test_checkpoint.py)."""
+    "Where a run is reproducible"; tests/engines/test_checkpoint.py)."""
     for o in _through_rows(rs, r):
         if ((o.get("onset_cycles") is None) == (r.get("onset_cycles") is None)
                 and abs((o.get("onset_cycles") or 0.0) - (r.get("onset_cycles") or 0.0)) < SAME_ONSET_CYCLES):

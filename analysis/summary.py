@@ -21,6 +21,8 @@ summarize(attrs, series, profiles) -> one dict of numbers per run:
 - holds (a start from rest): ``at_rest`` (the recorder's ``at_rest_t0``), ``slid`` (ran to start.max_hold_t0
   without rest: mode MEAN_LOAD_SLIDE), ``slip_d`` (net slip after the ramp [d]) and ``slip_rate`` (its mean / V*).
 """
+from collections.abc import Mapping
+
 import numpy as np
 
 from analysis import clocks, cycle_slips, dilation, failure, momentum
@@ -28,7 +30,70 @@ from analysis.thresholds import ramp_thresholds
 from physics.forcing import criterion_window, is_hold, is_periodic, is_ramp, is_velocity
 from configs import params_of
 
-__all__ = ["summarize", "slip_rate", "failure_window", "same_trajectory", "outcome_lines"]
+__all__ = ["Summary", "SUMMARY_KEYS", "summarize", "slip_rate", "failure_window", "same_trajectory", "outcome_lines"]
+
+
+SUMMARY_KEYS = (
+    # every run
+    "kind", "frequency", "f_sim", "phi0", "seconds", "tau0", "seed", "prep", "replicate", "start", "hold_t0", "mean",
+    "amplitude", "sim_t0", "mode", "vmax",
+    # cyclic runs (and the ramps' onset)
+    "t_fail", "t_fail_t0", "t_fail_cycles", "vmax_rate", "first_cycle_vmax", "first_cycle_vmax_inst",
+    "after_first_vmax", "slide_periods", "phi_f", "dh_max", "drift", "cycles", "slip_cycles", "last_slip_cycle",
+    "quiet_cycles", "late_slide_cycles", "slide_at_stop", "per_cycle", "cycles_after_slip", "samples_per_cycle",
+    "momentum",
+    # ramps (analysis.thresholds.ramp_thresholds)
+    "first", "sliding", "mu_first", "mu_sliding", "phi_first", "phi_sliding", "h0_over_d", "arrested_slips",
+    # holds (a start from rest)
+    "slid", "at_rest", "slip_d", "slip_rate",
+    # velocity-driven runs (analysis.clocks.velocity_run)
+    "velocity_over_vstar", "t_step_t0", "steady", "steady_rule", "relaxation", "lag",
+)
+_KEYSET = frozenset(SUMMARY_KEYS)
+
+
+class Summary(Mapping):
+    """What one run found: a read-only mapping of the declared SUMMARY_KEYS (those of its kind present), also read
+    as attributes (``m.mode``). A key that is not declared fails at once, by item, ``get`` or attribute; a
+    declared key the run's kind has not is absent (``m.get(k)`` is None). ``dict(m)`` is its JSON form."""
+    __slots__ = ("_d",)
+
+    def __init__(self, values=(), **more):
+        d = dict(values, **more)
+        bad = sorted(set(d) - _KEYSET)
+        if bad:
+            raise KeyError("summary key %r is not declared in analysis/summary.py SUMMARY_KEYS" % bad[0])
+        object.__setattr__(self, "_d", d)
+
+    def _check(self, key):
+        if key not in _KEYSET:
+            raise KeyError("summary key %r is not declared in analysis/summary.py SUMMARY_KEYS" % (key,))
+
+    def __getitem__(self, key):
+        self._check(key)
+        return self._d[key]
+
+    def get(self, key, default=None):
+        self._check(key)
+        return self._d.get(key, default)
+
+    def __getattr__(self, key):
+        if key.startswith("_"):
+            raise AttributeError(key)
+        self._check(key)
+        return self._d.get(key)
+
+    def __setattr__(self, key, value):
+        raise AttributeError("a Summary is read-only: Summary(m, %s=...) makes a new one" % key)
+
+    def __iter__(self):
+        return iter(self._d)
+
+    def __len__(self):
+        return len(self._d)
+
+    def __repr__(self):
+        return "Summary(%r)" % self._d
 
 
 def failure_window(attrs):
@@ -53,6 +118,11 @@ def _median_slide(t, rate, vstar, v_th, period, t_after):
 
 
 def summarize(attrs, s, prof):
+    """The Summary of one run from its attrs, series and profiles (module docstring)."""
+    return Summary(_summary_dict(attrs, s, prof))
+
+
+def _summary_dict(attrs, s, prof):
     c = params_of(attrs)
     t0, vstar, period, ramp = attrs["t0"], attrs["vstar"], attrs["period"], attrs["ramp_time"]
     v_th = c.failure.velocity_over_vstar

@@ -76,7 +76,7 @@ def cell_lines(cs):
 
 
 def zeta_by_h(clock_rows):
-    """{h/d: zeta_v [t0]} from results/clocks.csv's rows (catalog/clock_records.py csv_rows): per thickness, of
+    """{h/d: zeta_v [t0]} from results/clocks.csv's rows (study/clock_records.py csv_rows): per thickness, of
     the two readings the one whose runs resolve it (interval above zero) with the smaller mean relative
     half-width, averaged over those runs. A thickness neither reading resolves is left out."""
     by = {}

@@ -9,7 +9,7 @@ with no entry here is an error naming the key: a record this code cannot read as
 __all__ = ["LEGACY", "upgrade_legacy"]
 
 LEGACY = {
-    # added at the value that reproduces the runs before them (catalog/name_history.py keeps their names)
+    # added at the value that reproduces the runs before them (store/name_history.py keeps their names)
     "fluid.carman_kozeny_exponent": 2.0, "fluid.drag": "nodal_gradient", "grains.contact_law": "linear_viscoelastic",
     "forcing.velocity_over_vstar": 0.0, "forcing.velocity_step_t0": 0.0, "forcing.velocity_after_over_vstar": 0.0,
     "forcing.velocity_period_t0": 0.0, "forcing.velocity_start": "rest", "failure.observe_cycles": 0.0,

@@ -120,7 +120,7 @@ def parse_options(argv, options, script, tables=False, passthrough=False):
     return types.SimpleNamespace(tables=out_tables, rest=rest, **values)
 
 
-PARSE_ONLY_ENV = "GOUGE_PARSE_ONLY"   # set: a driver parses its command line, says so and exits 0 (tests/test_docs.py)
+PARSE_ONLY_ENV = "GOUGE_PARSE_ONLY"   # set: a driver parses its command line, says so and exits 0 (tests/reports/test_docs.py)
 
 
 def parse_only_exit(script):

@@ -73,7 +73,7 @@ def one_of(choices):
 
 
 # key -> (predicate, description of the allowed range); every numeric or choice key of base.toml has one
-# (tests/test_config.py), booleans and free strings only get a type check
+# (tests/configs/test_config.py), booleans and free strings only get a type check
 RANGES = {
     "grains.d": positive("m"),
     "grains.size_std_over_d": nonneg(),
@@ -636,7 +636,7 @@ def base_value(key):
 
 def time_scale_of(scaling, h_ref_over_d, h_over_d):
     """The factor frequencies and ramp rates are simulated at: (h_ref/h)^2 under forcing.frequency_scaling, else 1
-    (Params.time_scale; catalog/draws.py reads it off a record's flat config)."""
+    (Params.time_scale; study/draws.py reads it off a record's flat config)."""
     return (h_ref_over_d / h_over_d) ** 2 if scaling else 1.0
 
 
@@ -684,8 +684,8 @@ def load_params(files=(), overrides=None, preset=None, physics_checks=True):
 
 
 def params_of(attrs):
-    """The Params a record or run file was run with (its ``attrs``: catalog.records.read_record,
-    catalog.runfile.read_run): its stored config, keys added since filled by configs/legacy.py, every key
+    """The Params a record or run file was run with (its ``attrs``: store.records.read_record,
+    store.runfile.read_run): its stored config, keys added since filled by configs/legacy.py, every key
     validated (not the cross-key limits: they held when it ran, and some rows cross them on purpose).
     The typed boundary: past it, analysis reads ``p.section.key``, and a mistyped key fails at once."""
     config = attrs["config"]

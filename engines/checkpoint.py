@@ -33,7 +33,7 @@ import time
 
 import numpy as np
 
-from catalog.status import checkpoint_pointer
+from store.status import checkpoint_pointer
 from engines.yade_env import O, wrapper as w
 
 __all__ = ["Checkpointer", "DiskFull", "latest", "remove_all", "BYTES_PER_BODY"]
@@ -91,7 +91,7 @@ def _verified(folder, k=None):
     return state, None
 
 
-_pointer = checkpoint_pointer      # one naming convention for the writer and catalog/status.py
+_pointer = checkpoint_pointer      # one naming convention for the writer and store/status.py
 
 
 def latest(run_path, log=None):

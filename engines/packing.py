@@ -20,8 +20,8 @@ import os
 import time
 
 
-from catalog.name_history import LATE_DEFAULTS
-from catalog.runfile import machine
+from store.name_history import LATE_DEFAULTS
+from store.runfile import machine
 from engines import scene
 from physics import geometry
 from engines.observables import gouge_unbalanced, layer_state, top_reaction
@@ -36,7 +36,7 @@ CHECK_EVERY = 500   # steps between equilibrium checks (a check costs one unbala
 def packing_key(p):
     """Hash of every parameter the packing depends on."""
     items = sorted((k, v) for k, v in p.flat.items() if k.startswith(KEY_SECTIONS)
-                   and not (k in LATE_DEFAULTS and v == LATE_DEFAULTS[k]))   # keys added later (catalog/name_history.py)
+                   and not (k in LATE_DEFAULTS and v == LATE_DEFAULTS[k]))   # keys added later (store/name_history.py)
     items.append(("yade", VERSION))
     return hashlib.sha1(json.dumps(items).encode()).hexdigest()[:10]
 

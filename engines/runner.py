@@ -1,12 +1,12 @@
 """Assemble and run one protocol scene: initial state -> engines the scene needs -> recorder -> run file.
 
-A run holds its run file's lock (catalog/status.py) from start to end: a second process on the same run
+A run holds its run file's lock (store/status.py) from start to end: a second process on the same run
 is refused at once, naming the holder. An existing run file is never overwritten without
 ``output.overwrite=true``: a complete one raises :class:`RunComplete` (drivers skip it, so a rerun
 sweep only runs what is missing); an unfinished one nobody holds is a dead run, resumed from its
 checkpoint (engines/checkpoint.py) or started again when it has none. A resumed run keeps the sampling
-it started with (catalog.status.SAMPLING_KEYS from its run file). A run file that samples sparser than
-its config asks now (catalog.status.undersampled) is moved to ``superseded/`` beside it and the run starts
+it started with (store.status.SAMPLING_KEYS from its run file). A run file that samples sparser than
+its config asks now (store.status.undersampled) is moved to ``superseded/`` beside it and the run starts
 again, so nothing written is lost.
 
 ``build_run`` leaves a ready scene in ``O`` (used as is by an interactive ``yade`` session) and returns
@@ -23,13 +23,13 @@ import numpy as np
 
 from configs import ROOT as REPO
 
-from catalog import naming
-from catalog.naming import run_name
-from catalog.status import SAMPLING_KEYS, RunLock, RunLocked, file_undersampled, run_status
+from store import lifecycle, naming
+from store.naming import run_name
+from store.status import SAMPLING_KEYS, RunLock, RunLocked, file_undersampled, run_status
 from engines import checkpoint, packing, scene, start
 from physics import forcing
 from engines.recorder import Recorder
-from catalog.runfile import RunFile, code_provenance, machine, read_attr
+from store.runfile import RunFile, code_provenance, machine, read_attr
 from engines.yade_env import O, VERSION, wrapper as w
 
 __all__ = ["REPO", "RunComplete", "RunLocked", "run_name", "run_path", "run_status", "build_run", "run", "run_session"]
@@ -44,27 +44,21 @@ def run_path(p, root=REPO):
 
 
 def _check_existing(p, path, log):
-    """None for a fresh start, or (folder, state) of the checkpoint to resume from (the caller holds the
-    run's lock, so an unfinished file is a dead run: resumed from its checkpoint, or started again)."""
-    if not os.path.exists(path):
-        return None
-    if p.output.overwrite:
-        checkpoint.remove_all(path)
-        return None
-    if file_undersampled(path, p):
+    """Carry out the run file's plan (store/lifecycle.py; the caller holds the run's lock, so an unfinished file
+    is a dead run): None for a new run file, or (folder, state) of the checkpoint to resume from."""
+    todo = lifecycle.inspect(path, p, lambda q: checkpoint.latest(q, log), file_undersampled, run_status)
+    if todo.action == "complete":
+        raise RunComplete(todo.note)
+    if todo.action == "supersede":
         log("run file %s samples sparser than its config asks now: moved to %s, starting it again"
             % (path, supersede(path)))
-        return None
-    status = run_status(path)
-    if status == "complete":
-        raise RunComplete("run file %s is complete; pass output.overwrite=true to run it again" % path)
-    resume = checkpoint.latest(path, log)
-    if resume is None:
-        what = "dead: its last status %r, no process holds it" % status if status == "running" else status
-        log("run file %s is unfinished (%s) with no checkpoint to resume from: starting it again" % (path, what))
+    elif todo.action in ("overwrite", "restart"):
+        if todo.action == "restart":
+            log(todo.note)
         checkpoint.remove_all(path)
-        os.remove(path)
-    return resume
+        if todo.action == "restart":
+            os.remove(path)
+    return todo.checkpoint
 
 
 def supersede(path):
@@ -207,38 +201,33 @@ def _build(p, root, log, path, lock, pause_at=None):
 def run_session(p, root=REPO, log=print, path=None, pause_at=None, prepare=None):
     """Build and run the scene to its end, or to its pause at ``pause_at`` [s since the epoch] (then
     session.paused); ``prepare(session)`` is called once the scene is built, before the first step (a
-    probe that changes the scene: yade_scripts/loss_probe.py). Returns the session (its scene left in O,
-    lock released)."""
-    s = build_run(p, root, log, path, pause_at)
-    if prepare is not None:
-        try:
+    probe that changes the scene: yade_scripts/loss_probe.py). The run's lock is held for all of it and
+    released however it ends. Returns the session (its scene left in O)."""
+    path = path or run_path(p, root)
+    with RunLock(path) as lock:
+        s = _build(_with_own_sampling(p, path), root, log, path, lock, pause_at)
+        if prepare is not None:
             prepare(s)
+        log("running %s: %d gouge grains, dt = %.3g t0, %.4g s of simulated time (%.3g steps)"
+            % (os.path.basename(s.runfile.path), len(s.layer.gouge), p.dt / p.t0, p.ramp_time + p.duration,
+               (p.ramp_time + p.duration) / p.dt))
+        try:
+            O.run()
+            O.wait()
         except BaseException:
-            s.lock.release()
+            s.recorder.finish("failed")
             raise
-    log("running %s: %d gouge grains, dt = %.3g t0, %.4g s of simulated time (%.3g steps)"
-        % (os.path.basename(s.runfile.path), len(s.layer.gouge), p.dt / p.t0, p.ramp_time + p.duration,
-           (p.ramp_time + p.duration) / p.dt))
-    try:
-        O.run()
-        O.wait()
-    except BaseException:
-        s.recorder.finish("failed")
-        s.lock.release()
-        raise
-    error = getattr(s, "error", None) or s.recorder.error
-    if error:
-        s.lock.release()
-        raise OSError(error)
-    if s.paused:
-        log("paused %s at t = %.4g s (%.1f%%), checkpoint %d: the same command resumes it"
-            % (os.path.basename(s.runfile.path), O.time - s.t_start, 100 * (O.time - s.t_start)
-               / max(p.ramp_time + p.duration, 1e-300), s.checkpointer.k))
-    elif not s.recorder.done:
-        s.recorder.finish("failed")
-    elif run_status(s.runfile.path) == "complete":
-        checkpoint.remove_all(s.runfile.path)
-    s.lock.release()
+        error = getattr(s, "error", None) or s.recorder.error
+        if error:
+            raise OSError(error)
+        if s.paused:
+            log("paused %s at t = %.4g s (%.1f%%), checkpoint %d: the same command resumes it"
+                % (os.path.basename(s.runfile.path), O.time - s.t_start, 100 * (O.time - s.t_start)
+                   / max(p.ramp_time + p.duration, 1e-300), s.checkpointer.k))
+        elif not s.recorder.done:
+            s.recorder.finish("failed")
+        elif run_status(s.runfile.path) == "complete":
+            checkpoint.remove_all(s.runfile.path)
     return s
 
 

@@ -10,7 +10,7 @@ last state (scene, pore-fluid field) is saved once, atomically, and loaded by ev
 amplitude of the same protocol, mean load, packing and numerics. It depends on no key of the cycle, so
 it costs nothing per frequency. A hold that does not reach rest within ``start.max_hold_t0`` slid at the
 mean load: that is the draw's outcome, not an error of the run (:class:`StartSlides`; its record, written
-by collect_results.py, keeps it on every machine: catalog/mean_load_slide.py).
+by collect_results.py, keeps it on every machine: study/mean_load_slide.py).
 
 Replicates (``start.replicate = k > 0``): every gouge grain gets a random velocity of rms
 ``start.perturbation_over_vstar`` V* (numpy generator seeded by k and the packing seed), far below the
@@ -27,9 +27,9 @@ import shutil
 
 import numpy as np
 
-from catalog.mean_load_slide import hold_files, slid_source
-from catalog.naming import run_path
-from catalog.status import run_status
+from study.mean_load_slide import hold_files, slid_source
+from store.naming import run_path
+from store.status import run_status
 from configs.hold import hold_params, state_dir
 from engines.checkpoint import save_scene_state
 from engines.yade_env import O

@@ -1,6 +1,6 @@
 """Shared helpers of the figure scripts: saving PNG + PDF with the list of files drawn, units, options.
 
-Figures draw only the runs of the study they show (catalog/draws.py, re-exported here: index, find, load,
+Figures draw only the runs of the study they show (study/draws.py, re-exported here: index, find, load,
 ...). Each figure prints the files it drew and writes them beside itself (``<figure>.runs.txt``). Figures go to
 figures/out (or $GOUGE_FIG_OUT).
 
@@ -18,7 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402,F401
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))   # the repository (bootstrap.py)
 from bootstrap import PRESET, ROOT, driver_options  # noqa: E402
 
-from catalog.draws import GAPS, USED, UNDERSAMPLED, Missing  # noqa: E402
+from study.draws import GAPS, USED, UNDERSAMPLED, Missing  # noqa: E402
 from configs import params_of  # noqa: E402
 
 def out_dir():
@@ -62,7 +62,7 @@ def save(fig, name):
     used = sorted(set(USED))
     sparse = [u for u in used if u in UNDERSAMPLED]
     notes = (["%s: %s" % (SPARSE_NOTE, ", ".join(_short(u) for u in sparse))] if sparse else []) + \
-        ["not drawn: %s (%s)" % gap for gap in GAPS]          # catalog.draws.require: what is missing, and why
+        ["not drawn: %s (%s)" % gap for gap in GAPS]          # study.draws.require: what is missing, and why
     for k, note in enumerate(notes):
         fig.text(0.005, -0.01 - 0.03 * k, note, fontsize=6, va="top", wrap=True)
     for ext in ("png", "pdf"):

@@ -5,7 +5,7 @@ Usage: /usr/bin/python3 figures/fig1_forcing.py [preset=small]
 """
 
 from common import plt, save, script  # noqa: E402 (common puts the repository on sys.path)
-from catalog.draws import WET_PAIRS, find, load, require  # noqa: E402
+from study.draws import WET_PAIRS, find, load, require  # noqa: E402
 from physics.forcing import DRY_CYCLE, WET_CYCLE  # noqa: E402
 from configs import params_of  # noqa: E402
 def main(preset):

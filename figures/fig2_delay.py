@@ -15,7 +15,7 @@ Usage: /usr/bin/python3 figures/fig2_delay.py [preset=small]
 import numpy as np
 
 from common import delay_title, plt, save, script  # noqa: E402 (common puts the repository on sys.path)
-from catalog.draws import delay_pairs, load, summarize  # noqa: E402
+from study.draws import delay_pairs, load, summarize  # noqa: E402
 from analysis.failure import wet_dry_delay
 from configs import params_of
 

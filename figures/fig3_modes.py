@@ -5,7 +5,7 @@ Usage: /usr/bin/python3 figures/fig3_modes.py [preset=small]
 """
 
 from common import plt, save, script  # noqa: E402 (common puts the repository on sys.path)
-from catalog.draws import dry_wet, load, summarize  # noqa: E402
+from study.draws import dry_wet, load, summarize  # noqa: E402
 from configs import params_of  # noqa: E402
 FREQS = (1.0, 10.0, 100.0, 1000.0)
 

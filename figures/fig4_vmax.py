@@ -18,13 +18,13 @@ Usage: /usr/bin/python3 figures/fig4_vmax.py [preset=small]
 import os
 
 from common import ROOT, plt, save, script  # noqa: E402 (common puts the repository on sys.path)
-from catalog.draws import Missing, USED, WET_PAIRS, index, load, per_frequency, summarize  # noqa: E402
+from study.draws import Missing, USED, WET_PAIRS, index, load, per_frequency, summarize  # noqa: E402
 from configs import load_params
 from physics.forcing import DRY_CYCLE, WET_CYCLE
 from physics.paper import NON_FAILURE_WINDOW_HZ
 from analysis.failure import MEAN_LOAD_SLIDE
 from analysis.regimes import map_rows
-from catalog.draws import regime_rows
+from study.draws import regime_rows
 
 FORCINGS = {"wet (i)": ("b", WET_CYCLE, "wet", "i"), "wet (ii)": ("r", WET_CYCLE, "wet", "ii"),
             "dry": ("g", DRY_CYCLE, "dry", "")}      # label: colour, forcing.kind, regimes protocol, pair
@@ -53,7 +53,7 @@ def main(preset):
     del USED[read:]                                  # rows() read every record of the study: list those drawn
     USED.extend(os.path.join(ROOT, r["record"]) for r in draws)
     fig, ax = plt.subplots(figsize=(10, 5))
-    sparse = {d.path for d in runs if d.undersampled}     # catalog/study.py: to be run again
+    sparse = {d.path for d in runs if d.undersampled}     # study/entries.py: to be run again
     for label, (col, pts) in curves.items():
         f, v, failed, paths, inst = zip(*pts) if pts else ((), (), (), (), ())
         ax.plot(f, v, "-", color=col, label=label)          # (a forcing without a main-packing draw: its label)

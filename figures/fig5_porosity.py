@@ -7,7 +7,7 @@ Usage: /usr/bin/python3 figures/fig5_porosity.py [preset=small]
 import numpy as np
 
 from common import plt, save, script  # noqa: E402 (common puts the repository on sys.path)
-from catalog.draws import INJECTION_RATE, WET_PAIRS, find, load, require, summarize  # noqa: E402
+from study.draws import INJECTION_RATE, WET_PAIRS, find, load, require, summarize  # noqa: E402
 from physics.forcing import WET_CYCLE, WET_RAMP  # noqa: E402
 def main(preset):
     r = require({"1 Hz": find(WET_CYCLE, preset, 1.0, WET_PAIRS["i"]),

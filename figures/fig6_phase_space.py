@@ -5,7 +5,7 @@ Usage: /usr/bin/python3 figures/fig6_phase_space.py [preset=small]
 """
 
 from common import plt, save, script  # noqa: E402 (common puts the repository on sys.path)
-from catalog.draws import INJECTION_RATE, WET_PAIRS, find, load, require, summarize  # noqa: E402
+from study.draws import INJECTION_RATE, WET_PAIRS, find, load, require, summarize  # noqa: E402
 from analysis.dilation import phase_space
 from physics.forcing import WET_CYCLE, WET_RAMP
 def main(preset):

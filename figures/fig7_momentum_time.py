@@ -2,7 +2,7 @@
 dry (top) and wet pair (i) (bottom) at 1, 100, 10^4 Hz. Green stress gradient, red kinetic-energy gradient,
 black inertia, blue seepage (wet).
 
-Window: the catalog.records.PRE_FAILURE_CYCLES periods before the first slip (from the end of the ramp if
+Window: the store.records.PRE_FAILURE_CYCLES periods before the first slip (from the end of the ramp if
 it fails sooner), or before the end of a run that does not fail: the rows a record keeps at full profile
 density. Run: the study's row of the main packing, or its run-through twin of the shakedown table when
 that is the same trajectory (same hold, onset and first-cycle rate: the stop rule acts only after the
@@ -13,9 +13,9 @@ Usage: /usr/bin/python3 figures/fig7_momentum_time.py [preset=small]
 """
 
 from common import TERM_COLOURS as COLOURS, plt, save, script  # noqa: E402 (common puts the repository on sys.path)
-from catalog.draws import Missing, USED, dry_wet, index, load, summarize  # noqa: E402
+from study.draws import Missing, USED, dry_wet, index, load, summarize  # noqa: E402
 from analysis.summary import same_trajectory
-from catalog.draws import twins
+from study.draws import twins
 from analysis.momentum import momentum_terms, pre_failure_window
 from configs import params_of
 FREQS = (1.0, 100.0, 10000.0)

@@ -5,7 +5,7 @@ Usage: /usr/bin/python3 figures/fig8_momentum_freq.py [preset=small]
 """
 
 from common import plt, save, script  # noqa: E402 (common puts the repository on sys.path)
-from catalog.draws import Missing, WET_PAIRS, index, load, per_frequency, summarize  # noqa: E402
+from study.draws import Missing, WET_PAIRS, index, load, per_frequency, summarize  # noqa: E402
 from physics.forcing import DRY_CYCLE, WET_CYCLE  # noqa: E402
 from common import TERM_COLOURS as COLOURS
 

@@ -5,7 +5,7 @@ Usage: /usr/bin/python3 figures/fig9_shear.py [preset=small]
 """
 
 from common import plt, save, script  # noqa: E402 (common puts the repository on sys.path)
-from catalog.draws import WET_PAIRS, find, load, require  # noqa: E402
+from study.draws import WET_PAIRS, find, load, require  # noqa: E402
 from analysis.dilation import thickness_change
 from physics.forcing import WET_CYCLE
 

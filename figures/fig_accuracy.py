@@ -17,7 +17,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import PRESET, Option  # noqa: E402
 from common import Missing, script, write_png  # noqa: E402
-from catalog.accuracy_cases import record_path  # noqa: E402
+from study.accuracy_cases import record_path  # noqa: E402
 
 OPTIONS = (PRESET, Option("record", str, "", "the study's record (default results/accuracy/<preset>.json)"),
            Option("out", str, "", "PNG to write (default docs/img/accuracy_<preset>.png)"))

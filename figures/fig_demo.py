@@ -16,7 +16,7 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))
 from bootstrap import Option  # noqa: E402
 from common import Missing, script, write_png  # noqa: E402
 from analysis.summary import outcome_lines, summarize  # noqa: E402
-from catalog.runfile import read_run  # noqa: E402
+from store.runfile import read_run  # noqa: E402
 from configs import params_of  # noqa: E402
 
 OPTIONS = (Option("run", str, None, "run file to draw"), Option("out", str, None, "PNG to write"))

@@ -9,7 +9,7 @@ Usage: /usr/bin/python3 figures/fig_loads.py [preset=paper]
 import numpy as np
 
 from common import plt, save, script, units_note  # noqa: E402 (common puts the repository on sys.path)
-from catalog.draws import Missing, WET_PAIRS, index, load, summarize  # noqa: E402
+from study.draws import Missing, WET_PAIRS, index, load, summarize  # noqa: E402
 from analysis.summary import slip_rate
 from analysis.thresholds import thresholds_of
 from physics.forcing import DRY_CYCLE, DRY_RAMP, WET_CYCLE, WET_RAMP

@@ -10,7 +10,7 @@ import os
 import numpy as np
 
 from common import ROOT, plt, save, script, units_note  # noqa: E402 (common puts the repository on sys.path)
-from catalog.draws import Missing, USED, load  # noqa: E402
+from study.draws import Missing, USED, load  # noqa: E402
 JITTER = {"dry": 0.94, "wet": 1.06}    # x offsets of the protocols' markers, so coincident draws stay visible
 
 

@@ -11,7 +11,7 @@ import csv
 import os
 
 from common import ROOT, plt, save, script  # noqa: E402 (common puts the repository on sys.path)
-from catalog.draws import Missing, USED, index, load  # noqa: E402
+from study.draws import Missing, USED, index, load  # noqa: E402
 from analysis.failure import cycle_extrema
 from analysis.summary import slip_rate
 from configs import load_params

@@ -21,7 +21,7 @@ of the dry runs at >= WAVE_FMIN that ran more than LONG_CYCLES cycles, before an
 import numpy as np
 
 from common import plt, save, script, units_note  # noqa: E402 (common puts the repository on sys.path)
-from catalog.draws import Missing, WET_PAIRS, index, load, per_frequency  # noqa: E402
+from study.draws import Missing, WET_PAIRS, index, load, per_frequency  # noqa: E402
 from bootstrap import PRESET, Option, flag  # noqa: E402
 from analysis.momentum import PRE_FAILURE_CYCLES, column_over_window, stress_wave
 from analysis.stress_swing import (FMIN, LONG_CYCLES, STEADY_SKIP_CYCLES, WAVE_FMIN, WINDOW_EDGES, damped_column,

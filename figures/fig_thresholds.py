@@ -6,9 +6,9 @@ Usage: /usr/bin/python3 figures/fig_thresholds.py [preset=small]
 """
 
 from common import plt, save, script  # noqa: E402 (common puts the repository on sys.path)
-from catalog.draws import Missing  # noqa: E402
+from study.draws import Missing  # noqa: E402
 from physics.paper import PHI0, SIGMA_FAIL_OVER_SIGMA0
-from catalog.draws import threshold_groups  # noqa: E402
+from study.draws import threshold_groups  # noqa: E402
 
 COLOURS = {"granfrix alternating coefficient": "C0", "granfrix uniform coefficient": "C1",
            "granfrix alternating rebound": "C2", "compaction uniform coefficient": "C3"}

@@ -10,7 +10,7 @@ import os
 import sys
 
 from common import out_dir, script  # noqa: E402 (common puts the repository on sys.path)
-from catalog.draws import Missing  # noqa: E402
+from study.draws import Missing  # noqa: E402
 
 FIGURES = ("fig1_forcing", "fig2_delay", "fig3_modes", "fig4_vmax", "fig5_porosity", "fig6_phase_space",
            "fig7_momentum_time", "fig8_momentum_freq", "fig9_shear", "fig_thickness_collapse")

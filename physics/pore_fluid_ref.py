@@ -30,7 +30,7 @@ def consistent_drag(P, phi, x, y, vol_i, x0, dx, y0, dy):
     interpolant of P/(1 - phi) over the nodes. Eq. 6's source (phi - phi_prev)/((1 - phi) dt) makes a grain
     moved by dx_i change the fluid volume of node n by D A_i dw_n/(1 - phi_n), so the fluid does -sum_n P_n
     that on the grain: this force, conservative in the undrained limit (a grain moved round a closed loop
-    gets no net work; tests/test_pore_fluid_numerics.py). P, phi (ny, nx); x, y, vol_i [m3] per grain."""
+    gets no net work; tests/physics/test_pore_fluid_numerics.py). P, phi (ny, nx); x, y, vol_i [m3] per grain."""
     q = np.asarray(P, float) / (1.0 - np.asarray(phi, float))
     ny, nx = q.shape
     i0, i1, j0, fx, fy = bilinear_weights(x, y, x0, dx, nx, y0, dy, ny)

@@ -45,3 +45,47 @@ def run_tiny(work_dir, files, name, **over):
     over.setdefault("output__overwrite", True)
     p = tiny_params(files, **over)
     return p, runner.run(p, ROOT, log=lambda *a: None)
+
+
+# ---- the ``yade`` marker: tests that boot YADE (in process or as a yade subprocess); ``make test-fast`` runs
+# the others (-m "not yade"). A test needs YADE when its source, a helper of its module it calls or a fixture it
+# uses (transitively) names one of YADE_WORDS.
+YADE_WORDS = ("engines", "run_tiny", "tiny_packing", '"yade"', "'yade'", "yade_scripts/run.py", "yade-batch",
+              "yade_env", "run_line", "-x")
+
+
+def _source(obj):
+    import inspect
+    try:
+        return inspect.getsource(obj)
+    except (OSError, TypeError):
+        return ""
+
+
+def _needs_yade(func, module, seen):
+    if func in seen:
+        return False
+    seen.add(func)
+    text = _source(func)
+    if any(w in text for w in YADE_WORDS):
+        return True
+    import re
+    for name in set(re.findall(r"\b([A-Za-z_]\w*)\(", text)):
+        helper = getattr(module, name, None)
+        if callable(helper) and getattr(helper, "__module__", None) == module.__name__ and \
+                _needs_yade(helper, module, seen):
+            return True
+    return False
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        seen = set()
+        need = _needs_yade(item.function, item.module, seen)
+        defs = getattr(getattr(item, "_fixtureinfo", None), "name2fixturedefs", {})
+        for name in item.fixturenames:
+            for fd in defs.get(name, ()):
+                mod = __import__(fd.func.__module__, fromlist=["_"])
+                need = need or _needs_yade(fd.func, mod, seen)
+        if need:
+            item.add_marker(pytest.mark.yade)

@@ -1,5 +1,5 @@
 """Error against run time: one numerical knob at a time on scenes whose reference is not swamped by chaos
-(catalog/accuracy_cases.py: a loaded layer's response to one cycle before any slip, tau = 0).
+(study/accuracy_cases.py: a loaded layer's response to one cycle before any slip, tau = 0).
 
 Knobs, each against a refined reference of the same scene: dry, the DEM step numerics.dt_over_tcrit 0.3,
 0.15, 0.075 against 0.0375; wet, fluid.coupling_interval 2 ... 33 against 1, grid spacing 2d and 4d against
@@ -22,9 +22,9 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))
 from bootstrap import ROOT, PRESET, driver_options  # noqa: E402
 
 from analysis import accuracy                  # noqa: E402
-from catalog.accuracy_cases import case_hash, cases, params, record_path   # noqa: E402
-from catalog.records import write_json_record   # noqa: E402
-from catalog.runfile import read_run           # noqa: E402
+from study.accuracy_cases import case_hash, cases, params, record_path   # noqa: E402
+from store.records import write_json_record   # noqa: E402
+from store.runfile import read_run           # noqa: E402
 from configs import ConfigError                # noqa: E402
 from engines import runner                     # noqa: E402
 

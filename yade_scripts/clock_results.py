@@ -1,11 +1,11 @@
 """Write the clock study's figure-ready tables from its records (docs/clocks.md): results/clocks.csv (one row per
-thickness and packing: lambda, zeta_v by both readings and Eq. 16, the wave clock; catalog/clock_records.py) and
-results/thickness/regime_map.csv (the thickness series' map per h/d and frequency; catalog/thickness_series.py),
+thickness and packing: lambda, zeta_v by both readings and Eq. 16, the wave clock; study/clock_records.py) and
+results/thickness/regime_map.csv (the thickness series' map per h/d and frequency; study/thickness_series.py),
 and print the map's table.
 
 Usage: /usr/bin/python3 yade_scripts/clock_results.py [check=1]
-check=1 writes nothing and exits 1 when a file is not what the records give now (tests/test_clocks.py,
-tests/test_regimes.py check the same). Reads the committed records (no YADE).
+check=1 writes nothing and exits 1 when a file is not what the records give now (tests/analysis/test_clocks.py,
+tests/analysis/test_regimes.py check the same). Reads the committed records (no YADE).
 """
 import os
 import sys
@@ -14,9 +14,10 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))
 from bootstrap import ROOT, Option, driver_options, flag  # noqa: E402
 
 from analysis import thickness  # noqa: E402
-from catalog import clock_records, thickness_series  # noqa: E402
-from catalog.records import write_text  # noqa: E402
-from catalog.study import records_only  # noqa: E402
+from study import clock_records  # noqa: E402
+from study import thickness_series  # noqa: E402
+from store.records import write_text  # noqa: E402
+from study.entries import records_only  # noqa: E402
 
 OPTIONS = (Option("check", flag, False, "write nothing; exit 1 when a file is stale"),)
 

@@ -3,13 +3,13 @@
 Usage: /usr/bin/python3 yade_scripts/collect_results.py configs/sweeps/paper_dry.table [...]
        /usr/bin/python3 yade_scripts/collect_results.py preset=paper [again=1]
 again=1 rewrites the records whose run file is still here (after a change of analysis/summary.py). A record
-that was under-sampled (catalog/study.py) is replaced by its row's new run, keeping the old run's wall
+that was under-sampled (study/entries.py) is replaced by its row's new run, keeping the old run's wall
 time as ``superseded_seconds`` and its start's making as ``superseded_makings`` (yade_scripts/regime_map.py counts
 both in the row's cost); collected again, a record keeps them.
-Each record (catalog/records.py) holds the run's attributes and provenance, its summary
+Each record (store/records.py) holds the run's attributes and provenance, its summary
 (analysis.summary.summarize on the full-resolution run) and its decimated series and profiles, with a
 checksum. A row whose start from rest slid at the mean load (status "mean-load slide") has no run of its
-own: the hold's run file is recorded instead, once for every row on it (catalog/mean_load_slide.py).
+own: the hold's run file is recorded instead, once for every row on it (study/mean_load_slide.py).
 Commit results/ after it: what is recorded is never run again. No YADE is started.
 """
 import os
@@ -18,8 +18,8 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import ROOT, Option, flag, driver_options, preset  # noqa: E402
 
-from catalog.collect import collect  # noqa: E402
-from catalog.study import MEAN_LOAD_SLIDE, entries, tables_of  # noqa: E402
+from study.collect import collect  # noqa: E402
+from study.entries import MEAN_LOAD_SLIDE, entries, tables_of  # noqa: E402
 
 OPTIONS = (Option("preset", preset, None, "every table of this preset's study (repeatable)", repeat=True),
            Option("again", flag, False, "rewrite the records whose run file is still here"))

@@ -1,7 +1,7 @@
-"""The coupling interval between fluid updates across its stability bound (catalog/stability_cases.py SCAN):
+"""The coupling interval between fluid updates across its stability bound (study/stability_cases.py SCAN):
 each run classified (analysis/stability.py ``classify``) beside the bound the current defaults give it
 (Params.max_coupling_time) and whether they would refuse it; writes results/stability/coupling_scan.json,
-which tests/test_stability.py holds the bound to (no run the bound allows is unstable) and docs/stability.md's
+which tests/analysis/test_stability.py holds the bound to (no run the bound allows is unstable) and docs/stability.md's
 table is generated from. Run files go to runs/stability/ (overwritten). The physics checks are left out on
 purpose: the scan measures beyond them.
 
@@ -17,10 +17,10 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))
 from bootstrap import ROOT, driver_options  # noqa: E402
 
 from analysis.stability import classify        # noqa: E402
-from catalog.naming import physics_hash        # noqa: E402
-from catalog.records import write_json_record   # noqa: E402
-from catalog.runfile import read_run           # noqa: E402
-from catalog.stability_cases import SCAN, SCAN_RECORD, scan_params   # noqa: E402
+from store.naming import physics_hash        # noqa: E402
+from store.records import write_json_record   # noqa: E402
+from store.runfile import read_run           # noqa: E402
+from study.stability_cases import SCAN, SCAN_RECORD, scan_params   # noqa: E402
 from configs import ConfigError                # noqa: E402
 from engines import runner                     # noqa: E402
 

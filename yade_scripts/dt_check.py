@@ -16,7 +16,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import PRESET, driver_options  # noqa: E402
 from analysis.regimes import DT_QUANTITIES, MODES, mean_sd_n, dt_matches  # noqa: E402
-from catalog.draws import regime_rows  # noqa: E402
+from study.draws import regime_rows  # noqa: E402
 
 
 def main(preset):

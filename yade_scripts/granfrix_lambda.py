@@ -1,5 +1,5 @@
-"""lambda measured with the authors' code: GranFrix (catalog/granfrix.py) slides its own packing of the paper's
-layer at the clock study's imposed wall velocities (catalog/clock_tables.py LAMBDA_INERTIAL, LAMBDA_STRAIN,
+"""lambda measured with the authors' code: GranFrix (granfrix/adapter.py) slides its own packing of the paper's
+layer at the clock study's imposed wall velocities (study/clock_tables.py LAMBDA_INERTIAL, LAMBDA_STRAIN,
 sigma'_n = SIGMA_EFF sigma0, dry), and the same steady window and fit as this project's runs
 (analysis/clocks.py steady_friction, fit_lambda) give mu_k and lambda. Writes
 results/clocks/granfrix_lambda_s<seed>.json; docs/clocks.md's "GranFrix" table is generated from it.
@@ -17,9 +17,9 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))
 from bootstrap import ROOT, Option, driver_options  # noqa: E402
 
 from analysis.clocks import fit_lambda, steady_friction  # noqa: E402
-from catalog import granfrix  # noqa: E402
-from catalog.clock_tables import LAMBDA_INERTIAL, LAMBDA_STRAIN, SIGMA_EFF, velocity_over_vstar  # noqa: E402
-from catalog.records import write_json_record  # noqa: E402
+from granfrix import adapter as granfrix  # noqa: E402
+from study.clock_tables import LAMBDA_INERTIAL, LAMBDA_STRAIN, SIGMA_EFF, velocity_over_vstar  # noqa: E402
+from store.records import write_json_record  # noqa: E402
 from configs.params import load_params  # noqa: E402
 
 OPTIONS = (Option("exe", str, "", "path of GranFrix's executable (GranFrixrm)"),

@@ -60,7 +60,7 @@ def fit_table(path, edges):
     """Markdown rows of the damped column over the windows between consecutive cycle edges."""
     import numpy as np
     from analysis.momentum import column_over_window
-    from catalog.runfile import read_run
+    from store.runfile import read_run
     attrs, series, prof = read_run(path)
     T, ramp = attrs["period"], attrs["ramp_time"]
     last = (series["t"][-1] - ramp) / T
@@ -84,7 +84,7 @@ def main(argv):
         return str(e)
     from configs.cli import resolve
     from configs.params import ConfigError
-    from catalog.naming import run_name
+    from store.naming import run_name
     try:
         p, _ = resolve(o.rest, ROOT, environ={})
         name = "%s_dashpot%d_sliding%d" % (run_name(p), o.dashpot, o.sliding)

@@ -2,13 +2,13 @@
 
 - configs/sweeps/clocks_lambda.table: steady sliding at imposed wall velocities, paper scale (lambda);
 - configs/sweeps/clocks_zeta.table: velocity steps at h = 16-64 d (the momentum diffusion time zeta_v);
-- configs/sweeps/margin_scan.table: the failure margin scan (catalog/margin_scan.py);
+- configs/sweeps/margin_scan.table: the failure margin scan (study/margin_scan.py);
 - configs/sweeps/clocks_steady.table: long steady sliding at h = 16-64 d from rest and from a linear profile;
 - configs/sweeps/thickness_map.table: dry Protocol 1 at each h, loads by the study's rule from the dry
   thresholds of configs/sweeps/thickness_thresholds.table (h = 16, 24, 32, 64 d; a fixed table) and
   paper_thresholds.table (48 d), written once every one is measured;
 - configs/sweeps/thickness_resonance.table: the same rows at the frequencies of the Mode III test
-  (catalog/clock_tables.py RESONANCE_FREQS), read with the map's.
+  (study/clock_tables.py RESONANCE_FREQS), read with the map's.
 
 Usage: /usr/bin/python3 yade_scripts/make_clock_tables.py [margin=0.02]
 Needs no YADE. Then: yade_scripts/sweep_status.py configs/sweeps/clocks_lambda.table (cost bound, lines left).
@@ -19,7 +19,9 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import ROOT, Option, driver_options  # noqa: E402
 
-from catalog import clock_tables as ct, margin_scan, sweeps  # noqa: E402
+from study import clock_tables as ct  # noqa: E402
+from study import margin_scan  # noqa: E402
+from study import sweeps  # noqa: E402
 from configs.tables import write_table  # noqa: E402
 from configs import load_params  # noqa: E402
 from physics.paper import PAIRS  # noqa: E402
@@ -50,7 +52,7 @@ def main(argv):
         return
     print(write_table(os.path.join(SWEEPS, "margin_scan.table"), margin_scan.scan_rows(thr),
                       "dry Protocol 1, trough %s sigma0 from each packing's threshold and the literal load %s, %s Hz "
-                      "at h/d, %g cycles, no stop rule (catalog/margin_scan.py)"
+                      "at h/d, %g cycles, no stop rule (study/margin_scan.py)"
                       % (list(margin_scan.MARGINS), margin_scan.LITERAL, margin_scan.SCAN_FREQS,
                          margin_scan.SCAN_CYCLES), ROOT, GENERATOR))
     def keys(preset, f):
@@ -61,7 +63,7 @@ def main(argv):
                       % (list(ct.THICKNESSES), o.margin, PAIRS["i"]), ROOT, GENERATOR))
     rows = ct.map_rows(thr, keys, o.margin, PAIRS["i"], ct.RESONANCE_FREQS)
     print(write_table(os.path.join(SWEEPS, "thickness_resonance.table"), rows,
-                      "the Mode III test: the map's rows at 1.14 f_res predicted per h, %s Hz (catalog/clock_tables.py "
+                      "the Mode III test: the map's rows at 1.14 f_res predicted per h, %s Hz (study/clock_tables.py "
                       "RESONANCE_FREQS)" % ct.RESONANCE_FREQS, ROOT, GENERATOR))
 
 

@@ -1,6 +1,6 @@
 """Write the yade-batch tables of a preset's study, with each packing's loads set from its own thresholds.
 
-The rows and their rules: catalog/sweeps.py.
+The rows and their rules: study/sweeps.py.
 
 Usage: /usr/bin/python3 yade_scripts/make_sweeps.py preset=paper [packings=1,2,3] [replicates=2] [margin=0.02]
            [replicate_all=1] [write=dry,wet_i,...]
@@ -13,7 +13,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import PRESET, ROOT, Option, driver_options, flag, integers  # noqa: E402
 
-from catalog.sweeps import LADDER, PAIRS, PREP, TABLES, table_names, loads, study_tables, thresholds  # noqa: E402
+from study.sweeps import LADDER, PAIRS, PREP, TABLES, table_names, loads, study_tables, thresholds  # noqa: E402
 from configs import ConfigError  # noqa: E402
 from configs.tables import write_table  # noqa: E402
 

@@ -6,7 +6,7 @@ profiles (Love-Weber sigma'_yy, grid pressure, slab velocities) balance as Eq. 1
 
 The window is Fig. 7's (analysis/momentum.py pre_failure_window): the PRE_FAILURE_CYCLES periods before
 the first slip, or before the end of a run that does not fail, where a record keeps every profile (it
-decimates the rest, catalog/records.py, and a time derivative across decimated rows aliases the cycle).
+decimates the rest, store/records.py, and a time derivative across decimated rows aliases the cycle).
 
 Usage: /usr/bin/python3 yade_scripts/momentum_closure.py [preset=small]
 """
@@ -15,7 +15,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import PRESET, driver_options  # noqa: E402
-from catalog.draws import WET_PAIRS, index, load, per_frequency, summarize  # noqa: E402
+from study.draws import WET_PAIRS, index, load, per_frequency, summarize  # noqa: E402
 from analysis.momentum import closure  # noqa: E402
 from physics.forcing import DRY_CYCLE, WET_CYCLE  # noqa: E402
 

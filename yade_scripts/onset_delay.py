@@ -17,8 +17,8 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))
 from bootstrap import PRESET, ROOT, driver_options  # noqa: E402
 
 from analysis import onset_delay as od  # noqa: E402
-from catalog.draws import load, regime_rows  # noqa: E402
-from catalog.records import write_csv  # noqa: E402
+from study.draws import load, regime_rows  # noqa: E402
+from store.records import write_csv  # noqa: E402
 
 
 def main(preset):

@@ -25,7 +25,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import PRESET, driver_options  # noqa: E402
-from catalog.draws import index, load, summarize  # noqa: E402
+from study.draws import index, load, summarize  # noqa: E402
 from analysis.pressure_lag import (WINDOW, at_sliding, complex_storage, lags, penetration, storage_fits,  # noqa: E402
                                    table1_column)
 from physics.fluid import column_response  # noqa: E402

@@ -5,7 +5,7 @@ docs/results.md: P(mode) per protocol and frequency, the cost by table, the map 
 failures against the velocity threshold, the Mode I draws the stop rule ended in a slide, the run-throughs.
 
 Usage: /usr/bin/python3 yade_scripts/regime_map.py [preset=paper] [out=results/<preset>/regimes.csv]
-Reads the study's records (catalog/draws.py); no YADE. Seconds.
+Reads the study's records (study/draws.py); no YADE. Seconds.
 """
 import os
 import sys
@@ -14,8 +14,8 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))
 from bootstrap import PRESET, ROOT, Option, driver_options  # noqa: E402
 
 from analysis import regimes  # noqa: E402
-from catalog.draws import Missing, other_run_costs, regime_rows  # noqa: E402
-from catalog.records import write_csv  # noqa: E402
+from study.draws import Missing, other_run_costs, regime_rows  # noqa: E402
+from store.records import write_csv  # noqa: E402
 
 OPTIONS = (PRESET, Option("out", str, None, "CSV path (default results/<preset>/regimes.csv)"))
 

@@ -15,7 +15,7 @@ from bootstrap import PRESET, ROOT, driver_options  # noqa: E402
 
 from analysis.dilation import chen_spiers_points  # noqa: E402
 from analysis.timescales import injection_lambda  # noqa: E402
-from catalog.draws import INJECTION_RATE, WET_PAIRS, find, index, load, per_frequency, summarize  # noqa: E402
+from study.draws import INJECTION_RATE, WET_PAIRS, find, index, load, per_frequency, summarize  # noqa: E402
 from configs import load_params  # noqa: E402
 from physics.forcing import DRY_CYCLE, DRY_RAMP, WET_CYCLE, WET_RAMP  # noqa: E402
 from configs import params_of  # noqa: E402

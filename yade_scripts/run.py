@@ -9,11 +9,11 @@ Usage (from the repository root):
     yade-batch --log 'runs/logs/small_dry.%.log' configs/sweeps/small_dry.table yade_scripts/run.py
     yade yade_scripts/run.py configs/dry_cyclic.toml preset=small interactive=1   # inspect, then O.run()
 The packing is prepared on first use and cached in packings/, and so is a cyclic protocol's start from
-rest (engines/start.py). One HDF5 file per run goes to runs/ (name: catalog/naming.py); the run holds
+rest (engines/start.py). One HDF5 file per run goes to runs/ (name: store/naming.py); the run holds
 its lock, so a second process on it is refused. Runs checkpoint every output.checkpoint_s of wall
 clock; the same command after a kill resumes from the last checkpoint (or starts again without one); a
 run that is complete, or whose record is in results/, is skipped (output.overwrite=true runs it again),
-unless it samples sparser than its config asks now (catalog.status.undersampled): then it runs again.
+unless it samples sparser than its config asks now (store.status.undersampled): then it runs again.
 ``pause_at=HH:MM`` / ``pause_after=<s>`` (or $GOUGE_PAUSE_AT, set by run_study.py and slurm_array.py):
 checkpoint and stop there with status "paused"; the same command resumes it, losing nothing.
 Cost: ~0.1 ms per DEM step at preset small (~250 grains), ~1.1 ms at paper (~2300 grains).
@@ -24,9 +24,9 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import ROOT  # noqa: E402
 
-from catalog import records                # noqa: E402
-from catalog.naming import run_name         # noqa: E402
-from catalog.status import undersampled     # noqa: E402
+from store import records  # noqa: E402
+from store.naming import run_name         # noqa: E402
+from store.status import undersampled     # noqa: E402
 from configs.cli import resolve            # noqa: E402
 from configs.params import ConfigError     # noqa: E402
 
@@ -34,7 +34,7 @@ from configs.params import ConfigError     # noqa: E402
 def print_outcome(path):
     """Say what a finished run found (analysis.summary.outcome_lines); a paused one says so instead."""
     from analysis.summary import outcome_lines, summarize
-    from catalog.runfile import read_run
+    from store.runfile import read_run
     attrs, s, prof = read_run(path)
     if attrs.get("status") != "complete":
         print("outcome: %s is %s (the same command resumes it)" % (os.path.basename(path), attrs.get("status")))

@@ -3,11 +3,11 @@
 Usage: /usr/bin/python3 yade_scripts/run_study.py preset=paper [jobs=2] [mine=1] [hours=2.5 | until=HH:MM]
            [slowdown=1] [order=cost] [pieces=0] [only=<description>] [autogroup=-5] [plan=1]
        /usr/bin/python3 yade_scripts/run_study.py configs/sweeps/paper_dry.table configs/sweeps/paper_tau0.table
-The jobs are the dead, failed and missing lines of the tables (catalog/study.py TODO), each run as
+The jobs are the dead, failed and missing lines of the tables (study/entries.py TODO), each run as
 yade-batch would run it (``YADE_BATCH=<table>:<line> yade -n -x yade_scripts/run.py``, one OpenMP thread,
 log in logs/<table>.<line>.log beside its run file: runs/logs for the studies), so a recorded or complete
 run is skipped and a dead one resumes.
-A job is started only if its worst case (no early stop: ``Entry.max_cpu_hours``: catalog/study.py) ends
+A job is started only if its worst case (no early stop: ``Entry.max_cpu_hours``: study/entries.py) ends
 within ``hours`` of the start (or by ``until``), so the runs finish inside the budget (on a slower machine,
 ``slowdown`` scales the worst cases: docs/performance.md, "This machine"). Every job is given the end
 of the budget less PAUSE_MARGIN_S (configs/cli.py) as its pause deadline ($GOUGE_PAUSE_AT,
@@ -35,9 +35,9 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import ROOT, Option, clock, driver_options, flag, positive, preset  # noqa: E402
-from catalog.schedule import fill, jobs_left, over_budget, parse_nice, parse_order  # noqa: E402
-from catalog.status import run_status  # noqa: E402
-from catalog.study import tables_of  # noqa: E402
+from study.schedule import fill, jobs_left, over_budget, parse_nice, parse_order  # noqa: E402
+from store.status import run_status  # noqa: E402
+from study.entries import tables_of  # noqa: E402
 
 
 OPTIONS = (Option("preset", preset, None, "every table of this preset's study (repeatable)", repeat=True),
@@ -46,7 +46,7 @@ OPTIONS = (Option("preset", preset, None, "every table of this preset's study (r
                   "sharing the cores, e.g. mine=1 for one, mine=0 for the other"),
            Option("hours", float, 2.5, "wall-clock budget: a job starts only if its worst case ends within it"),
            Option("until", clock, None, "HH:MM (its next occurrence) by which every job must end (instead of hours)"),
-           Option("slowdown", positive, 1.0, "this machine's ms/step over catalog/study.py STEP_MS (benchmarks/"
+           Option("slowdown", positive, 1.0, "this machine's ms/step over study/entries.py STEP_MS (benchmarks/"
                   "step_cost.py against docs/performance.md): the worst cases are scaled by it"),
            Option("order", parse_order, "cost", "cost: cheapest first; long: dearest first; table: the tables' order"),
            Option("pieces", flag, False, "also start jobs that do not fit, to pause at the budget's end and resume "

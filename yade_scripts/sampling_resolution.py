@@ -16,7 +16,7 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))
 from bootstrap import PRESET, driver_options  # noqa: E402
 from bootstrap import Option, positive  # noqa: E402
 from analysis.sampling import resolution_lines  # noqa: E402
-from catalog.runfile import RunFileError, read_run  # noqa: E402
+from store.runfile import RunFileError, read_run  # noqa: E402
 
 
 def main(argv):

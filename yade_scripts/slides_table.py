@@ -17,7 +17,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import PRESET, driver_options  # noqa: E402
-from catalog.draws import WET_PAIRS, index, load, summarize  # noqa: E402
+from study.draws import WET_PAIRS, index, load, summarize  # noqa: E402
 from bootstrap import Option  # noqa: E402
 from analysis.slides import slide_rows  # noqa: E402
 from physics.forcing import WET_CYCLE, is_periodic  # noqa: E402

@@ -21,12 +21,12 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import PRESET, ROOT, driver_options  # noqa: E402
-from catalog.draws import index, load  # noqa: E402
+from study.draws import index, load  # noqa: E402
 from bootstrap import Option  # noqa: E402
 from analysis import regimes  # noqa: E402
-from catalog.draws import regime_rows  # noqa: E402
+from study.draws import regime_rows  # noqa: E402
 from analysis.slip_ladder import MEASURES, ladder, ladder_lines, net_slip, rungs_in_window, rungs_text, window  # noqa: E402
-from catalog.runfile import read_run  # noqa: E402
+from store.runfile import read_run  # noqa: E402
 from physics.forcing import WET_RAMP, is_ramp  # noqa: E402
 from configs import params_of  # noqa: E402
 

@@ -17,7 +17,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import ROOT, Option, driver_options, slurm_time  # noqa: E402
 
-from catalog.study import TODO, entries  # noqa: E402
+from study.entries import TODO, entries  # noqa: E402
 from configs.cli import PAUSE_ENV, PAUSE_MARGIN_S  # noqa: E402
 
 OPTIONS = (Option("time", slurm_time, "12:00:00", "SLURM time limit of each task"),)

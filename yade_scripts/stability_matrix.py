@@ -1,4 +1,4 @@
-"""Stiff and extreme cases (catalog/stability_cases.py), each run briefly and classified (analysis/stability.py
+"""Stiff and extreme cases (study/stability_cases.py), each run briefly and classified (analysis/stability.py
 ``classify``: stable, undrained, liquefied or unstable) or refused up front; writes the record
 results/stability/matrix.json (each case's outcome and the physics hash of the defaults it was measured on),
 from which docs/stability.md's table is generated (yade_scripts/update_docs.py). A case whose start from rest
@@ -16,9 +16,9 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))
 from bootstrap import ROOT, driver_options  # noqa: E402
 
 from analysis.stability import classify        # noqa: E402
-from catalog.records import write_json_record   # noqa: E402
-from catalog.runfile import read_run           # noqa: E402
-from catalog.stability_cases import CASES, RECORD, case_hash, resolve   # noqa: E402
+from store.records import write_json_record   # noqa: E402
+from store.runfile import read_run           # noqa: E402
+from study.stability_cases import CASES, RECORD, case_hash, resolve   # noqa: E402
 from configs import ConfigError                # noqa: E402
 from engines import runner                     # noqa: E402
 from engines.start import StartSlides          # noqa: E402

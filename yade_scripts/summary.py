@@ -12,8 +12,8 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))
 from bootstrap import driver_options, parse_only_exit  # noqa: E402
 
 from analysis.summary import outcome_lines, summarize  # noqa: E402
-from catalog import records  # noqa: E402
-from catalog.runfile import RunFileError, read_run  # noqa: E402
+from store import records  # noqa: E402
+from store.runfile import RunFileError, read_run  # noqa: E402
 
 
 def main(argv):

@@ -7,7 +7,7 @@ Prints one line per job (table line, description, status, run name) and per tabl
 command for the jobs left (paused, dead, failed, missing: a paused or dead run resumes from its checkpoint,
 whose share of the run is shown, or starts again; live ones are never listed) with the worst-case CPU time
 of the jobs left, and the collect command for complete runs without a record. A row whose start slid at the mean load ("mean-load slide") is done:
-that is its draw's outcome (catalog/mean_load_slide.py).
+that is its draw's outcome (study/mean_load_slide.py).
 No YADE is started.
 """
 import os
@@ -16,7 +16,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import ROOT, Option, driver_options, flag, preset  # noqa: E402
 
-from catalog.study import DAMAGED, MEAN_LOAD_SLIDE, TODO, entries, profile_ms, step_ms, tables_of  # noqa: E402
+from study.entries import DAMAGED, MEAN_LOAD_SLIDE, TODO, entries, profile_ms, step_ms, tables_of  # noqa: E402
 
 OPTIONS = (Option("preset", preset, None, "every table of this preset's study (repeatable)", repeat=True),
            Option("dirty", flag, False, "list the records made by code no commit holds (git_commit +dirty)"))
@@ -64,7 +64,7 @@ def main(argv):
         if any(e.status == "complete" or (e.slid_source and e.slid_source == e.hold_run) for e in rows):
             print("  collect: /usr/bin/python3 yade_scripts/collect_results.py %s" % rel)
     print("all: " + ", ".join("%s %d" % kv for kv in sorted(total.items())))
-    print("at most %.1f CPU-h left (catalog/study.py STEP_MS, WET_OVER_DRY, PROFILE_MS; a failing cyclic run "
+    print("at most %.1f CPU-h left (study/entries.py STEP_MS, WET_OVER_DRY, PROFILE_MS; a failing cyclic run "
           "stops earlier)" % left_h)
 
 

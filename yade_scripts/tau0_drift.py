@@ -20,11 +20,11 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import PRESET, ROOT, driver_options  # noqa: E402
-from catalog.draws import index, load, summarize, tables  # noqa: E402
+from study.draws import index, load, summarize, tables  # noqa: E402
 from analysis.drift import BLOCK_CYCLES, MAX_BLOCKS, WINDOWS_T, blocks, drift_row  # noqa: E402
-from catalog.runfile import read_run  # noqa: E402
-from catalog.status import run_status  # noqa: E402
-from catalog.study import entries  # noqa: E402
+from store.runfile import read_run  # noqa: E402
+from store.status import run_status  # noqa: E402
+from study.entries import entries  # noqa: E402
 from physics.forcing import WET_CYCLE, is_periodic  # noqa: E402
 
 

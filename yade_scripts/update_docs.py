@@ -1,8 +1,8 @@
-"""Write every generated block of README.md and docs/*.md from the committed records (catalog/doc_blocks.py
-markers, catalog/doc_tables.py GENERATORS): the tables and verdicts the docs quote, never typed by hand.
+"""Write every generated block of README.md and docs/*.md from the committed records (reports/blocks.py
+markers, reports/pages.py GENERATORS): the tables and verdicts the docs quote, never typed by hand.
 
 Usage: /usr/bin/python3 yade_scripts/update_docs.py [check=1]
-check=1 writes nothing and exits 1 naming the pages whose blocks are stale (tests/test_docs.py does the same).
+check=1 writes nothing and exits 1 naming the pages whose blocks are stale (tests/reports/test_docs.py does the same).
 Reads the records (no YADE); ~20 s.
 """
 import glob
@@ -12,8 +12,8 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import ROOT, Option, driver_options, flag  # noqa: E402
 
-from catalog.doc_blocks import DocError, fill  # noqa: E402
-from catalog.doc_tables import generate as generate_block  # noqa: E402
+from reports.blocks import DocError, fill  # noqa: E402
+from reports.pages import generate as generate_block  # noqa: E402
 
 OPTIONS = (Option("check", flag, False, "write nothing; exit 1 naming the stale pages"),)
 

@@ -102,7 +102,7 @@ echo "submitted array $JOB"
 LOGDIR=$(sed -n 's/^#SBATCH --output=\(.*\)\/slurm-.*/\1/p' "$WORK/job.sbatch")
 NAME=$(basename "$TABLE" .table)
 # requeue task 3 (job b, the table's line 3) once its own first checkpoint exists
-B_RUN=$(/usr/bin/python3 -c "import sys; sys.path.insert(0, '$ROOT'); from catalog.study import entries; \
+B_RUN=$(/usr/bin/python3 -c "import sys; sys.path.insert(0, '$ROOT'); from study.entries import entries; \
 print(next(e.run_file for e in entries(['$TABLE'], '$ROOT') if e.description == 'b'))")
 for i in $(seq 600); do [ -s "$B_RUN.ckpt.json" ] && break; sleep 0.5; done
 [ -s "$B_RUN.ckpt.json" ] || { echo "FAIL: task 3 wrote no checkpoint ($B_RUN.ckpt.json)"; exit 1; }
