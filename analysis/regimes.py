@@ -11,6 +11,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, fields
 
 from analysis.failure import MEAN_LOAD_SLIDE
+from analysis.thresholds import spread
 from physics.forcing import DRY_CYCLE, WET_CYCLE, is_periodic
 from physics.paper import PAIRS as WET_PAIRS, paper_mode
 
@@ -461,16 +462,6 @@ def shakedown(rs):
 DT_QUANTITIES = (("onset_t0", "onset [t0]"), ("vmax_rate", "max rate [V*]"), ("phi_f", "phi_f"))
 
 
-def mean_sd_n(values):
-    """(mean, sample standard deviation, count) of the finite values (None and NaN left out)."""
-    v = [x for x in values if x is not None and x == x]
-    if not v:
-        return float("nan"), float("nan"), 0
-    m = sum(v) / len(v)
-    sd = math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1)) if len(v) > 1 else float("nan")
-    return m, sd, len(v)
-
-
 def dt_matches(ref, other):
     """The time-step check (yade_scripts/dt_check.py): (True/False, reasons) of group `other` against the
     smallest-dt group `ref` (lists of regime rows);
@@ -482,14 +473,14 @@ def dt_matches(ref, other):
         if a[1] < b[0] or b[1] < a[0]:
             reasons.append("P(%s) intervals apart" % mode)
     for key, label in DT_QUANTITIES:
-        (ma, sa, na), (mb, sb, nb) = mean_sd_n([r[key] for r in ref]), mean_sd_n([r[key] for r in other])
+        (ma, sa, na), (mb, sb, nb) = spread([r[key] for r in ref]), spread([r[key] for r in other])
         if not (na and nb):
             continue
-        spread = [s for s in (sa, sb) if s == s]
-        if not spread:
+        sds = [s for s in (sa, sb) if s == s]
+        if not sds:
             continue
         compared += 1
-        se = math.sqrt(sum(s * s for s in spread) / len(spread)) * math.sqrt(1.0 / na + 1.0 / nb)
+        se = math.sqrt(sum(s * s for s in sds) / len(sds)) * math.sqrt(1.0 / na + 1.0 / nb)
         if abs(ma - mb) > 2 * se:
             reasons.append("%s %.3g vs %.3g (2 s.e. %.2g)" % (label, mb, ma, 2 * se))
     ok = not reasons

@@ -7,13 +7,15 @@ config (configs/base.toml, configs/presets.toml cite Table 1 for their values).
 """
 
 __all__ = ["PHI0", "PAIRS", "LAMBDA_T0", "FREQUENCIES", "NON_FAILURE_WINDOW_HZ", "SIGMA_FAIL_OVER_SIGMA0", "MODE_BANDS_HZ",
-           "paper_mode"]
+           "MODE_I_PEAK", "PHI_F", "paper_mode"]
 
 PHI0 = 0.185                            # initial porosity of the layer, Table 1
 PAIRS = {"i": 0.07, "ii": 0.05}         # Delta P / sigma0 (= Delta sigma_n / sigma0) of the two pairs, Sec. 2.2
 FREQUENCIES = (0.5, 1, 5, 10, 30, 50, 100, 200, 500, 1000, 5000, 10000)   # Hz, Sec. 2.2
 LAMBDA_T0 = 232.5                        # velocity-strengthening coefficient lambda [t0], Table 1 ("wet")
 NON_FAILURE_WINDOW_HZ = (30, 200)       # "non-failure window" (~30-200 Hz): abstract, Sec. 3.1, Fig. 4
+MODE_I_PEAK = 1e-2                      # V/V* of Mode I's slides, "peak velocities V/V* ~ 1e-2", Sec. 3.1, Fig. 3A
+PHI_F = (0.188, 0.189)                  # the failure porosity of the 1 Hz, 1 kHz and injection runs, Fig. 5
 SIGMA_FAIL_OVER_SIGMA0 = (0.67, 0.70)   # quasi-static sigma'_n at failure, "tau = 0.2 sigma0 ~ 70 % of strength", Sec. 2.2
 
 # the paper's regime map, Sec. 3.1 (its bold headings): (mode, lowest Hz, highest Hz) of its study frequencies;

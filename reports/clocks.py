@@ -11,7 +11,7 @@ from physics.paper import LAMBDA_T0
 
 from reports.common import fmt_spread, read_json
 
-__all__ = ['clock_threshold_lines', 'clock_lambda_lines', 'clock_zeta_lines', 'clock_wave_lines', 'CLOCK_TABLES', 'SMALL_TABLES', 'clock_status_lines', 'thickness_boundary_lines', 'granfrix_lambda_lines', 'thickness_map_lines']
+__all__ = ['clock_threshold_lines', 'clock_lambda_lines', 'clock_zeta_lines', 'clock_wave_lines', 'CLOCK_TABLES', 'SMALL_TABLES', 'clock_status_lines', 'thickness_boundary_lines', 'granfrix_lambda_lines', 'thickness_map_lines', 'steady_lines']
 
 
 def clock_threshold_lines():
@@ -211,3 +211,46 @@ def thickness_map_lines():
     from study.thickness_series import series_cells
     cs = series_cells()
     return cell_lines(cs) if cs else ["(no draw of configs/sweeps/thickness_map.table recorded yet)"]
+
+
+def steady_lines():
+    """Steady sliding by the steady rule (configs/sweeps/clocks_steady.table; analysis/steady.py): per thickness,
+    start and rate the runs that pass and their mu; per thickness and start lambda over every rate and the local
+    slope over I <= study.clock_records.VISITED_I, beside the second reading (the window from h, analysis/clocks.py
+    steady_start) over the same runs."""
+    from analysis.clocks import fit_lambda
+    from study.clock_records import VISITED_I, nominal_inertial, steady_lambda, steady_points
+    pts = steady_points()
+    if not pts:
+        return ["(no run of configs/sweeps/clocks_steady.table recorded yet)"]
+    cells = {}
+    for e, m in pts:
+        cells.setdefault((round(e.p.layer.h_over_d), e.p.forcing.velocity_start, nominal_inertial(e)), []).append(m)
+    out = ["| h/d | start | I | steady runs | I measured | mu (mean ± sd, steady runs) | window opens [t0] | "
+           "why not steady |", "|---|---|---|---|---|---|---|---|"]
+    for (h, start, i), ms in sorted(cells.items()):
+        sts = [m["steady_rule"] for m in ms]
+        ok = [st for st in sts if st["steady"]]
+        why = sorted({st["reason"].split(" (")[0] for st in sts if not st["steady"]})
+        out.append("| %d | %s | %g | %d of %d | %s | %s | %s | %s |" % (
+            h, start, i, len(ok), len(sts), "%.3g" % (sum(st["inertial"] for st in ok) / len(ok)) if ok else "-",
+            fmt_spread(*spread([st["mu"] for st in ok])) if ok else "-",
+            "%.0f-%.0f" % (min(st["start_t0"] for st in ok), max(st["start_t0"] for st in ok)) if ok else "-",
+            "; ".join(why) or "-"))
+    out += ["", "| h/d | start | runs | mu_k | lambda [t0], every rate | dmu/dgamma_dot [t0], I <= %g | "
+            "second reading: lambda [t0], window from h, same runs |" % VISITED_I, "|---|---|---|---|---|---|---|"]
+
+    def interval(f):
+        return "%.0f [%.0f, %.0f]" % (f["lambda_t0"], f["lambda_lo"], f["lambda_hi"]) if f else "-"
+    for h, start in sorted({(k[0], k[1]) for k in cells}):
+        lam, low = steady_lambda(h, start), steady_lambda(h, start, max_inertial=VISITED_I)
+        second = [m["steady"] for e, m in pts if round(e.p.layer.h_over_d) == h
+                  and e.p.forcing.velocity_start == start and m.get("steady")]
+        fit2 = fit_lambda([s2["gamma_dot_t0"] for s2 in second], [s2["mu"] for s2 in second],
+                          [s2["mu_se"] for s2 in second]) if len(second) >= 3 else None
+        n = sum(1 for e, _ in pts if round(e.p.layer.h_over_d) == h and e.p.forcing.velocity_start == start)
+        out.append("| %d | %s | %s | %s | %s | %s | %s |" % (
+            h, start, "%d of %d steady" % (lam["runs"], lam["of"]) if lam else "%d recorded" % n,
+            "%.3f [%.3f, %.3f]" % (lam["mu_k"], lam["mu_k_lo"], lam["mu_k_hi"]) if lam else "-",
+            interval(lam), interval(low), interval(fit2)))
+    return out

@@ -19,6 +19,7 @@ GENERATORS = {
     "thresholds:small": lambda: results.threshold_lines("small"),
     "dtcheck:paper": lambda: results.dt_check_lines("paper"),
     "closure:paper": lambda: results.closure_lines("paper"),
+    "margins": results.margin_scan_lines,
     # docs/clocks.md
     "clocks:thickness_map": clocks.thickness_map_lines,
     "clocks:boundaries": clocks.thickness_boundary_lines,
@@ -28,6 +29,7 @@ GENERATORS = {
     "clocks:thresholds": clocks.clock_threshold_lines,
     "clocks:lambda": clocks.clock_lambda_lines,
     "clocks:zeta": clocks.clock_zeta_lines,
+    "clocks:steady": clocks.steady_lines,
     # docs/accuracy.md, docs/stability.md
     "accuracy:small": lambda: accuracy.accuracy_lines("small"),
     "accuracy:paper": lambda: accuracy.accuracy_lines("paper"),

@@ -9,7 +9,7 @@ from physics.forcing import DRY_CYCLE, WET_CYCLE
 
 from reports.common import fmt_spread
 
-__all__ = ['threshold_lines', 'dt_check_lines', 'closure_lines', 'map_lines', 'cost_lines']
+__all__ = ['threshold_lines', 'dt_check_lines', 'closure_lines', 'map_lines', 'cost_lines', 'margin_scan_lines']
 
 
 def threshold_lines(preset):
@@ -57,7 +57,7 @@ def dt_check_lines(preset):
                               if any(r["mode"] == m for r in g))
             cells = []
             for q, _ in regimes.DT_QUANTITIES:
-                m, sd, n = regimes.mean_sd_n([r[q] for r in g])
+                m, sd, n = spread([r[q] for r in g])
                 cells.append("-" if not n else ("%.4g" % m if n == 1 else "%.4g ± %.2g" % (m, sd)))
             ok, why = regimes.dt_matches(ref, g) if dt != dts[0] else (True, [])
             if ok and dt > verdict:
@@ -97,3 +97,38 @@ def cost_lines(preset):
     """The study's cost by table, as its runs recorded it (analysis/regimes.py cost_by_table)."""
     from study.draws import other_run_costs
     return regimes.cost_lines(regimes.cost_by_table(regime_rows(preset), other_run_costs(preset)))[1:-1]
+
+
+def margin_scan_lines():
+    """The margin scan (configs/sweeps/margin_scan.table; study/margin_scan.py): per thickness, frequency, packing and
+    load, both readings of failure (the criterion's mode, the magnitude reading's: analysis/cycle_slips.py), the
+    peak windowed V/V* and the largest slip of a cycle, which cycles slide (>= 1e-3 V*), and the porosity each
+    cycle added before the first slide and after it."""
+    from analysis.cycle_slips import SLIDE_RATE, magnitude_reading
+    from study.margin_scan import scan_draws
+    draws = scan_draws()
+    if not draws:
+        return ["(no run of configs/sweeps/margin_scan.table recorded yet)"]
+    out = ["| h/d | f [Hz] | packing | trough - threshold [σ0] | criterion | magnitude | cycles | peak V/V* | "
+           "largest slip [d] | sliding cycles | dphi a cycle before / after the first slide [1e-4] |",
+           "|---|---|---|---|---|---|---|---|---|---|---|"]
+
+    def mean(x):
+        return "%.1f" % (1e4 * sum(x) / len(x)) if x else "-"
+    for d in draws:
+        label = ("%+.2f" % d["margin"]) + (" (literal 0.75 ± 0.07)" if d["literal"] else "")
+        head = "| %d | %g | %d | %s |" % (d["h"], d["frequency"], d["packing"], label)
+        if d["slid"]:
+            out.append(head + " mean-load slide | mean-load slide | - | - | - | - | - |")
+            continue
+        m = d["summary"]
+        pc = m["per_cycle"]
+        mr = magnitude_reading(pc)
+        sliding = [c for c, p in zip(pc["cycle"], pc["peak_rate"]) if p >= SLIDE_RATE]
+        first = sliding[0] if sliding else len(pc["cycle"])
+        before = [x for c, x in zip(pc["cycle"], pc["dphi"]) if c < first]
+        after = [x for c, x in zip(pc["cycle"], pc["dphi"]) if c > first]
+        out.append(head + " %s | %s | %d | %.1e | %.2g | %s | %s / %s |" % (
+            m["mode"], mr["mode"], mr["cycles"], mr["peak"], max(pc["slip_d"]),
+            ",".join(str(c) for c in sliding) or "none", mean(before), mean(after)))
+    return out

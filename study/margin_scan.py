@@ -13,7 +13,7 @@ the margin a row was placed at is in its description and is read back against th
 from study.clock_tables import PREP, PRESET_OF_H
 from physics.paper import PAIRS
 
-__all__ = ["MARGINS", "SCAN_FREQS", "SCAN_PACKINGS", "SCAN_CYCLES", "LITERAL", "scan_rows", "margin_of"]
+__all__ = ["MARGINS", "SCAN_FREQS", "SCAN_PACKINGS", "SCAN_CYCLES", "LITERAL", "scan_rows", "margin_of", "scan_draws"]
 
 MARGINS = (-0.04, -0.02, 0.0, 0.02, 0.04)   # sigma0, trough - threshold: from below it to a few 0.01 above
 SCAN_FREQS = {16: (1, 10), 48: (10,)}       # Hz at h/d (module docstring)
@@ -47,3 +47,24 @@ def scan_rows(thresholds):
 def margin_of(mean, amp, threshold):
     """Trough - threshold [sigma0] of a row: the margin it was placed at (rounded as the table's mean is)."""
     return round(mean - amp - threshold, 3)
+
+
+def scan_draws():
+    """[dict(h, frequency, packing, margin, literal, slid, summary)] of the scan's recorded rows (summary None for a
+    start that slid at the mean load), margins against the thresholds of study.clock_tables.measured_thresholds."""
+    import os
+    from configs import ROOT
+    from study.clock_tables import measured_thresholds
+    from study.draws import load, summarize
+    from study.entries import entries
+    thr, _ = measured_thresholds()
+    out = []
+    for e in entries([os.path.join(ROOT, "configs", "sweeps", "margin_scan.table")], ROOT):
+        h, seed, fc = round(e.p.layer.h_over_d), e.p.layer.seed, e.p.forcing
+        src = None if e.slid_source else e.source()
+        if not e.slid_source and src is None:
+            continue
+        out.append(dict(h=h, frequency=fc.frequency, packing=seed, literal=e.description.startswith("literal"),
+                        margin=margin_of(fc.mean_over_sigma0, fc.amplitude_over_sigma0, thr[(h, seed)]),
+                        slid=bool(e.slid_source), summary=summarize(*load(src)) if src else None))
+    return sorted(out, key=lambda r: (r["h"], r["frequency"], r["packing"], r["margin"]))

@@ -9,31 +9,19 @@ the first slip, or before the end of a run that does not fail, where a record ke
 decimates the rest, store/records.py, and a time derivative across decimated rows aliases the cycle).
 
 Usage: /usr/bin/python3 yade_scripts/momentum_closure.py [preset=small]
+
+The table is reports/results.py closure_lines's (docs/results.md's generated block): printed here, written there.
 """
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import PRESET, driver_options  # noqa: E402
-from study.draws import WET_PAIRS, index, load, per_frequency, summarize  # noqa: E402
-from analysis.momentum import closure  # noqa: E402
-from physics.forcing import DRY_CYCLE, WET_CYCLE  # noqa: E402
+from reports.results import closure_lines  # noqa: E402
 
 
 def main(preset):
-    runs = index(preset)
-    print("| protocol | f [Hz] | profiles | stress | seepage | inertia | residual | residual / largest |")
-    print("|---|---|---|---|---|---|---|---|")
-    for kind, amp, label in ((DRY_CYCLE, None, "dry"), (WET_CYCLE, WET_PAIRS["i"], "wet (i)"),
-                             (WET_CYCLE, WET_PAIRS["ii"], "wet (ii)")):
-        for f, path in per_frequency(runs, kind, preset, amp).items():
-            attrs, s, prof = load(path)
-            m = closure(attrs, summarize(attrs, s, prof), prof)
-            if m is None:
-                continue
-            print("| %s | %g | %d | %.2g | %s | %.2g | %.2g | %.3f |" % (
-                label, f, m["profiles"], m["stress"], "-" if label == "dry" else "%.2g" % m["seepage"],
-                m["inertia"], m["residual"], m["ratio"]))
+    print("\n".join(closure_lines(preset)))
 
 
 if __name__ == "__main__":

@@ -11,7 +11,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))))   # the repository (bootstrap.py)
 from bootstrap import PRESET, driver_options  # noqa: E402
-from reports.pages import threshold_lines  # noqa: E402
+from reports.results import threshold_lines  # noqa: E402
 
 
 def main(preset):

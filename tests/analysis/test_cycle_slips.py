@@ -52,3 +52,21 @@ def test_compact_groups_long_runs_keeping_their_extremes():
 def test_observation_ends_whole_cycles_after_the_slips_cycle(t_first, end):
     """3 cycles past the cycle of the first slip: a slip anywhere in cycle k stops the run at (k + 4) T."""
     assert observation_end(t_first, 0.0, T, 3) == pytest.approx(end)
+
+
+def _table(peaks, mins, ends):
+    n = len(peaks)
+    return dict(cycle=list(range(n)), part=[False] * n, peak_rate=peaks, min_rate=mins, end_rate=ends,
+                peak_v=peaks, slip_d=[0.0] * n, failed=[p > VTH for p in peaks], arrested=[False] * n, dphi=[0.0] * n)
+
+
+@pytest.mark.parametrize("peaks, mins, ends, mode", [
+    ([5e-4, 2e-4, 3e-4], [0, 0, 0], [0, 0, 0], "non-failure"),            # micro-slips under 1e-3 V*: no slide
+    ([1e-2, 1e-6, 1e-6, 1e-6], [0, 0, 0, 0], [1e-6] * 4, "single slide"),   # a first-cycle slide that shakes down
+    ([1e-2, 1e-2, 1e-2], [1e-6] * 3, [1e-6] * 3, "I"),                     # slides each cycle, each arrests
+    ([3e-2, 4e-2, 4e-2], [1e-6, 2e-3, 2e-3], [3e-2, 3e-2, 3e-2], "II"),     # never arrests, rate swings 20x
+    ([3e-2, 4e-2, 4e-2], [1e-6, 3e-2, 3.5e-2], [3e-2, 4e-2, 4e-2], "III"),  # never arrests, barely modulated
+])
+def test_the_magnitude_reading_tells_the_papers_modes_from_micro_slips(peaks, mins, ends, mode):
+    got = cycle_slips.magnitude_reading(_table(peaks, mins, ends))
+    assert got["mode"] == mode and got["slides"] == sum(p >= cycle_slips.SLIDE_RATE for p in peaks)
