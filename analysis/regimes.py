@@ -10,6 +10,7 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, fields
 
+from analysis.cycle_slips import magnitude_reading
 from analysis.failure import MEAN_LOAD_SLIDE
 from analysis.thresholds import spread
 from physics.forcing import DRY_CYCLE, WET_CYCLE, is_periodic
@@ -77,6 +78,8 @@ class RegimeRow(Mapping):
     seconds: object
     tables: tuple
     makings: tuple
+    magnitude: str = ""          # the magnitude reading's mode (analysis/cycle_slips.py magnitude_reading), "" unread
+    dphi_to_slide: float = float("nan")   # porosity gained over the cycles before the first slide (>= 1e-3 V*)
 
     def _check(self, key):
         if key not in _ROW_FIELDS:
@@ -120,7 +123,20 @@ def row(c, m, record, a, tables=(), undersampled=False):
                      late_slide_cycles=m.get("late_slide_cycles"), stop_rule=c.failure.stop_cycles > 0,
                      phi0=m["phi0"], phi_f=m.get("phi_f"), cycles=m.get("cycles"), undersampled=bool(undersampled),
                      record=record, seconds=run_seconds(m.get("seconds"), a), tables=tuple(tables),
-                     makings=tuple(makings_of(a)))
+                     makings=tuple(makings_of(a)), **_magnitude(m))
+
+
+def _magnitude(m):
+    """The magnitude reading of a summary (its per-cycle table; a start that slid at the mean load: that)."""
+    if m["mode"] == MEAN_LOAD_SLIDE:
+        return dict(magnitude=MEAN_LOAD_SLIDE)
+    pc = m.get("per_cycle")
+    if not pc:
+        return {}
+    mr = magnitude_reading(pc)
+    first = mr["first"]
+    before = [d for c, d in zip(pc["cycle"], pc["dphi"]) if first is not None and c < first]
+    return dict(magnitude=mr["mode"], dphi_to_slide=float(sum(before)) if first is not None else float("nan"))
 
 
 def makings_of(a):

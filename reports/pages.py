@@ -5,7 +5,7 @@ from analysis import regimes
 from reports import accuracy, clocks, readme, results, stability
 from study.draws import regime_rows
 
-__all__ = ["GENERATORS", "generate"]
+__all__ = ["GENERATORS", "generate", "current", "page_blocks"]
 
 GENERATORS = {
     # README.md
@@ -44,3 +44,23 @@ def generate(block_id):
     from study.entries import records_only
     with records_only():
         return GENERATORS[block_id]()
+
+
+def current(block_id, text, cache):
+    """The block's lines as its generator would write them now: ``text`` (its lines in the page) when docs/blocks.json
+    says its code and inputs are unchanged since it was written and text is what was written (reports/cache.py), else
+    generated again, its new key put in ``cache``."""
+    from reports import cache as keys
+    entry = cache.get(block_id)
+    if entry and text is not None and entry["lines"] == keys.lines_sha(text) and \
+            entry["digest"] == keys.digest([tuple(i) for i in entry["inputs"]]):
+        return text
+    lines, inputs = keys.traced(lambda: generate(block_id))
+    cache[block_id] = dict(digest=keys.digest(inputs), lines=keys.lines_sha(lines), inputs=inputs)
+    return lines
+
+
+def page_blocks(lines, where="doc"):
+    """{block id: its lines} of a page as they are (reports/blocks.py markers)."""
+    from reports.blocks import blocks
+    return {bid: lines[start:end] for bid, start, end in blocks(lines, where)}

@@ -78,9 +78,13 @@ def test_static_saturated_layer_obeys_terzaghi(work_dir, tiny_packing):
     assert np.mean(s["reaction_n"][late] + s["P_top"][late]) == pytest.approx(s0, rel=0.02)
     assert np.mean(s["P_top"][late]) == pytest.approx(0.25 * s0, rel=0.1)   # near P0: diffusion + dilatancy
     assert prof["P_grid"].shape[1:] == (attrs["grid_ny"], attrs["grid_nx"])
-    # Carman-Kozeny (Eq. 7) calibrated so that the mean permeability at phi0 is Table 1's k
+    # Carman-Kozeny (Eq. 7) is calibrated on the grid's own porosity at the start: the porosity it names is the
+    # volume mean of the first recorded grid (equal control volumes inside, half-cells on the wall rows)
     from physics.pore_fluid_ref import carman_kozeny
-    assert carman_kozeny(attrs["phi0_grid"], attrs["k_c"]) == pytest.approx(p.fluid.k_mean)
+    g = np.asarray(prof["phi_grid"][0], float)
+    w = np.ones_like(g)
+    w[0, :] = w[-1, :] = 0.5
+    assert abs(float(np.sum(g * w) / np.sum(w)) - attrs["phi0_grid"]) < 5e-3
     # the analysis reads the run's own k_c: its permeability at the run's grid porosity is the run's k_mean,
     # where a k_c calibrated again on the layer's phi0 (which the grid's differs from) would not be
     from analysis.pressure_lag import run_k_c

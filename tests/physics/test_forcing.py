@@ -7,12 +7,28 @@ from physics import forcing
 from tests.conftest import tiny_params
 
 
-def test_every_kind_is_declared_once_with_its_flags():
-    for kind, k in forcing.KINDS.items():
-        assert k.carrier in ("wall", "base") and k.waveform in ("none", "sine", "cosine", "square", "ramp", "hold", "steady")
-        assert k.shear in ("stress", "velocity") and forcing.is_velocity(kind) == (k.shear == "velocity")
-        assert forcing.is_wet(kind) == (k.carrier == "base")
-    assert forcing.is_periodic("square_sigma") and not forcing.is_periodic("ramp_sigma")
+@pytest.mark.parametrize("proto", ["dry_cyclic", "dry_square", "dry_threshold", "dry_velocity", "wet_cyclic",
+                                   "wet_threshold", "wet_velocity"])
+def test_each_kinds_flags_are_what_its_loads_do(proto):
+    """A kind's carrier is where its load moves: a wall carrier varies the top's sigma_n and keeps the base
+    pressure 0, a base carrier varies the base pressure under sigma_n = sigma0 (Terzaghi: sigma'_n = sigma_n - P);
+    a velocity kind, and only it, drives the wall; a periodic kind repeats after one period."""
+    p = tiny_params([proto + ".toml"])
+    kind = p.forcing.kind
+    span = 2 * p.period if forcing.is_periodic(kind) else p.duration
+    t = p.ramp_time + span * (0.0123 + np.linspace(0.0, 0.97, 41))      # off the square wave's switching instants
+    sig, pb = forcing.top_normal_stress(p, t), forcing.base_pressure(p, t)
+    assert np.allclose(forcing.effective_stress(p, t), sig - pb)
+    if forcing.is_wet(kind):
+        assert np.allclose(sig, p.load.sigma0) and (np.ptp(pb) > 0 or forcing.is_velocity(kind))
+    else:
+        assert np.allclose(pb, 0.0) and (np.ptp(sig) > 0 or forcing.is_velocity(kind))
+    assert np.any(forcing.wall_velocity(p, t) != 0) == forcing.is_velocity(kind)
+    if forcing.is_periodic(kind):
+        assert np.allclose(forcing.effective_stress(p, t + p.period), forcing.effective_stress(p, t))
+
+
+def test_an_unknown_kind_is_refused():
     with pytest.raises(ConfigError, match="forcing.kind"):
         tiny_params(forcing__kind="sawtooth_sigma")
 

@@ -127,11 +127,12 @@ def test_high_permeability_large_step_stays_bounded():
 
 @pytest.mark.parametrize("n", [2.0, 3.0])
 def test_carman_kozeny_calibration_gives_the_mean_permeability(n):
-    """Eq. 7 with the printed exponent 2 or the authors' 3: k_c is calibrated so k(phi0) = k_mean, and a
-    looser node is more permeable."""
+    """Eq. 7 with the printed exponent 2 or the authors' 3, against its closed form worked by hand:
+    k = k_c (1 + 2 phi)^n / (1 - phi)^2, so k_c = 1e-11 (0.815^2 / 1.37^n) at phi0 = 0.185, and from 0.185 to 0.25
+    k grows by (1.5/1.37)^n (0.815/0.75)^2 (1.416 for n = 2, 1.550 for n = 3)."""
     k_c = ref.calibrated_k_c(1e-11, 0.185, n)
-    assert ref.carman_kozeny(0.185, k_c, n) == pytest.approx(1e-11, rel=1e-12)
-    assert ref.carman_kozeny(0.25, k_c, n) > 1e-11 > ref.carman_kozeny(0.12, k_c, n)
+    assert k_c == pytest.approx(1e-11 * 0.815 ** 2 / 1.37 ** n, rel=1e-12)
+    assert ref.carman_kozeny(0.25, k_c, n) / 1e-11 == pytest.approx({2.0: 1.4157, 3.0: 1.5500}[n], abs=2e-4)
 
 
 def test_ramp_lag_is_table1s_estimate_when_uniform_and_the_solvers_steady_lag_when_not():

@@ -26,12 +26,18 @@ def _text(path):
 
 @pytest.mark.records
 def test_generated_blocks_are_what_the_records_say_now():
+    """Every block is what its generator writes now: a block whose code and inputs are unchanged since it was
+    written (its key in docs/blocks.json, reports/cache.py) and whose text is what was written is taken as is; any
+    other is generated again and compared."""
+    from reports import cache
     from reports.blocks import fill
-    from reports.pages import generate
-    made, stale = {}, []
+    from reports.pages import current, page_blocks
+    keys, made, stale = cache.load(), {}, []
     for path in PAGES:
         lines = _text(path).split("\n")
-        if fill(lines, lambda b: made[b] if b in made else made.setdefault(b, generate(b)), path) != lines:
+        now = page_blocks(lines, path)
+        if fill(lines, lambda b: made[b] if b in made else made.setdefault(b, current(b, now.get(b), keys)),
+                path) != lines:
             stale.append(os.path.relpath(path, ROOT))
     assert not stale, "stale generated blocks in %s: /usr/bin/python3 yade_scripts/update_docs.py" % stale
 

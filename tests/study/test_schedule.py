@@ -226,8 +226,14 @@ def test_run_study_sets_a_jobs_autogroup_and_says_why_when_it_cannot():
     """autogroup=N writes N to the launched job's /proc/<pid>/autogroup (its session's CPU share); a process
     that is gone gives a one-line reason instead; a value outside [-20, 19] is refused before any job."""
     from study import schedule
+    out = subprocess.run([sys.executable, os.path.join(ROOT, "yade_scripts", "run_study.py"), "preset=tiny",
+                          "autogroup=-30", "plan=1"], capture_output=True, text=True)
+    assert out.returncode != 0 and "autogroup" in (out.stderr + out.stdout)     # refused on any kernel
+    gone = subprocess.Popen(["true"])
+    gone.wait()
+    assert schedule.set_autogroup(gone.pid, 7) is not None                     # a process that is gone: a reason
     if not os.path.exists("/proc/self/autogroup"):
-        pytest.skip("no autogroup scheduler on this kernel")
+        pytest.skip("no autogroup scheduler on this kernel: the write itself is not tested here")
     proc = subprocess.Popen(["sleep", "30"], start_new_session=True)
     try:
         assert schedule.set_autogroup(proc.pid, 7) is None
