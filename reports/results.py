@@ -116,7 +116,7 @@ def margin_scan_lines():
     def mean(x):
         return "%.1f" % (1e4 * sum(x) / len(x)) if x else "-"
     for d in draws:
-        label = ("%+.2f" % d["margin"]) + (" (literal 0.75 ± 0.07)" if d["literal"] else "")
+        label = ("%+.2f" % (round(d["margin"], 2) + 0.0)) + (" (literal 0.75 ± 0.07)" if d["literal"] else "")
         head = "| %d | %g | %d | %s |" % (d["h"], d["frequency"], d["packing"], label)
         if d["slid"]:
             out.append(head + " mean-load slide | mean-load slide | - | - | - | - | - |")
