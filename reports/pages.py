@@ -1,8 +1,7 @@
 """The generated blocks of README.md and docs/*.md (reports/blocks.py): block id -> the function of the page's
 module that writes it from the committed records. ``generate(block_id)`` runs one as a fresh clone would
 (records only: study.entries records_only)."""
-from analysis import regimes
-from reports import accuracy, clocks, readme, results, stability
+from reports import accuracy, clocks, map_tables, readme, results, stability
 from study.draws import regime_rows
 
 __all__ = ["GENERATORS", "generate", "current", "page_blocks"]
@@ -12,7 +11,7 @@ GENERATORS = {
     "verdict:paper": lambda: readme.verdict_lines("paper"),
     # docs/results.md
     "map:paper": lambda: results.map_lines("paper"),
-    "map2:paper": lambda: regimes.two_readings_lines(regime_rows("paper")),
+    "map2:paper": lambda: map_tables.two_readings_lines(regime_rows("paper")),
     "map:small": lambda: results.map_lines("small"),
     "cost:paper": lambda: results.cost_lines("paper"),
     "thresholds:paper": lambda: results.threshold_lines("paper"),

@@ -2,6 +2,7 @@
 Pure: no YADE; every number from the committed records."""
 
 from analysis import regimes
+from reports import map_tables
 from analysis.momentum import closure
 from analysis.thresholds import spread
 from study.draws import WET_PAIRS, index, load, per_frequency, regime_rows, summarize, threshold_groups
@@ -86,17 +87,17 @@ def closure_lines(preset):
 
 
 def map_lines(preset):
-    """The map beside the paper's (analysis/regimes.py paper_map)."""
+    """The map beside the paper's (reports/map_tables.py paper_map)."""
     rows = regime_rows(preset)
     if not regimes.map_rows(rows):
         return ["(no draw of the study recorded yet: /usr/bin/python3 yade_scripts/sweep_status.py preset=%s)" % preset]
-    return regimes.paper_map(rows)
+    return map_tables.paper_map(rows)
 
 
 def cost_lines(preset):
-    """The study's cost by table, as its runs recorded it (analysis/regimes.py cost_by_table)."""
+    """The study's cost by table, as its runs recorded it (reports/map_tables.py cost_by_table)."""
     from study.draws import other_run_costs
-    return regimes.cost_lines(regimes.cost_by_table(regime_rows(preset), other_run_costs(preset)))[1:-1]
+    return map_tables.cost_lines(map_tables.cost_by_table(regime_rows(preset), other_run_costs(preset)))[1:-1]
 
 
 def margin_scan_lines():

@@ -212,7 +212,7 @@ def regime_rows(preset, table_list=None, keep=None):
 
 def other_run_costs(preset):
     """[(first table naming it, wall seconds)] of the study's recorded runs that are not draws of the map (the
-    thresholds, the injection): analysis.regimes.cost_by_table counts them."""
+    thresholds, the injection): reports.map_tables.cost_by_table counts them."""
     from analysis import regimes
     return [(d.tables[0], load(d.path)[0].get("wall_seconds", float("nan")))
             for d in index(preset, replicates=True) if not regimes.is_cyclic(d.p)]

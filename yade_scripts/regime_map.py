@@ -14,6 +14,7 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))
 from bootstrap import PRESET, ROOT, Option, driver_options  # noqa: E402
 
 from analysis import regimes  # noqa: E402
+from reports import map_tables  # noqa: E402
 from study.draws import Missing, other_run_costs, regime_rows  # noqa: E402
 from store.records import write_csv  # noqa: E402
 
@@ -29,17 +30,17 @@ def main(preset, out=None):
     print("wrote %s (%d runs) and %s (the map beside the paper's)\n" % (os.path.relpath(out, ROOT), len(rs),
                                                                       os.path.relpath(cells, ROOT)))
     runs_s = sum(r["seconds"] for r in rs if r["seconds"] == r["seconds"])
-    made = regimes.start_makings(rs)
+    made = map_tables.start_makings(rs)
     holds_s = sum(v for _, v in made if v == v)
     print("cost: %.2f CPU-hours in %d cyclic runs (their own wall time) + %.2f in %d makings of %d shared starts (%d "
           "without a recorded cost)\n" % (runs_s / 3600, len(rs), holds_s / 3600, len(made), len({k for k, _ in made}),
                                            sum(v != v for _, v in made)))
-    print("\n".join(regimes.cost_lines(regimes.cost_by_table(rs, other_run_costs(preset)))))
-    print("\n".join(regimes.probability_lines(rs)))
+    print("\n".join(map_tables.cost_lines(map_tables.cost_by_table(rs, other_run_costs(preset)))))
+    print("\n".join(map_tables.probability_lines(rs)))
     print("\nthe map beside the paper's (draws: packings and replicates perturbed before their hold; nf: non-failure;"
           " P: of the paper's mode):\n")
-    for lines in (regimes.paper_map(rs), regimes.threshold_sensitivity(rs), regimes.stopped_in_slide(rs),
-                  regimes.shakedown(rs)):
+    for lines in (map_tables.paper_map(rs), map_tables.threshold_sensitivity(rs), map_tables.stopped_in_slide(rs),
+                  map_tables.shakedown(rs)):
         print("\n".join(lines))
     return rs
 

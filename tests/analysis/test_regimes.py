@@ -2,6 +2,8 @@
 check, the provisional draws."""
 import pytest
 
+from reports import map_tables
+
 
 def test_dt_check_matches_equal_statistics_and_refuses_a_shifted_onset(monkeypatch):
     from analysis import regimes as dt_check
@@ -21,7 +23,8 @@ def test_the_map_beside_the_papers_counts_its_draws_and_their_agreement(monkeypa
     perturbed on the shared start and the comparison rows left out, P(the paper's mode) only where the paper
     states one for a sheared layer (physics/paper.py MODE_BANDS_HZ: I at 1 Hz, III at 1 kHz, none at 20 Hz);
     the failing draws counted in and above the paper's Mode I band; an under-sampled draw listed, not counted."""
-    from analysis.regimes import MODES, map_cells, paper_map
+    from analysis.regimes import MODES, map_cells
+    from reports.map_tables import paper_map
 
     def draw(protocol, pair, f, mode, tau0=False, **kw):
         return dict(dict(protocol=protocol, pair=pair, frequency=f, mode=mode, tau0=tau0, start="rest",
@@ -53,7 +56,7 @@ def test_the_map_marks_a_mode_i_the_stop_rule_ended_in_a_slide(monkeypatch):
     draw run through without the stop rule (a shakedown row) is Mode I too; run through to another mode,
     the cell says which; a run-through with another onset is another draw (a wet start made again on another
     CPU) and decides nothing. The run-through rows are not draws of the map."""
-    from analysis.regimes import paper_map
+    from reports.map_tables import paper_map
 
     def draw(f, mode, packing, **kw):
         return dict(dict(protocol="dry", pair="", frequency=f, mode=mode, tau0=False, start="rest", loads="sliding",
@@ -83,13 +86,13 @@ def test_the_cost_counts_each_making_of_a_start_once_and_splits_study_replicates
           row("a", 240.0, 7200.0, ["paper_replicates.table"]),
           row("b", nan, nan, ["paper_tau0.table"]),
           row("c", 30.0, 900.0, ["paper_wet_i.table"], superseded=[("c", 45.0)])]   # its old start: elsewhere
-    assert len(regimes.start_makings(rs)) == 5
-    costs = regimes.cost_by_table(rs, [])                 # no thresholds runs here
+    assert len(map_tables.start_makings(rs)) == 5
+    costs = map_tables.cost_by_table(rs, [])                 # no thresholds runs here
     assert costs["paper_dry.table"] == [2, 5400.0, 1, 60.0]
     assert costs["paper_replicates.table"] == [1, 7200.0, 1, 240.0]
     assert costs["paper_tau0.table"] == [1, 0.0, 1, 0.0]                      # no recorded cost: nothing added
     assert costs["paper_wet_i.table"] == [1, 900.0, 2, 75.0]
-    assert [regimes.part_of(t) for t in ("paper_dry.table", "paper_thresholds.table", "paper_replicates.table",
+    assert [map_tables.part_of(t) for t in ("paper_dry.table", "paper_thresholds.table", "paper_replicates.table",
                                          "paper_literal.table", "paper_dtcheck.table")] == \
         ["study", "study", "replicates", "comparison", "comparison"]
 
@@ -97,7 +100,8 @@ def test_the_cost_counts_each_making_of_a_start_once_and_splits_study_replicates
 def test_the_provisional_table_names_a_run_through_that_is_another_draw(monkeypatch, capsys):
     """A run-through with the stopped draw's row keys but another onset (resumed from a checkpoint before its
     onset, or its start made on another CPU) is reported beside it as another draw, not as its mode."""
-    from analysis.regimes import other_draw_through, run_through, stopped_in_slide
+    from analysis.regimes import other_draw_through, run_through
+    from reports.map_tables import stopped_in_slide
 
     def draw(**kw):
         return dict(dict(protocol="wet", pair="i", frequency=0.5, mode="I", tau0=False, start="rest", perturb="",
