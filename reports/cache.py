@@ -103,16 +103,23 @@ def lines_sha(lines):
 
 
 def load():
-    """{block id: {"digest", "lines", "inputs"}} of docs/blocks.json ({} without it)."""
+    """{block id: {"digest", "lines", "inputs"}} of docs/blocks.json ({} without it); the file keeps each input path
+    once (``paths``) and a block's inputs as [kind, index] pairs."""
     try:
         with open(CACHE) as fh:
-            return json.load(fh)
+            kept = json.load(fh)
     except (OSError, ValueError):
         return {}
+    paths = kept.get("paths", [])
+    return {bid: dict(b, inputs=[(kind, paths[i]) for kind, i in b["inputs"]]) for bid, b in kept.get("blocks", {}).items()}
 
 
 def save(cache):
+    paths = sorted({rel for b in cache.values() for _, rel in b["inputs"]})
+    index = {rel: i for i, rel in enumerate(paths)}
+    kept = dict(paths=paths, blocks={bid: dict(b, inputs=[[kind, index[rel]] for kind, rel in b["inputs"]])
+                                     for bid, b in cache.items()})
     with open(CACHE + ".part", "w") as fh:
-        json.dump(cache, fh, indent=0, sort_keys=True)
+        json.dump(kept, fh, sort_keys=True, separators=(",", ":"))
         fh.write("\n")
     os.replace(CACHE + ".part", CACHE)
