@@ -22,6 +22,8 @@ through, else Mode III; a single slide when there is one episode; no slide, non-
 """
 import numpy as np
 
+from analysis.cycles import cycle_masks
+
 __all__ = ["per_cycle", "cycles_after_first", "compact", "MAX_ROWS", "SLIDE_RATE", "MODULATED", "magnitude_reading"]
 
 MAX_ROWS = 200     # per-cycle rows a summary keeps; a longer run keeps groups of whole cycles (``group``)
@@ -38,24 +40,20 @@ def per_cycle(t, x, vx, phi, rate, period, t_start, vstar, v_th, d):
     (module docstring). t [s], x, vx: top-wall x [m] and velocity [m/s]; phi: porosity; rate: windowed net slip
     rate [m/s]; v_th: criterion / V*; d [m]."""
     t, x, vx, phi, rate = (np.asarray(a, float) for a in (t, x, vx, phi, rate))
-    out = []
-    k = 0
     gap = 1.5 * float(np.median(np.diff(t))) if t.size > 1 else 0.0   # a cycle ending within a sample is whole
-    while True:
-        a, b = t_start + k * period, t_start + (k + 1) * period
-        m = (t >= a) & (t < b)
+    masks = list(cycle_masks(t, period, t_start, t[-1] + gap))
+    tail = t >= t_start + len(masks) * period                          # the last part cycle, if any
+    out = []
+    for k, m in enumerate(masks + ([tail] if tail.sum() >= 2 else [])):
         if m.sum() < 2:
             break
-        part = b > t[-1] + gap
+        part = k == len(masks)
         r = np.abs(rate[m]) / vstar
         failed = bool(r.max() > v_th)
         out.append(dict(cycle=k, part=bool(part), peak_rate=float(r.max()), min_rate=float(r.min()), end_rate=float(r[-1]),
                         peak_v=float(np.max(np.abs(vx[m])) / vstar),
                         slip_d=float((x[m][-1] - x[m][0]) / d), failed=failed,
                         arrested=bool(failed and r[-1] <= v_th), dphi=float(phi[m][-1] - phi[m][0])))
-        if part:
-            break
-        k += 1
     return out
 
 

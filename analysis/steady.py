@@ -55,7 +55,7 @@ def autocorrelation_time(x, dt):
 def profile_departure(s, u):
     """First sine mode a1 = 2 int (u - s) sin(pi s) ds of profile u (velocity over the wall's, at heights s over h,
     0 at the bottom wall and 1 at the top), midpoint rule over the slabs: 0 for the linear profile u = s."""
-    s, u = np.asarray(s, float), np.asarray(u, float)
+    s, u = np.asarray(s, float), np.asarray(u, float)     # analysis.clocks.first_mode of u - s (clocks imports this)
     return float(2.0 * np.sum((u - s) * np.sin(np.pi * s) * np.gradient(s)))
 
 
@@ -69,8 +69,8 @@ def start_up_profile(s, nu_t_over_h2, modes=200):
 
 
 def blocks(t, tau, sigma, tp, s_prof, u_prof, t_start):
-    """Block means from t_start [s] on: (edges [s], mu_b, a1_b of the block-mean profile, profiles' s and u means per
-    block). t, tau, sigma: series [s, Pa, Pa]; tp, s_prof, u_prof: profile times [s], heights / h, velocities / V."""
+    """Block means from t_start [s] on: (edges [s], mu_b, the profiles' s and u means and count per block, mu's
+    autocorrelation time [s]). t, tau, sigma: series [s, Pa, Pa]; tp, s_prof, u_prof: profile times [s], heights / h, velocities / V."""
     t, tau, sigma = (np.asarray(a, float) for a in (t, tau, sigma))
     on = t >= t_start
     mu = tau[on] / sigma[on]
@@ -79,22 +79,17 @@ def blocks(t, tau, sigma, tp, s_prof, u_prof, t_start):
     tau_mu = autocorrelation_time(mu[len(mu) // 2:], dt)
     n = int(min(MAX_BLOCKS, np.floor(run / max(ACF_BLOCKS * tau_mu, 1e-300))))
     if n < 1:
-        return np.array([t_start]), np.array([]), np.array([]), [], tau_mu
+        return np.array([t_start]), np.array([]), [], tau_mu
     edges = t_start + run * np.arange(n + 1) / n
-    mu_b, a1_b, prof_b = [], [], []
+    mu_b, prof_b = [], []
     tp = np.asarray(tp, float)
     for a, b in zip(edges[:-1], edges[1:]):
         m = on & (t >= a) & (t <= b)
         mu_b.append(tau[m].sum() / sigma[m].sum())
         pm = (tp >= a) & (tp <= b)
-        if pm.any():
-            sb, ub = np.mean(s_prof[pm], axis=0), np.mean(u_prof[pm], axis=0)
-            a1_b.append(profile_departure(sb, ub))
-            prof_b.append((sb, ub, int(pm.sum())))
-        else:
-            a1_b.append(np.nan)
-            prof_b.append((None, None, 0))
-    return edges, np.array(mu_b), np.array(a1_b), prof_b, tau_mu
+        prof_b.append((np.mean(s_prof[pm], axis=0), np.mean(u_prof[pm], axis=0), int(pm.sum())) if pm.any()
+                      else (None, None, 0))
+    return edges, np.array(mu_b), prof_b, tau_mu
 
 
 def _trend(x, y):
@@ -113,7 +108,7 @@ def _window_a1(prof_b):
     return profile_departure(sb, ub)
 
 
-def steady_window(edges, mu_b, a1_b, prof_b):
+def steady_window(edges, mu_b, prof_b):
     """The steady window of a run's blocks (module docstring): {k0, blocks, a1, a1_first, a1_second (the halves'),
     mu_drift, mu_drift_hw} of the first window that passes, or {reason, ...} of the longest one tried when none does."""
     n = len(mu_b)
@@ -154,8 +149,8 @@ def steady_sliding(attrs, s, prof):
     v_p = np.interp(tp, t, s["vx_top"])
     s_prof = (np.asarray(prof["y_centre"], float) - attrs["y_bottom"]) / h_p[:, None]
     u_prof = np.asarray(prof["vx"], float) / v_p[:, None]
-    edges, mu_b, a1_b, prof_b, tau_mu = blocks(t, s["reaction_t"], s["reaction_n"], tp, s_prof, u_prof, ramp)
-    w = steady_window(edges, mu_b, a1_b, prof_b)
+    edges, mu_b, prof_b, tau_mu = blocks(t, s["reaction_t"], s["reaction_n"], tp, s_prof, u_prof, ramp)
+    w = steady_window(edges, mu_b, prof_b)
     out = dict(steady="reason" not in w, reason=w.get("reason", ""), tau_mu_t0=tau_mu / t0,
                blocks_run=len(mu_b), block_t0=float((edges[1] - edges[0]) / t0) if len(edges) > 1 else float("nan"),
                **{k: float(v) if isinstance(v, (float, np.floating)) else v for k, v in w.items() if k != "reason"})
